@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.22)
+project(orchard-bench VERSION 0.1.0 LANGUAGES C CXX)
+
+# orchard-bench: a simulation-backed benchmark for Nav2-style costmaps in orchards.
+# Folders are the architecture (see README.md): common/ <- pipeline/ <- planner/ <- runner/,
+# sim/ uses pipeline/msgs only. tests/arch enforces the include direction.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OB_BUILD_TESTS "Build the unit tests" ON)
+option(OB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(OB_USE_CCACHE "Use ccache when it is installed" ON)
+option(OB_USE_PCH "Precompile the heavy third-party headers" ON)
+
+if(OB_USE_CCACHE)
+  find_program(OB_CCACHE ccache)
+  if(OB_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${OB_CCACHE})
+    set(CMAKE_C_COMPILER_LAUNCHER ${OB_CCACHE})
+  endif()
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ObHelpers)
+
+# Third-party dependencies, all from Debian 12 packages (scripts/setup installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+ob_version_header()
+
+add_subdirectory(common)
+add_subdirectory(pipeline)
+add_subdirectory(sim)
+add_subdirectory(planner)
+add_subdirectory(runner)
+add_subdirectory(apps)
+
+# Tests and Google Benchmarks live side by side under tests/, mirroring the source tree; every
+# benchmark also runs once as a ctest smoke test (ob_add_benchmark).
+if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
+  enable_testing()
+  if(OB_BUILD_TESTS)
+    find_package(GTest REQUIRED)
+  endif()
+  if(OB_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+  endif()
+  add_subdirectory(tests)
+endif()

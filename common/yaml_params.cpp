@@ -1,0 +1,295 @@
+#include "common/yaml_params.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+
+namespace ob {
+namespace {
+
+template <class T>
+const char* typeName() {
+  if constexpr (std::is_same_v<T, bool>) {
+    return "a boolean (true/false)";
+  } else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+    return "a non-negative integer";
+  } else if constexpr (std::is_integral_v<T>) {
+    return "an integer";
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return "a number";
+  } else {
+    return "a string";
+  }
+}
+
+std::string joinKey(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+template <class T>
+std::string show(const T& v) {
+  std::ostringstream ss;
+  if constexpr (std::is_same_v<T, bool>) {
+    ss << (v ? "true" : "false");
+  } else {
+    ss << v;
+  }
+  return ss.str();
+}
+
+}  // namespace
+
+YamlParams YamlParams::loadFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw UserError(path + ": cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (root.IsNull()) throw UserError(path + ":1: expected a YAML mapping, got an empty file");
+  if (!root.IsMap())
+    throw UserError(path + ":" + std::to_string(root.Mark().line + 1) +
+                    ": expected a YAML mapping at the top level");
+  return YamlParams(root, path, "");
+}
+
+YamlParams YamlParams::fromString(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw UserError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (!root.IsNull() && !root.IsMap()) {
+    throw UserError(file + ":" + std::to_string(root.Mark().line + 1) +
+                    ": expected a YAML mapping at the top level");
+  }
+  return YamlParams(root, file, "");
+}
+
+YamlParams::YamlParams(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      used_(std::make_shared<std::set<std::string>>()) {}
+
+std::string YamlParams::keyPath(const std::string& key) const { return joinKey(path_, key); }
+
+int YamlParams::line() const {
+  if (!node_ || node_.IsNull()) return 0;
+  return node_.Mark().line + 1;
+}
+
+int YamlParams::line(const std::string& key) const {
+  if (node_.IsMap()) {
+    for (const auto& kv : node_) {
+      if (kv.first.as<std::string>() == key) return kv.first.Mark().line + 1;
+    }
+  }
+  return line();
+}
+
+bool YamlParams::has(const std::string& key) const { return node_.IsMap() && static_cast<bool>(node_[key]); }
+
+std::vector<std::string> YamlParams::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+YAML::Node YamlParams::valueNode(const std::string& key) const {
+  used_->insert(key);
+  if (!node_.IsMap()) return YAML::Node();
+  // operator[] on a const node does not insert.
+  const YAML::Node& cn = node_;
+  return cn[key];
+}
+
+std::string YamlParams::describe(const YAML::Node& n) const {
+  if (!n || n.IsNull()) return "null";
+  if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "?";
+}
+
+void YamlParams::fail(const std::string& key, const std::string& expected) const {
+  std::string msg = file_ + ":" + std::to_string(line(key)) + ": " + keyPath(key) + ": expected " + expected;
+  const YAML::Node n = node_.IsMap() ? static_cast<const YAML::Node&>(node_)[key] : YAML::Node();
+  if (n) msg += ", got " + describe(n);
+  throw UserError(msg);
+}
+
+void YamlParams::failHere(const std::string& what) const {
+  throw UserError(file_ + ":" + std::to_string(line()) + ": " +
+                  (path_.empty() ? std::string("<root>") : path_) + ": " + what);
+}
+
+template <class T>
+T YamlParams::convert(const std::string& key, const YAML::Node& n) const {
+  if (!n.IsScalar()) fail(key, typeName<T>());
+  if constexpr (std::is_same_v<T, std::string>) {
+    return n.Scalar();
+  } else {
+    T v{};
+    try {
+      if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        // yaml-cpp parses "1.5" as int 1 on some versions; insist on an integer literal.
+        const std::string& s = n.Scalar();
+        std::size_t pos = 0;
+        long long ll = 0;
+        try {
+          ll = std::stoll(s, &pos, 0);
+        } catch (...) {
+          fail(key, typeName<T>());
+        }
+        if (pos != s.size()) fail(key, typeName<T>());
+        if constexpr (std::is_unsigned_v<T>) {
+          if (ll < 0) fail(key, typeName<T>());
+        }
+        if (ll < static_cast<long long>(std::numeric_limits<T>::lowest()) ||
+            (ll > 0 && static_cast<unsigned long long>(ll) >
+                           static_cast<unsigned long long>(std::numeric_limits<T>::max()))) {
+          fail(key, std::string(typeName<T>()) + " that fits the type");
+        }
+        v = static_cast<T>(ll);
+      } else {
+        v = n.as<T>();
+      }
+    } catch (const YAML::Exception&) {
+      fail(key, typeName<T>());
+    }
+    if constexpr (std::is_floating_point_v<T>) {
+      // .nan/.inf are valid YAML numbers; parameters that accept them say so by reading a string.
+      if (!std::isfinite(v)) fail(key, "a finite number");
+    }
+    return v;
+  }
+}
+
+template <class T>
+T YamlParams::get(const std::string& key, const T& fallback) const {
+  const YAML::Node n = valueNode(key);
+  if (!n || n.IsNull()) return fallback;
+  return convert<T>(key, n);
+}
+
+template <class T>
+T YamlParams::require(const std::string& key) const {
+  const YAML::Node n = valueNode(key);
+  if (!n || n.IsNull()) {
+    throw UserError(file_ + ":" + std::to_string(line()) + ": " + keyPath(key) + ": missing key (expected " +
+                    typeName<T>() + ")");
+  }
+  return convert<T>(key, n);
+}
+
+template <class T>
+T YamlParams::getInRange(const std::string& key, const T& fallback, const T& lo, const T& hi) const {
+  T v = get<T>(key, fallback);
+  if (v < lo || v > hi) {
+    fail(key, std::string(typeName<T>()) + " in [" + show(lo) + ", " + show(hi) + "]");
+  }
+  return v;
+}
+
+std::string YamlParams::getChoice(const std::string& key, const std::string& fallback,
+                                  const std::vector<std::string>& allowed) const {
+  std::string v = get<std::string>(key, fallback);
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+  }
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
+  fail(key, "one of: " + list);
+}
+
+template <class T>
+std::vector<T> YamlParams::getList(const std::string& key, const std::vector<T>& fallback) const {
+  const YAML::Node n = valueNode(key);
+  if (!n || n.IsNull()) return fallback;
+  if (!n.IsSequence()) fail(key, std::string("a list of ") + typeName<T>());
+  std::vector<T> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    if (!e.IsScalar()) fail(key, std::string("a list of ") + typeName<T>());
+    out.push_back(convert<T>(key, e));
+  }
+  return out;
+}
+
+YamlParams YamlParams::child(const std::string& key) const {
+  const YAML::Node n = valueNode(key);
+  if (!n || n.IsNull()) return YamlParams(YAML::Node(), file_, keyPath(key));
+  if (!n.IsMap()) fail(key, "a mapping");
+  return YamlParams(n, file_, keyPath(key));
+}
+
+YamlParams YamlParams::requireChild(const std::string& key) const {
+  const YAML::Node n = valueNode(key);
+  if (!n || n.IsNull()) {
+    throw UserError(file_ + ":" + std::to_string(line()) + ": " + keyPath(key) +
+                    ": missing key (expected a mapping)");
+  }
+  return child(key);
+}
+
+std::vector<YamlParams> YamlParams::childList(const std::string& key) const {
+  const YAML::Node n = valueNode(key);
+  std::vector<YamlParams> out;
+  if (!n || n.IsNull()) return out;
+  if (!n.IsSequence()) fail(key, "a list of mappings");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string p = keyPath(key) + "[" + std::to_string(i) + "]";
+    if (!e.IsMap()) {
+      throw UserError(file_ + ":" + std::to_string(e.Mark().line + 1) + ": " + p +
+                      ": expected a mapping, got " + describe(e));
+    }
+    out.emplace_back(e, file_, p);
+  }
+  return out;
+}
+
+std::vector<std::string> YamlParams::unusedKeys() const {
+  std::vector<std::string> out;
+  for (const auto& k : keys()) {
+    if (!used_->count(k)) out.push_back(k);
+  }
+  return out;
+}
+
+void YamlParams::rejectUnknownKeys() const {
+  const auto unused = unusedKeys();
+  if (unused.empty()) return;
+  std::string known;
+  for (const auto& k : *used_) known += (known.empty() ? "" : ", ") + k;
+  throw UserError(file_ + ":" + std::to_string(line(unused.front())) + ": " + keyPath(unused.front()) +
+                  ": unknown key" + (known.empty() ? std::string() : " (expected one of: " + known + ")"));
+}
+
+void YamlParams::markUsed(const std::string& key) const { used_->insert(key); }
+
+#define OB_YAML_INSTANTIATE(T)                                                                  \
+  template T YamlParams::get<T>(const std::string&, const T&) const;                            \
+  template T YamlParams::require<T>(const std::string&) const;                                  \
+  template T YamlParams::getInRange<T>(const std::string&, const T&, const T&, const T&) const; \
+  template std::vector<T> YamlParams::getList<T>(const std::string&, const std::vector<T>&) const;
+
+OB_YAML_INSTANTIATE(bool)
+OB_YAML_INSTANTIATE(int)
+OB_YAML_INSTANTIATE(unsigned)
+OB_YAML_INSTANTIATE(long)
+OB_YAML_INSTANTIATE(unsigned long)
+OB_YAML_INSTANTIATE(long long)
+OB_YAML_INSTANTIATE(unsigned long long)
+OB_YAML_INSTANTIATE(float)
+OB_YAML_INSTANTIATE(double)
+OB_YAML_INSTANTIATE(std::string)
+#undef OB_YAML_INSTANTIATE
+
+}  // namespace ob

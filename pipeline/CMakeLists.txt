@@ -1,0 +1,6 @@
+# ob_pipeline: the production code a robot would run — msgs (value types), costmap (Nav2
+# semantics), perception (sync, segmentation, depth -> cloud). Never includes sim/, planner/ or
+# runner/ (tests/arch checks it). Each subfolder adds its sources with target_sources.
+ob_add_library(ob_pipeline
+  SOURCES costmap/costmap_2d.cpp costmap/footprint.cpp
+  PUBLIC_LIBS ob_common)

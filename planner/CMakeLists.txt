@@ -1,0 +1,2 @@
+# ob_planner: global planners (grid A*, OMPL), Regulated Pure Pursuit and the navigator, on a
+# pipeline/costmap Costmap2D.

@@ -1,0 +1,9 @@
+#include "runner/cli/commands.hpp"
+
+namespace ob::cli {
+
+// One line per subcommand; each lives in its own runner/cli/cmd_<name>.cpp and is declared in
+// commands.hpp.
+void registerAllCommands(CommandRegistry& registry) { (void)registry; }
+
+}  // namespace ob::cli

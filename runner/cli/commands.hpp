@@ -1,0 +1,9 @@
+#pragma once
+
+#include "runner/cli/command_registry.hpp"
+
+namespace ob::cli {
+
+// Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
+
+}  // namespace ob::cli

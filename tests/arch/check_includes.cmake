@@ -1,0 +1,84 @@
+# cmake -DROOT=<tree> -P check_includes.cmake
+#
+# The dependency direction of the folders (README.md, "Architecture"), checked on every
+# #include "..." of every C++ file under ROOT:
+#   common/          -> common/
+#   pipeline/msgs/   -> pipeline/msgs/
+#   pipeline/        -> common/, pipeline/
+#   sim/             -> common/, pipeline/msgs/, sim/
+#   planner/         -> common/, pipeline/costmap/, pipeline/msgs/, planner/
+#   runner/, apps/, tests/ -> anything
+# and the rule that keeps heavy third-party headers out of shared headers: a .hpp under
+# pipeline/, planner/ or sim/ may not include OpenCV, OMPL, Bullet or GL headers unless it is an
+# adapter header named *_cv.hpp, *_ompl.hpp, *_bt.hpp or *_gl.hpp.
+# Prints one line per violation and fails when there is any.
+if(NOT ROOT)
+  message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_includes.cmake")
+endif()
+
+set(allowed_common "common/")
+set(allowed_pipeline_msgs "pipeline/msgs/")
+set(allowed_pipeline "common/;pipeline/")
+set(allowed_sim "common/;pipeline/msgs/;sim/")
+set(allowed_planner "common/;pipeline/costmap/;pipeline/msgs/;planner/")
+
+file(GLOB_RECURSE files RELATIVE ${ROOT}
+     ${ROOT}/common/*.hpp ${ROOT}/common/*.cpp
+     ${ROOT}/pipeline/*.hpp ${ROOT}/pipeline/*.cpp
+     ${ROOT}/sim/*.hpp ${ROOT}/sim/*.cpp
+     ${ROOT}/planner/*.hpp ${ROOT}/planner/*.cpp)
+
+set(violations 0)
+foreach(f ${files})
+  if(f MATCHES "^pipeline/msgs/")
+    set(allowed ${allowed_pipeline_msgs})
+  elseif(f MATCHES "^common/")
+    set(allowed ${allowed_common})
+  elseif(f MATCHES "^pipeline/")
+    set(allowed ${allowed_pipeline})
+  elseif(f MATCHES "^sim/")
+    set(allowed ${allowed_sim})
+  elseif(f MATCHES "^planner/")
+    set(allowed ${allowed_planner})
+  endif()
+  file(STRINGS ${ROOT}/${f} lines REGEX "^[ \t]*#[ \t]*include")
+  set(n 0)
+  foreach(line ${lines})
+    if(line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
+      set(inc ${CMAKE_MATCH_1})
+      # Project includes name their folder; a bare "x.hpp" would be resolved relative to the file.
+      if(inc MATCHES "^(common|pipeline|sim|planner|runner|apps|tests)/")
+        set(ok FALSE)
+        foreach(prefix ${allowed})
+          string(FIND "${inc}" "${prefix}" pos)
+          if(pos EQUAL 0)
+            set(ok TRUE)
+          endif()
+        endforeach()
+        if(NOT ok)
+          message("${f}: includes \"${inc}\" (allowed: ${allowed})")
+          math(EXPR violations "${violations} + 1")
+        endif()
+      elseif(NOT inc MATCHES "version_info\\.hpp$")
+        message("${f}: includes \"${inc}\": name the folder (\"common/...\", \"pipeline/...\")")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
+      set(inc ${CMAKE_MATCH_1})
+      set(shared_header FALSE)
+      if(f MATCHES "\\.hpp$" AND NOT f MATCHES "_(cv|ompl|bt|gl)\\.hpp$" AND NOT f MATCHES "^common/")
+        set(shared_header TRUE)
+      endif()
+      if(shared_header AND inc MATCHES "^(opencv2/|ompl/|bullet/|btBullet|BulletCollision/|BulletDynamics/|LinearMath/|GL/)")
+        message("${f}: shared header includes <${inc}>; keep it in a .cpp or an adapter header (*_cv.hpp, *_ompl.hpp, *_bt.hpp, *_gl.hpp)")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+
+list(LENGTH files nfiles)
+if(violations GREATER 0)
+  message(FATAL_ERROR "${violations} include(s) point the wrong way (${nfiles} files checked)")
+endif()
+message("include direction ok (${nfiles} files checked)")
