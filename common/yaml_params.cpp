@@ -71,22 +71,71 @@ YamlParams YamlParams::fromString(const std::string& text, const std::string& fi
 }
 
 YamlParams::YamlParams(YAML::Node node, std::string file, std::string path)
+    : YamlParams(std::move(node), std::move(file), std::move(path), nullptr) {}
+
+YamlParams::YamlParams(YAML::Node node, std::string file, std::string path,
+                       std::shared_ptr<const SourceMap> sources)
     : node_(std::move(node)),
       file_(std::move(file)),
       path_(std::move(path)),
-      used_(std::make_shared<std::set<std::string>>()) {}
+      used_(std::make_shared<std::set<std::string>>()),
+      sources_(std::move(sources)) {}
+
+std::string YamlParams::fileOf(const std::string& key_path) const {
+  if (!sources_) return file_;
+  const std::string* best = nullptr;
+  std::size_t best_len = 0;
+  for (const auto& [prefix, file] : *sources_) {
+    const bool matches = key_path.compare(0, prefix.size(), prefix) == 0 &&
+                         (key_path.size() == prefix.size() || key_path[prefix.size()] == '.' ||
+                          key_path[prefix.size()] == '[' || prefix.empty());
+    if (matches && (best == nullptr || prefix.size() >= best_len)) {
+      best = &file;
+      best_len = prefix.size();
+    }
+  }
+  return best ? *best : file_;
+}
 
 std::string YamlParams::keyPath(const std::string& key) const { return joinKey(path_, key); }
 
+namespace {
+
+//! 1-based line of a node; for a node built in memory (a merged mapping, which has no mark), the
+//! first line of its content. 0 when nothing is known.
+int markLine(const YAML::Node& n) {
+  if (!n) return 0;
+  if (n.Mark().line >= 0) return n.Mark().line + 1;
+  int best = 0;
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      int l = kv.first.Mark().line >= 0 ? kv.first.Mark().line + 1 : markLine(kv.second);
+      if (l > 0 && (best == 0 || l < best)) best = l;
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) {
+      const int l = markLine(e);
+      if (l > 0 && (best == 0 || l < best)) best = l;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 int YamlParams::line() const {
   if (!node_ || node_.IsNull()) return 0;
-  return node_.Mark().line + 1;
+  return markLine(node_);
 }
 
 int YamlParams::line(const std::string& key) const {
   if (node_.IsMap()) {
     for (const auto& kv : node_) {
-      if (kv.first.as<std::string>() == key) return kv.first.Mark().line + 1;
+      if (kv.first.as<std::string>() != key) continue;
+      // Keys of merged documents are new nodes without a mark; their value still has one.
+      if (kv.first.Mark().line >= 0) return kv.first.Mark().line + 1;
+      const int l = markLine(kv.second);
+      return l > 0 ? l : line();
     }
   }
   return line();
@@ -118,14 +167,15 @@ std::string YamlParams::describe(const YAML::Node& n) const {
 }
 
 void YamlParams::fail(const std::string& key, const std::string& expected) const {
-  std::string msg = file_ + ":" + std::to_string(line(key)) + ": " + keyPath(key) + ": expected " + expected;
+  std::string msg =
+      fileOf(keyPath(key)) + ":" + std::to_string(line(key)) + ": " + keyPath(key) + ": expected " + expected;
   const YAML::Node n = node_.IsMap() ? static_cast<const YAML::Node&>(node_)[key] : YAML::Node();
   if (n) msg += ", got " + describe(n);
   throw UserError(msg);
 }
 
 void YamlParams::failHere(const std::string& what) const {
-  throw UserError(file_ + ":" + std::to_string(line()) + ": " +
+  throw UserError(fileOf(path_) + ":" + std::to_string(line()) + ": " +
                   (path_.empty() ? std::string("<root>") : path_) + ": " + what);
 }
 
@@ -182,8 +232,8 @@ template <class T>
 T YamlParams::require(const std::string& key) const {
   const YAML::Node n = valueNode(key);
   if (!n || n.IsNull()) {
-    throw UserError(file_ + ":" + std::to_string(line()) + ": " + keyPath(key) + ": missing key (expected " +
-                    typeName<T>() + ")");
+    throw UserError(fileOf(path_) + ":" + std::to_string(line()) + ": " + keyPath(key) +
+                    ": missing key (expected " + typeName<T>() + ")");
   }
   return convert<T>(key, n);
 }
@@ -224,15 +274,15 @@ std::vector<T> YamlParams::getList(const std::string& key, const std::vector<T>&
 
 YamlParams YamlParams::child(const std::string& key) const {
   const YAML::Node n = valueNode(key);
-  if (!n || n.IsNull()) return YamlParams(YAML::Node(), file_, keyPath(key));
+  if (!n || n.IsNull()) return YamlParams(YAML::Node(), file_, keyPath(key), sources_);
   if (!n.IsMap()) fail(key, "a mapping");
-  return YamlParams(n, file_, keyPath(key));
+  return YamlParams(n, file_, keyPath(key), sources_);
 }
 
 YamlParams YamlParams::requireChild(const std::string& key) const {
   const YAML::Node n = valueNode(key);
   if (!n || n.IsNull()) {
-    throw UserError(file_ + ":" + std::to_string(line()) + ": " + keyPath(key) +
+    throw UserError(fileOf(path_) + ":" + std::to_string(line()) + ": " + keyPath(key) +
                     ": missing key (expected a mapping)");
   }
   return child(key);
@@ -247,10 +297,10 @@ std::vector<YamlParams> YamlParams::childList(const std::string& key) const {
     const YAML::Node e = n[i];
     const std::string p = keyPath(key) + "[" + std::to_string(i) + "]";
     if (!e.IsMap()) {
-      throw UserError(file_ + ":" + std::to_string(e.Mark().line + 1) + ": " + p +
+      throw UserError(fileOf(p) + ":" + std::to_string(e.Mark().line + 1) + ": " + p +
                       ": expected a mapping, got " + describe(e));
     }
-    out.emplace_back(e, file_, p);
+    out.emplace_back(e, file_, p, sources_);
   }
   return out;
 }
@@ -268,8 +318,9 @@ void YamlParams::rejectUnknownKeys() const {
   if (unused.empty()) return;
   std::string known;
   for (const auto& k : *used_) known += (known.empty() ? "" : ", ") + k;
-  throw UserError(file_ + ":" + std::to_string(line(unused.front())) + ": " + keyPath(unused.front()) +
-                  ": unknown key" + (known.empty() ? std::string() : " (expected one of: " + known + ")"));
+  throw UserError(fileOf(keyPath(unused.front())) + ":" + std::to_string(line(unused.front())) + ": " +
+                  keyPath(unused.front()) + ": unknown key" +
+                  (known.empty() ? std::string() : " (expected one of: " + known + ")"));
 }
 
 void YamlParams::markUsed(const std::string& key) const { used_->insert(key); }

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -30,6 +31,15 @@ class YamlParams {
   static YamlParams fromString(const std::string& text, const std::string& file = "<string>");
   //! Wraps an existing node (a mapping, or null for "absent": every get() returns its default).
   YamlParams(YAML::Node node, std::string file, std::string path);
+
+  //! Which file each part of a document came from, for documents merged from several files
+  //! (a scenario's `include:`): dotted key path -> file. A key is attributed to the entry with the
+  //! longest path that is the key's path or a prefix of it ending at '.' or '['; keys with no entry
+  //! belong to file().
+  using SourceMap = std::map<std::string, std::string>;
+  YamlParams(YAML::Node node, std::string file, std::string path, std::shared_ptr<const SourceMap> sources);
+  //! The file that `key_path` (a full dotted path) came from.
+  std::string fileOf(const std::string& key_path) const;
 
   const std::string& file() const { return file_; }
   //! Dotted path of this mapping from the document root; "" for the root.
@@ -91,6 +101,7 @@ class YamlParams {
   std::string file_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> used_;
+  std::shared_ptr<const SourceMap> sources_;
 };
 
 //! The templates above are instantiated in yaml_params.cpp for T in: bool, int, unsigned, long,

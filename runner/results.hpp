@@ -1,0 +1,90 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ob::runner {
+
+//! A contact of the robot with a SOLID object.
+struct CollisionEvent {
+  int object_id = 0;
+  std::string kind;     // "trunk", "rock", ...
+  double t = 0.0;       // [s] sim time since the goal was sent
+  bool hidden = false;  // a rock lower than the grass around it
+};
+
+//! Segmentation counts of one run, accumulated over the frames the segmenter saw: per class of
+//! the paper's two (0 obstacle, 1 traversable), true positives, false positives, false negatives
+//! in pixels.
+struct SegmentationCounts {
+  std::uint64_t tp[2] = {0, 0};
+  std::uint64_t fp[2] = {0, 0};
+  std::uint64_t fn[2] = {0, 0};
+  std::uint64_t frames = 0;
+};
+
+//! One line of runs.jsonl: one goal of one run. Deterministic fields first; `wall_time_s` and
+//! `rtf` depend on the machine and are the only fields allowed to differ between two runs of the
+//! same scenario, seed and variant.
+struct GoalRecord {
+  // Identity
+  std::string run_id;  // "<scenario>/seed_<seed>/<variant>"
+  std::string scenario;
+  std::string scenario_hash;
+  std::uint64_t seed = 0;
+  std::string variant;
+  bool layer = true;
+  std::string clearing_policy;
+  std::string mode;  // closed_loop | static
+  int goal_index = 0;
+  int goal_count = 1;
+  double start_x = 0, start_y = 0, start_yaw = 0;  // [m], [rad], world frame
+  double goal_x = 0, goal_y = 0, goal_yaw = 0;
+
+  // Outcome
+  std::string outcome;  // succeeded | aborted | error
+  std::string
+      abort_reason;   // "" on success; e.g. "planner:NoValidPath", "no_progress", "collision", "timeout"
+  std::string error;  // message when outcome == error
+
+  // Path metrics [m], [s]
+  std::optional<double> planned_length;  // first successful plan
+  std::optional<double> optimal_length;  // A* on the ground-truth SOLID map
+  double driven_length = 0;
+  double straight_line = 0;
+  double time_to_goal = 0;  // sim time until success or abort
+  int recoveries = 0;
+  int replans = 0;
+
+  // Safety
+  std::vector<CollisionEvent> collisions;
+  int false_clears = 0;                 // distinct cells the layer cleared that hold a SOLID object
+  int hidden_rock_contacts = 0;         // collisions with rocks hidden in grass
+  std::optional<double> min_clearance;  // [m] footprint to the nearest SOLID object
+
+  SegmentationCounts segmentation;
+
+  // Machine-dependent
+  double sim_time = 0;   // [s] simulated for this goal
+  double wall_time = 0;  // [s]
+  double rtf = 0;        // sim_time / wall_time
+
+  //! driven / straight-line (NaN when straight_line is 0).
+  double pathRatio() const;
+};
+
+//! One JSON object per line, keys in a fixed order.
+std::string toJsonLine(const GoalRecord& r);
+//! Parses a line of runs.jsonl; throws UserError naming `where` (file:line) on a malformed line.
+GoalRecord fromJsonLine(const std::string& line, const std::string& where);
+//! Reads every complete line of a runs.jsonl. A last line without its '\n' (a write cut short) is
+//! ignored and reported through `partial_tail` when given.
+std::vector<GoalRecord> readRunsJsonl(const std::string& path, bool* partial_tail = nullptr);
+
+//! The header row and one row per record of summary.csv.
+std::string summaryCsvHeader();
+std::string summaryCsvRow(const GoalRecord& r);
+
+}  // namespace ob::runner

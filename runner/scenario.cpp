@@ -1,0 +1,275 @@
+#include "runner/scenario.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "common/error.hpp"
+
+namespace ob::runner {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Top-level sections of a scenario file. Each section is validated by the module that owns it
+// (sim for world/sensors, pipeline, costmap, planner, navigator) when the run is set up.
+const std::vector<std::string> kTopLevelKeys = {"include",   "name",    "description", "mode",    "seeds",
+                                                "world",     "sensors", "pipeline",    "costmap", "planner",
+                                                "navigator", "goals",   "variants",    "static",  "limits"};
+
+constexpr int kMaxIncludeDepth = 16;
+
+std::string joinPath(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+YAML::Node loadYamlFile(const std::string& file) {
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw UserError(file + ": cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw UserError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+}
+
+//! Loads `file` with its includes merged underneath it.
+YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sources,
+                            std::vector<std::string>& chain) {
+  const std::string canonical = fs::weakly_canonical(fs::path(file)).string();
+  for (const auto& c : chain) {
+    if (c == canonical)
+      throw UserError(file + ":1: include: include cycle (" + chain.front() + " ... " + file + ")");
+  }
+  if (static_cast<int>(chain.size()) >= kMaxIncludeDepth) {
+    throw UserError(file + ":1: include: includes nested deeper than " + std::to_string(kMaxIncludeDepth));
+  }
+  chain.push_back(canonical);
+
+  YAML::Node doc = loadYamlFile(file);
+  if (!doc.IsMap()) {
+    const int line = doc.IsNull() ? 1 : doc.Mark().line + 1;
+    throw UserError(file + ":" + std::to_string(line) +
+                    ": expected a YAML mapping (a scenario) at the top level");
+  }
+
+  YAML::Node merged(YAML::NodeType::Map);
+  if (const YAML::Node inc = doc["include"]) {
+    std::vector<std::string> files;
+    if (inc.IsScalar()) {
+      files.push_back(inc.Scalar());
+    } else if (inc.IsSequence()) {
+      for (const auto& e : inc) {
+        if (!e.IsScalar()) {
+          throw UserError(file + ":" + std::to_string(e.Mark().line + 1) + ": include: expected a file path");
+        }
+        files.push_back(e.Scalar());
+      }
+    } else {
+      throw UserError(file + ":" + std::to_string(inc.Mark().line + 1) +
+                      ": include: expected a file path or a list of them");
+    }
+    const fs::path dir = fs::path(file).parent_path();
+    for (const auto& f : files) {
+      const fs::path p = fs::path(f).is_absolute() ? fs::path(f) : dir / f;
+      if (!fs::exists(p)) {
+        throw UserError(file + ":" + std::to_string(inc.Mark().line + 1) + ": include: no such file " +
+                        p.string());
+      }
+      const YAML::Node base = loadWithIncludes(p.string(), sources, chain);
+      merged = mergeYaml(merged, base);  // sources of `base` were recorded when it was loaded
+    }
+  }
+  YAML::Node own(YAML::NodeType::Map);
+  for (const auto& kv : doc) {
+    if (kv.first.as<std::string>() != "include") own[kv.first.as<std::string>()] = kv.second;
+  }
+  merged = mergeYaml(merged, own, "", &sources, file);
+  chain.pop_back();
+  return merged;
+}
+
+std::vector<std::uint64_t> parseSeeds(const YamlParams& root) {
+  if (!root.has("seeds")) return {0};
+  const YAML::Node n = root.node()["seeds"];
+  root.markUsed("seeds");
+  if (n.IsScalar()) {
+    const int count = root.getInRange<int>("seeds", 1, 1, 100000);
+    std::vector<std::uint64_t> out;
+    for (int i = 0; i < count; ++i) out.push_back(static_cast<std::uint64_t>(i));
+    return out;
+  }
+  const auto list = root.getList<unsigned long long>("seeds", {});
+  if (list.empty()) root.fail("seeds", "a seed count >= 1 or a non-empty list of seeds");
+  std::set<unsigned long long> unique(list.begin(), list.end());
+  if (unique.size() != list.size()) root.fail("seeds", "a list of distinct seeds");
+  return std::vector<std::uint64_t>(list.begin(), list.end());
+}
+
+std::vector<Variant> parseVariants(const YamlParams& root) {
+  std::vector<Variant> out;
+  if (!root.has("variants")) {
+    Variant off;
+    off.name = "layer_off";
+    off.layer = false;
+    Variant on;
+    on.name = "layer_on";
+    on.layer = true;
+    return {off, on};
+  }
+  std::set<std::string> names;
+  for (const auto& v : root.childList("variants")) {
+    Variant var;
+    var.name = v.require<std::string>("name");
+    if (var.name.empty() || var.name.find_first_of("/\\ \t") != std::string::npos) {
+      v.fail("name", "a non-empty name without spaces or slashes");
+    }
+    if (!names.insert(var.name).second) v.fail("name", "a name not used by another variant");
+    var.layer = v.get<bool>("layer", true);
+    if (v.has("clearing_policy")) {
+      var.clearing_policy =
+          v.getChoice("clearing_policy", "clear", {"clear", "reduce", "respect_obstacles", "decay"});
+    }
+    if (v.has("set")) {
+      const YAML::Node s = v.node()["set"];
+      v.markUsed("set");
+      if (!s.IsMap()) v.fail("set", "a mapping of scenario keys to override");
+      if (s["variants"] || s["include"] || s["seeds"])
+        v.fail("set", "overrides of scenario sections (not variants, include or seeds)");
+      var.set = s;
+    }
+    v.rejectUnknownKeys();
+    out.push_back(std::move(var));
+  }
+  if (out.empty()) root.fail("variants", "a non-empty list of variants");
+  return out;
+}
+
+}  // namespace
+
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over, const std::string& path,
+                     YamlParams::SourceMap* sources, const std::string& over_file) {
+  if (!over.IsMap() || !base.IsMap()) {
+    if (sources) {
+      // Forget attributions below the replaced subtree, then attribute the subtree.
+      for (auto it = sources->lower_bound(path); it != sources->end() && it->first.rfind(path, 0) == 0;) {
+        const char next = it->first.size() > path.size() ? it->first[path.size()] : '\0';
+        if (path.empty() || next == '\0' || next == '.' || next == '[') {
+          it = sources->erase(it);
+        } else {
+          ++it;
+        }
+      }
+      (*sources)[path] = over_file;
+    }
+    return over;  // shares the node, so its line marks stay for error messages
+  }
+  // A new mapping whose values share the inputs' nodes: neither input is modified.
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : base) out[kv.first.as<std::string>()] = kv.second;
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node existing = base[key];
+    out[key] =
+        mergeYaml(existing ? existing : YAML::Node(), kv.second, joinPath(path, key), sources, over_file);
+  }
+  return out;
+}
+
+std::string hashHex(const std::string& text) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001B3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+Scenario Scenario::load(const std::string& path) {
+  Scenario s;
+  s.path_ = path;
+  s.sources_ = std::make_shared<YamlParams::SourceMap>();
+  std::vector<std::string> chain;
+  s.doc_ = loadWithIncludes(path, *s.sources_, chain);
+
+  const YamlParams root = s.params();
+  s.name_ = root.get<std::string>("name", fs::path(path).stem().string());
+  const std::string mode = root.getChoice("mode", "closed_loop", {"closed_loop", "static"});
+  s.mode_ = mode == "static" ? Mode::kStatic : Mode::kClosedLoop;
+  s.seeds_ = parseSeeds(root);
+  s.variants_ = parseVariants(root);
+  for (const auto& k : root.keys()) {
+    bool known = false;
+    for (const auto& t : kTopLevelKeys) known = known || (t == k);
+    if (!known) {
+      std::string list;
+      for (const auto& t : kTopLevelKeys) list += (list.empty() ? "" : ", ") + t;
+      throw UserError(root.fileOf(k) + ":" + std::to_string(root.line(k)) + ": " + k +
+                      ": unknown scenario section (expected one of: " + list + ")");
+    }
+  }
+  if (!root.has("world")) {
+    throw UserError(path +
+                    ":1: world: missing key (expected the world description, see scenarios/README.md)");
+  }
+  return s;
+}
+
+const Variant& Scenario::variant(const std::string& name) const {
+  for (const auto& v : variants_) {
+    if (v.name == name) return v;
+  }
+  std::string list;
+  for (const auto& v : variants_) list += (list.empty() ? "" : ", ") + v.name;
+  throw UserError(path_ + ": variant \"" + name + "\" not found (scenario has: " + list + ")");
+}
+
+YamlParams Scenario::params() const { return YamlParams(doc_, path_, "", sources_); }
+
+YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
+  YAML::Node out(YAML::NodeType::Map);
+  const YAML::Node merged = variant.set ? mergeYaml(doc_, variant.set) : doc_;
+  for (const auto& kv : merged) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "variants" && key != "seeds") out[key] = kv.second;
+  }
+  out["seed"] = seed;
+  YAML::Node v(YAML::NodeType::Map);
+  v["name"] = variant.name;
+  v["layer"] = variant.layer;
+  if (variant.clearing_policy) v["clearing_policy"] = *variant.clearing_policy;
+  out["variant"] = v;
+  return out;
+}
+
+std::string Scenario::resolvedYaml(std::uint64_t seed, const Variant& variant) const {
+  YAML::Emitter e;
+  e << resolve(seed, variant);
+  return std::string(e.c_str()) + "\n";
+}
+
+YamlParams Scenario::paramsOf(const YAML::Node& resolved) const {
+  return YamlParams(resolved, path_, "", sources_);
+}
+
+std::string Scenario::hash() const {
+  YAML::Emitter e;
+  e << doc_;
+  return hashHex(e.c_str());
+}
+
+std::string Scenario::resolvePath(const std::string& key_path, const std::string& value) const {
+  const fs::path p(value);
+  if (p.is_absolute()) return value;
+  const std::string file = params().fileOf(key_path);
+  return (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
+void Scenario::setSeedCount(int count) {
+  seeds_.clear();
+  for (int i = 0; i < count; ++i) seeds_.push_back(static_cast<std::uint64_t>(i));
+}
+
+}  // namespace ob::runner

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/yaml_params.hpp"
+
+namespace ob::runner {
+
+//! How a scenario is run (issue #6): the robot drives its goals, or stays put for N frames and
+//! the planner runs once on the costmap that results (the paper's Fig. 8).
+enum class Mode { kClosedLoop, kStatic };
+
+//! One arm of a paired comparison. Variants of one seed run on the identical world and sensor
+//! noise; they differ only in what is listed here.
+struct Variant {
+  std::string name;
+  //! The TraversabilityLayer on or off (its `enabled` parameter in the local costmap).
+  bool layer = true;
+  //! Overrides the layer's `clearing_policy` (clear | reduce | respect_obstacles | decay).
+  std::optional<std::string> clearing_policy;
+  //! Any other override, deep-merged onto the scenario document (maps merge, lists replace).
+  YAML::Node set;
+};
+
+//! A scenario file with its `include:` chain resolved.
+//!
+//! `include: base.yaml` (or a list) names files relative to the including file; they are merged
+//! in order, then the including file on top: mappings merge key by key, everything else
+//! (scalars, lists) is replaced. Error messages name the file each key came from.
+class Scenario {
+ public:
+  //! Loads and validates the top level of a scenario file. Throws UserError (file:line: key: ...).
+  static Scenario load(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  //! `name:`, or the file's stem.
+  const std::string& name() const { return name_; }
+  Mode mode() const { return mode_; }
+  const std::vector<std::uint64_t>& seeds() const { return seeds_; }
+  const std::vector<Variant>& variants() const { return variants_; }
+  const Variant& variant(const std::string& name) const;
+
+  //! The merged document (without `include:`) as parameters, with per-key source files.
+  YamlParams params() const;
+  //! The merged document with a variant's `set:` applied, and `seed:` / `variant:` recorded: the
+  //! fully resolved scenario of one run, as written next to its results.
+  YAML::Node resolve(std::uint64_t seed, const Variant& variant) const;
+  //! resolve() as YAML text.
+  std::string resolvedYaml(std::uint64_t seed, const Variant& variant) const;
+  //! Parameters of a resolved document (same source attribution as params()).
+  YamlParams paramsOf(const YAML::Node& resolved) const;
+  //! 16 hex digits identifying the merged document's content (FNV-1a of its YAML text).
+  std::string hash() const;
+  //! A path given in the scenario under `key_path` (e.g. "costmap"), made relative to the
+  //! directory of the file that set it; absolute paths are returned as they are.
+  std::string resolvePath(const std::string& key_path, const std::string& value) const;
+
+  //! Replaces the seed list (`suite --seeds K` → 0..K-1).
+  void setSeedCount(int count);
+
+ private:
+  std::string path_;
+  std::string name_;
+  Mode mode_ = Mode::kClosedLoop;
+  YAML::Node doc_;
+  std::shared_ptr<YamlParams::SourceMap> sources_;
+  std::vector<std::uint64_t> seeds_;
+  std::vector<Variant> variants_;
+};
+
+//! Deep merge used by `include:` and variants: `over` on top of `base`. Mappings merge key by key,
+//! anything else is replaced. Neither input is modified; the result shares their nodes, so
+//! yaml-cpp's line marks survive for error messages. Records in `sources` (when given) that keys
+//! under `path` came from `over_file`.
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over, const std::string& path = "",
+                     YamlParams::SourceMap* sources = nullptr, const std::string& over_file = "");
+
+//! FNV-1a 64 of a string, as 16 hex digits.
+std::string hashHex(const std::string& text);
+
+}  // namespace ob::runner

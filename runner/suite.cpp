@@ -1,0 +1,482 @@
+#include "runner/suite.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/utsname.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/version.hpp"
+#include "runner/results.hpp"
+
+namespace ob::runner {
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+std::string machineDescription() {
+  struct utsname u {};
+  ::uname(&u);
+  return std::string(u.sysname) + " " + u.release + " " + u.machine + ", " +
+         std::to_string(::sysconf(_SC_NPROCESSORS_ONLN)) + " cores";
+}
+
+std::string formatDuration(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  const int total = static_cast<int>(s + 0.5);
+  char buf[32];
+  if (total >= 3600) {
+    std::snprintf(buf, sizeof buf, "%dh%02dm", total / 3600, (total / 60) % 60);
+  } else if (total >= 60) {
+    std::snprintf(buf, sizeof buf, "%dm%02ds", total / 60, total % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ds", total);
+  }
+  return buf;
+}
+
+ordered_json manifestOf(const std::vector<Scenario>& suite, const std::vector<RunSpec>& runs,
+                        const SuiteOptions& o) {
+  ordered_json m;
+  m["suite"] = o.suite_name;
+  m["command"] = o.command_line;
+  m["git_revision"] = gitRevision();
+  m["version"] = versionString();
+  m["machine"] = machineDescription();
+  m["shard"] = o.shard.str();
+  m["runs_in_shard"] = runs.size();
+  ordered_json scen = ordered_json::array();
+  for (const auto& s : suite) {
+    ordered_json v = ordered_json::array();
+    for (const auto& var : s.variants()) v.push_back(var.name);
+    scen.push_back(
+        {{"name", s.name()}, {"path", s.path()}, {"hash", s.hash()}, {"seeds", s.seeds()}, {"variants", v}});
+  }
+  m["scenarios"] = scen;
+  return m;
+}
+
+//! The identity of a suite in a manifest: what must agree for results to be combined.
+std::string suiteIdentity(const ordered_json& m) {
+  ordered_json id = ordered_json::array();
+  for (const auto& s : m.at("scenarios"))
+    id.push_back({s.at("name"), s.at("hash"), s.at("seeds"), s.at("variants")});
+  return id.dump();
+}
+
+ordered_json readManifest(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "suite.json").string();
+  try {
+    return ordered_json::parse(readFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(path + ": malformed suite manifest: " + e.what());
+  }
+}
+
+std::string recordSortKey(const GoalRecord& r) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%020llu/%08d", static_cast<unsigned long long>(r.seed), r.goal_index);
+  return r.scenario + "/" + buf + "/" + r.variant;
+}
+
+//! Truncates a runs.jsonl whose last line was cut short by a kill, so appends start clean.
+void dropPartialTail(const std::string& path) {
+  bool partial = false;
+  readRunsJsonl(path, &partial);
+  if (!partial) return;
+  const std::string text = readFile(path);
+  const auto last_nl = text.rfind('\n');
+  fs::resize_file(path, last_nl == std::string::npos ? 0 : last_nl + 1);
+}
+
+struct Child {
+  pid_t pid = -1;
+  RunSpec spec;
+  std::chrono::steady_clock::time_point started;
+};
+
+pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir) {
+  fs::remove_all(run_dir);  // a folder left by a killed run is never trusted
+  fs::create_directories(run_dir);
+  const std::string log = (fs::path(run_dir) / "log.txt").string();
+  const std::string seed = std::to_string(spec.seed);
+  std::vector<std::string> args = {o.self_exe, "run",       spec.scenario_path, "--seed",
+                                   seed,       "--variant", spec.variant,       "--out",
+                                   run_dir,    "--run-id",  spec.id()};
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the suite
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(o.self_exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
+  GoalRecord r;
+  r.run_id = spec.id();
+  r.scenario = spec.scenario_name;
+  r.scenario_hash = spec.scenario_hash;
+  r.seed = spec.seed;
+  r.variant = spec.variant;
+  r.outcome = "error";
+  r.error = message;
+  return r;
+}
+
+}  // namespace
+
+Shard parseShard(const std::string& text, const std::string& flag) {
+  Shard s;
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t p1 = 0, p2 = 0;
+    s.index = std::stoi(text.substr(0, slash), &p1);
+    s.count = std::stoi(text.substr(slash + 1), &p2);
+    if (p1 != slash || p2 != text.size() - slash - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw UserError(flag + ": expected i/N with 0 <= i < N (e.g. 0/4), got \"" + text + "\"");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw UserError(flag + ": expected i/N with 0 <= i < N (e.g. 0/4), got \"" + text + "\"");
+  }
+  return s;
+}
+
+std::string RunSpec::id() const { return scenario_name + "/seed_" + std::to_string(seed) + "/" + variant; }
+
+std::vector<Scenario> loadSuite(const std::string& name_or_dir, const std::string& scenarios_root) {
+  fs::path dir(name_or_dir);
+  if (!fs::is_directory(dir)) dir = fs::path(scenarios_root) / name_or_dir;
+  if (!fs::is_directory(dir)) {
+    throw UserError(name_or_dir +
+                    ": no such suite (expected a folder of scenario files, or the name of one under " +
+                    scenarios_root + "/)");
+  }
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const auto name = e.path().filename().string();
+    if (e.is_regular_file() && e.path().extension() == ".yaml" && name.front() != '_')
+      files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw UserError(dir.string() + ": no scenario files (*.yaml) in the suite folder");
+  std::vector<Scenario> out;
+  std::set<std::string> names;
+  for (const auto& f : files) {
+    out.push_back(Scenario::load(f));
+    if (!names.insert(out.back().name()).second) {
+      throw UserError(f + ": name: scenario name \"" + out.back().name() +
+                      "\" is used by another file of the suite");
+    }
+  }
+  return out;
+}
+
+std::vector<RunSpec> enumerateRuns(const std::vector<Scenario>& suite, Shard shard) {
+  std::vector<RunSpec> out;
+  std::size_t index = 0, pair = 0;
+  for (const auto& s : suite) {
+    const std::string hash = s.hash();
+    for (const auto seed : s.seeds()) {
+      const bool mine = static_cast<int>(pair % static_cast<std::size_t>(shard.count)) == shard.index;
+      ++pair;
+      for (const auto& v : s.variants()) {
+        RunSpec r;
+        r.index = index++;
+        r.scenario_path = s.path();
+        r.scenario_name = s.name();
+        r.scenario_hash = hash;
+        r.seed = seed;
+        r.variant = v.name;
+        if (mine) out.push_back(std::move(r));
+      }
+    }
+  }
+  return out;
+}
+
+void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not_run) {
+  const std::string jsonl = (fs::path(out_dir) / "runs.jsonl").string();
+  std::vector<GoalRecord> records = fs::exists(jsonl) ? readRunsJsonl(jsonl) : std::vector<GoalRecord>{};
+  for (const auto& spec : not_run) {
+    GoalRecord r;
+    r.run_id = spec.id();
+    r.scenario = spec.scenario_name;
+    r.seed = spec.seed;
+    r.variant = spec.variant;
+    r.outcome = "not_run";
+    records.push_back(r);
+  }
+  std::stable_sort(records.begin(), records.end(), [](const GoalRecord& a, const GoalRecord& b) {
+    return recordSortKey(a) < recordSortKey(b);
+  });
+  std::string csv = summaryCsvHeader();
+  for (const auto& r : records) csv += summaryCsvRow(r);
+  writeFileAtomic((fs::path(out_dir) / "summary.csv").string(), csv);
+}
+
+SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunSpec>& runs,
+                      const SuiteOptions& o) {
+  SuiteOutcome outcome;
+  outcome.total = static_cast<int>(runs.size());
+  const fs::path out(o.out_dir);
+  const std::string jsonl = (out / "runs.jsonl").string();
+  const ordered_json manifest = manifestOf(suite, runs, o);
+
+  // Never mix results of two suites, and never silently redo or overwrite results.
+  std::set<std::string> finished;
+  if (fs::exists(out / "suite.json")) {
+    if (!o.resume) {
+      throw UserError(
+          o.out_dir +
+          ": holds results already (suite.json); pass --resume to continue them or choose another --out");
+    }
+    const ordered_json old = readManifest(o.out_dir);
+    if (suiteIdentity(old) != suiteIdentity(manifest) || old.value("shard", "0/1") != o.shard.str()) {
+      throw UserError(
+          o.out_dir +
+          "/suite.json: these results belong to a different suite or shard (scenario files, "
+          "seeds, variants or --shard changed); resume needs the same suite, or use another --out");
+    }
+    if (fs::exists(jsonl)) {
+      dropPartialTail(jsonl);
+      std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
+      for (const auto& r : readRunsJsonl(jsonl)) {
+        auto& g = goals[r.run_id];
+        g.first += 1;
+        g.second = r.goal_count;
+      }
+      for (const auto& [id, g] : goals) {
+        if (g.first >= g.second) finished.insert(id);
+      }
+    }
+  } else if (fs::exists(jsonl)) {
+    throw UserError(o.out_dir + ": holds a runs.jsonl without suite.json; choose another --out");
+  }
+  fs::create_directories(out / "runs");
+  writeFileAtomic((out / "suite.json").string(), manifest.dump(2) + "\n");
+
+  std::vector<RunSpec> pending;
+  for (const auto& r : runs) {
+    if (finished.count(r.id())) {
+      ++outcome.done_before;
+    } else {
+      pending.push_back(r);
+    }
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {
+  }, old_term{};
+  ::sigaction(SIGINT, &sa, &old_int);
+  ::sigaction(SIGTERM, &sa, &old_term);
+  g_stop = 0;
+
+  const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  int done_now = 0;
+  auto progress = [&](const RunSpec* spec, const std::string& what, double secs) {
+    if (o.quiet) return;
+    const int done = outcome.done_before + done_now;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta =
+        done_now > 0 ? elapsed / done_now * static_cast<double>(pending.size() - done_now) : -1.0;
+    if (tty) {
+      const int width = 30;
+      const int filled = outcome.total ? width * done / outcome.total : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d runs  elapsed %s  ETA %s   ", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, outcome.total,
+                   formatDuration(elapsed).c_str(), formatDuration(eta).c_str());
+      std::fflush(stderr);
+    } else if (spec) {
+      std::printf("[%d/%d] %s: %s (%.1f s)\n", done, outcome.total, spec->id().c_str(), what.c_str(), secs);
+      std::fflush(stdout);
+    }
+  };
+  progress(nullptr, "", 0);
+
+  std::vector<Child> running;
+  std::size_t next = 0;
+  const int jobs = std::max(1, o.jobs);
+  while ((next < pending.size() && !g_stop) || !running.empty()) {
+    while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const RunSpec& spec = pending[next++];
+      Child c;
+      c.spec = spec;
+      c.started = std::chrono::steady_clock::now();
+      c.pid = launchRun(o, spec, (out / "runs" / spec.id()).string());
+      running.push_back(c);
+    }
+    if (g_stop) {
+      for (const auto& c : running) ::kill(c.pid, SIGTERM);
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
+    if (it == running.end()) continue;
+    const Child c = *it;
+    running.erase(it);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
+    if (g_stop) continue;  // stopped by us: not recorded, --resume reruns it
+    const fs::path run_dir = out / "runs" / c.spec.id();
+    const fs::path records = run_dir / "records.jsonl";
+    std::string lines, what;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records)) {
+      lines = readFile(records.string());
+      const auto recs = readRunsJsonl(records.string());
+      int ok = 0;
+      for (const auto& r : recs) ok += r.outcome == "succeeded";
+      what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
+    } else {
+      std::string why = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                            : "exit code " + std::to_string(WEXITSTATUS(status));
+      // The child's own last line says why (its UserError, for instance).
+      std::string last;
+      try {
+        std::istringstream log(readFile((run_dir / "log.txt").string()));
+        for (std::string l; std::getline(log, l);) {
+          if (!l.empty()) last = l;
+        }
+      } catch (const UserError&) {
+      }
+      const std::string message = why + (last.empty() ? "" : ": " + last);
+      lines = toJsonLine(errorRecord(c.spec, message)) + "\n";
+      what = "error (" + message + ")";
+      ++outcome.failed;
+    }
+    if (!lines.empty() && lines.back() == '\n') lines.pop_back();
+    appendLineAtomic(jsonl, lines);  // all goals of the run in one write
+    ++outcome.ran;
+    ++done_now;
+    progress(&c.spec, what, secs);
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
+
+  std::vector<RunSpec> not_run;
+  if (g_stop) {
+    outcome.interrupted = true;
+    std::set<std::string> recorded;
+    for (const auto& r : readRunsJsonl(jsonl)) recorded.insert(r.run_id);
+    for (const auto& r : runs) {
+      if (!recorded.count(r.id())) not_run.push_back(r);
+    }
+    outcome.not_run = static_cast<int>(not_run.size());
+  }
+  writeSummaryCsv(o.out_dir, not_run);
+  return outcome;
+}
+
+void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                 const std::string& command_line) {
+  if (shard_dirs.empty()) throw UserError("merge: expected at least one shard result folder");
+  std::map<int, std::string> by_index;
+  std::string identity, first;
+  int count = 0;
+  ordered_json base;
+  std::map<std::string, std::string> owner;  // run id -> shard folder
+  std::vector<std::string> lines;
+  for (const auto& dir : shard_dirs) {
+    const ordered_json m = readManifest(dir);
+    const Shard shard = parseShard(m.value("shard", "0/1"), dir + "/suite.json: shard");
+    if (identity.empty()) {
+      identity = suiteIdentity(m);
+      first = dir;
+      count = shard.count;
+      base = m;
+    } else if (suiteIdentity(m) != identity || shard.count != count) {
+      throw UserError("merge: " + dir + " and " + first +
+                      " are shards of different suites (scenarios, seeds, "
+                      "variants or shard count differ)");
+    }
+    if (!by_index.emplace(shard.index, dir).second) {
+      throw UserError("merge: " + dir + " and " + by_index[shard.index] + " are both shard " + shard.str());
+    }
+    const std::string jsonl = (fs::path(dir) / "runs.jsonl").string();
+    if (!fs::exists(jsonl)) continue;
+    std::set<std::string> ids_here;
+    for (const auto& r : readRunsJsonl(jsonl)) ids_here.insert(r.run_id);
+    for (const auto& id : ids_here) {
+      auto [it, inserted] = owner.emplace(id, dir);
+      if (!inserted)
+        throw UserError("merge: run " + id + " is in both " + it->second + " and " + dir +
+                        " (overlapping shards)");
+    }
+    std::istringstream in(readFile(jsonl));
+    for (std::string l; std::getline(in, l);) {
+      if (!l.empty()) lines.push_back(l);
+    }
+  }
+  if (static_cast<int>(by_index.size()) != count) {
+    std::string missing;
+    for (int i = 0; i < count; ++i) {
+      if (!by_index.count(i))
+        missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(count);
+    }
+    std::fprintf(stderr, "merge: warning: shards %s are missing; the merged results are incomplete\n",
+                 missing.c_str());
+  }
+  const fs::path out(out_dir);
+  if (fs::exists(out / "suite.json") || fs::exists(out / "runs.jsonl")) {
+    throw UserError("merge: " + out_dir + " holds results already; choose an empty --out");
+  }
+  fs::create_directories(out / "runs");
+  for (const auto& [id, dir] : owner) {
+    const fs::path src = fs::path(dir) / "runs" / id;
+    if (fs::exists(src)) {
+      fs::create_directories((out / "runs" / id).parent_path());
+      fs::copy(src, out / "runs" / id, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  writeFileAtomic((out / "runs.jsonl").string(), all);
+  base["command"] = command_line;
+  base["shard"] = "0/1";
+  ordered_json from = ordered_json::array();
+  for (const auto& [i, dir] : by_index) from.push_back(dir);
+  base["merged_from"] = from;
+  base["runs_in_shard"] = owner.size();
+  writeFileAtomic((out / "suite.json").string(), base.dump(2) + "\n");
+  writeSummaryCsv(out_dir);
+}
+
+}  // namespace ob::runner
