@@ -2,7 +2,7 @@
 # orchard-bench subcommands (runner/cli).
 ob_add_library(ob_runner
   SOURCES
-    cli/command_registry.cpp cli/commands.cpp
+    cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp
     report/stats.cpp
     results.cpp scenario.cpp suite.cpp
   PUBLIC_LIBS ob_pipeline ob_common spdlog::spdlog

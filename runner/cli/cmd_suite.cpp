@@ -1,0 +1,107 @@
+// orchard-bench suite / merge: paired runs of a folder of scenarios, and merging of shards.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/error.hpp"
+#include "runner/cli/commands.hpp"
+#include "runner/suite.hpp"
+
+namespace ob::cli {
+namespace {
+
+std::string selfExe() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find the orchard-bench binary (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+std::string commandLine(const CLI::App& app) {
+  // CLI11 keeps no copy of argv; commands record the parsed form, which reproduces the run.
+  std::string out = "orchard-bench";
+  for (const CLI::App* sub : app.get_subcommands()) {
+    out += " " + sub->get_name();
+    for (const CLI::Option* opt : sub->get_options()) {
+      if (opt->count() == 0 || opt->get_name() == "--help") continue;
+      const auto results = opt->results();
+      const std::string name = opt->get_lnames().empty() ? "" : "--" + opt->get_lnames().front();
+      if (opt->get_type_size() == 0) {
+        out += " " + name;
+        continue;
+      }
+      for (const auto& r : results) out += (name.empty() ? " " : " " + name + " ") + r;
+    }
+  }
+  return out;
+}
+
+void addSuiteCommand(CommandRegistry& registry) {
+  struct Options {
+    std::string suite;
+    runner::SuiteOptions run;
+    int seeds = 0;
+    std::string shard = "0/1";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = nullptr;
+  app = registry.add("suite", "Run a suite (a folder of scenarios): every scenario x seed x variant, paired",
+                     [o, &registry] {
+                       runner::SuiteOptions opts = o->run;
+                       opts.shard = runner::parseShard(o->shard);
+                       opts.suite_name = o->suite;
+                       opts.self_exe = selfExe();
+                       opts.command_line = commandLine(registry.app());
+                       auto suite = runner::loadSuite(o->suite);
+                       if (o->seeds > 0) {
+                         for (auto& s : suite) s.setSeedCount(o->seeds);
+                       }
+                       const auto runs = runner::enumerateRuns(suite, opts.shard);
+                       const auto res = runner::runSuite(suite, runs, opts);
+                       std::printf("%d runs in %s: %d done earlier, %d ran now (%d errors)%s\n", res.total,
+                                   opts.out_dir.c_str(), res.done_before, res.ran, res.failed,
+                                   res.interrupted ? ", interrupted" : "");
+                       if (res.interrupted) {
+                         std::printf("%d runs not run; continue with: %s --resume\n", res.not_run,
+                                     opts.command_line.c_str());
+                         return 130;
+                       }
+                       std::printf("results: %s/runs.jsonl, %s/summary.csv\n", opts.out_dir.c_str(),
+                                   opts.out_dir.c_str());
+                       return res.failed > 0 ? 1 : 0;
+                     });
+  app->add_option("suite", o->suite, "Suite name (a folder under scenarios/) or a folder of scenario files")
+      ->required();
+  app->add_option("--out", o->run.out_dir, "Result folder")->required();
+  app->add_option("--seeds", o->seeds, "Run seeds 0..K-1 instead of each scenario's own seeds")
+      ->check(CLI::Range(1, 100000));
+  app->add_option("--jobs,-j", o->run.jobs,
+                  "Runs in parallel (separate processes; numbers do not depend on it)")
+      ->check(CLI::Range(1, 256));
+  app->add_flag("--resume", o->run.resume, "Continue the suite in --out: finished runs are kept");
+  app->add_option("--shard", o->shard, "Run shard i of N (0-based), e.g. ${SLURM_ARRAY_TASK_ID}/8");
+  app->add_flag("--quiet,-q", o->run.quiet, "No progress output");
+}
+
+void addMergeCommand(CommandRegistry& registry) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app =
+      registry.add("merge", "Merge the result folders of a suite's shards into one", [o, &registry] {
+        runner::mergeShards(o->dirs, o->out, commandLine(registry.app()));
+        std::printf("merged %zu shard folders into %s\n", o->dirs.size(), o->out.c_str());
+        return 0;
+      });
+  app->add_option("dirs", o->dirs, "Shard result folders (written by suite --shard i/N)")->required();
+  app->add_option("--out", o->out, "Merged result folder (must not hold results)")->required();
+}
+
+}  // namespace ob::cli
