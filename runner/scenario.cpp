@@ -230,7 +230,7 @@ YamlParams Scenario::params() const { return YamlParams(doc_, path_, "", sources
 
 YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
   YAML::Node out(YAML::NodeType::Map);
-  const YAML::Node merged = variant.set ? mergeYaml(doc_, variant.set) : doc_;
+  const YAML::Node merged = variant.set.IsMap() ? mergeYaml(doc_, variant.set) : doc_;
   for (const auto& kv : merged) {
     const std::string key = kv.first.as<std::string>();
     if (key != "variants" && key != "seeds") out[key] = kv.second;

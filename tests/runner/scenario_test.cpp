@@ -66,6 +66,14 @@ TEST(Scenario, VariantsAndResolvedDocument) {
           "suite_a/crossing.yaml: variant \"nope\" not found (scenario has: layer_off, layer_on, respect)");
 }
 
+TEST(Scenario, VariantWithoutSetKeepsTheWholeDocument) {
+  const auto s = Scenario::load(kDir + "suite_a/crossing.yaml");
+  const auto resolved = s.resolve(0, s.variant("layer_off"));
+  EXPECT_EQ(resolved["planner"]["name"].as<std::string>(), "smac2d");
+  EXPECT_EQ(resolved["world"]["rows"]["count"].as<int>(), 3);
+  EXPECT_FALSE(resolved["variant"]["layer"].as<bool>());
+}
+
 TEST(Scenario, DefaultVariantsAreLayerOffAndOn) {
   const auto s = Scenario::load(kDir + "suite_a/weeds.yaml");
   ASSERT_EQ(s.variants().size(), 2U);
