@@ -12,6 +12,19 @@ namespace {
 
 double normalSf(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }
 
+//! quantile(values, 0.5) without a full sort: the same type-7 formula on the same two order
+//! statistics, so the result is bit-identical; reorders `values`.
+double medianInPlace(std::vector<double>& values) {
+  const double h = (static_cast<double>(values.size()) - 1.0) * 0.5;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(lo), values.end());
+  const double v_lo = values[lo];
+  const double v_hi = lo + 1 < values.size()
+                          ? *std::min_element(values.begin() + static_cast<long>(lo) + 1, values.end())
+                          : v_lo;
+  return v_lo + (h - static_cast<double>(lo)) * (v_hi - v_lo);
+}
+
 }  // namespace
 
 Interval wilsonInterval(int k, int n, double z) {
@@ -137,7 +150,7 @@ Interval bootstrapInterval(const std::vector<double>& values, Statistic statisti
       const std::uint64_t idx = rng() % n;
       s = values[idx];
     }
-    stats.push_back(statistic == Statistic::kMedian ? median(sample) : mean(sample));
+    stats.push_back(statistic == Statistic::kMedian ? medianInPlace(sample) : mean(sample));
   }
   const double alpha = (1.0 - confidence) / 2.0;
   return {quantile(stats, alpha), quantile(stats, 1.0 - alpha)};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace ob::report {
 namespace {
@@ -101,6 +102,26 @@ TEST(Bootstrap, FixedSeedIsReproducibleAndCoversTheMedian) {
   const auto m42 = bootstrapInterval(v, Statistic::kMean, 42, 2000);
   const auto m43 = bootstrapInterval(v, Statistic::kMean, 43, 2000);
   EXPECT_TRUE(m42.lo != m43.lo || m42.hi != m43.hi) << "a different seed should give a different interval";
+}
+
+TEST(Bootstrap, MedianMatchesTheDocumentedResamplingBitForBit) {
+  // The documented procedure, written out: indices rng() % n from mt19937_64(seed), the type-7
+  // median of each resample, type-7 percentiles of those. The fast path (nth_element) must give
+  // the same doubles, for odd and even n.
+  for (const std::size_t n : {7u, 8u}) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n; ++i) v.push_back(std::sin(static_cast<double>(i) * 1.7) * 3.0);
+    std::mt19937_64 rng(99);
+    std::vector<double> medians;
+    std::vector<double> sample(n);
+    for (int b = 0; b < 500; ++b) {
+      for (auto& x : sample) x = v[rng() % n];
+      medians.push_back(median(sample));
+    }
+    const auto ci = bootstrapInterval(v, Statistic::kMedian, 99, 500);
+    EXPECT_EQ(ci.lo, quantile(medians, 0.025)) << "n = " << n;
+    EXPECT_EQ(ci.hi, quantile(medians, 0.975)) << "n = " << n;
+  }
 }
 
 TEST(Bootstrap, ConstantSampleAndEmpty) {
