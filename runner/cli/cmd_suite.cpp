@@ -5,9 +5,11 @@
 #include <climits>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "common/error.hpp"
 #include "runner/cli/commands.hpp"
+#include "runner/report/check.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {
@@ -47,6 +49,7 @@ void addSuiteCommand(CommandRegistry& registry) {
     runner::SuiteOptions run;
     int seeds = 0;
     std::string shard = "0/1";
+    std::string check;  // thresholds file, checked on the results once the suite finished
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = nullptr;
@@ -57,6 +60,9 @@ void addSuiteCommand(CommandRegistry& registry) {
                        opts.suite_name = o->suite;
                        opts.self_exe = selfExe();
                        opts.command_line = commandLine(registry.app());
+                       // Read the thresholds first: a bad file must not cost a whole suite.
+                       std::optional<report::Thresholds> thresholds;
+                       if (!o->check.empty()) thresholds = report::loadThresholds(o->check);
                        auto suite = runner::loadSuite(o->suite);
                        if (o->seeds > 0) {
                          for (auto& s : suite) s.setSeedCount(o->seeds);
@@ -73,7 +79,10 @@ void addSuiteCommand(CommandRegistry& registry) {
                        }
                        std::printf("results: %s/runs.jsonl, %s/summary.csv\n", opts.out_dir.c_str(),
                                    opts.out_dir.c_str());
-                       return res.failed > 0 ? 1 : 0;
+                       std::printf("report:  orchard-bench report %s\n", opts.out_dir.c_str());
+                       std::fflush(stdout);
+                       const int checked = thresholds ? checkAndPrint(opts.out_dir, *thresholds) : 0;
+                       return res.failed > 0 || checked != 0 ? 1 : 0;
                      });
   app->add_option("suite", o->suite, "Suite name (a folder under scenarios/) or a folder of scenario files")
       ->required();
@@ -86,6 +95,9 @@ void addSuiteCommand(CommandRegistry& registry) {
   app->add_flag("--resume", o->run.resume, "Continue the suite in --out: finished runs are kept");
   app->add_option("--shard", o->shard, "Run shard i of N (0-based), e.g. ${SLURM_ARRAY_TASK_ID}/8");
   app->add_flag("--quiet,-q", o->run.quiet, "No progress output");
+  app->add_option("--check", o->check,
+                  "After the suite, check its results against this thresholds file (as `check`); exit 1 on a "
+                  "violation");
 }
 
 void addMergeCommand(CommandRegistry& registry) {

@@ -7,6 +7,9 @@ namespace ob::cli {
 void registerAllCommands(CommandRegistry& registry) {
   addSuiteCommand(registry);
   addMergeCommand(registry);
+  addReportCommand(registry);
+  addCompareCommand(registry);
+  addCheckCommand(registry);
 }
 
 }  // namespace ob::cli

@@ -4,13 +4,24 @@
 
 #include "runner/cli/command_registry.hpp"
 
+namespace ob::report {
+struct Thresholds;
+}
+
 namespace ob::cli {
 
 // Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
 void addSuiteCommand(CommandRegistry& registry);
 void addMergeCommand(CommandRegistry& registry);
+void addReportCommand(CommandRegistry& registry);
+void addCompareCommand(CommandRegistry& registry);
+void addCheckCommand(CommandRegistry& registry);
 
 //! The command line as parsed (subcommand and its options), recorded in result manifests.
 std::string commandLine(const CLI::App& app);
+
+//! Checks a result folder against thresholds, prints each violation and a summary line on
+//! stdout; returns the exit code (0 passed, 1 a check failed). Used by `check` and `suite --check`.
+int checkAndPrint(const std::string& results_dir, const report::Thresholds& thresholds);
 
 }  // namespace ob::cli

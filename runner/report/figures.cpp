@@ -1,0 +1,460 @@
+#include "runner/report/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "runner/report/plot_cv.hpp"
+#include "runner/report/stats.hpp"
+
+namespace ob::report {
+namespace {
+
+using plot::Align;
+using plot::Axis;
+using plot::Font;
+using plot::Frame;
+using plot::LegendEntry;
+
+constexpr int kWidth = 1080;  // [px] every chart; the HTML page is 1180 px wide at most
+constexpr int kMargin = 16;
+constexpr int kTitleHeight = 32;
+const cv::Scalar kRvizBackground{48, 48, 48};  // RViz's default background, BGR
+
+cv::Scalar lighter(Rgb c, double keep = 0.4) {
+  const auto mix = [&](unsigned char v) { return v * keep + 255.0 * (1.0 - keep); };
+  return {mix(c.b), mix(c.g), mix(c.r)};
+}
+
+cv::Mat blank(int w, int h) { return cv::Mat(h, w, CV_8UC3, plot::kWhite); }
+
+void title(cv::Mat& img, const std::string& t) { plot::text(img, t, {kMargin, 24}, plot::kTitle); }
+
+int widestLabel(const std::vector<std::string>& labels, Font f = {}) {
+  int w = 0;
+  for (const auto& l : labels) w = std::max(w, plot::textSize(l, f).width);
+  return w;
+}
+
+//! Legend entries of the arms that appear in `groups` (their `items`), in first-seen order.
+template <class Group, class Item>
+std::vector<LegendEntry> armLegend(const std::vector<Group>& groups, std::vector<Item> Group::*items) {
+  std::vector<LegendEntry> out;
+  for (const auto& g : groups) {
+    for (const auto& item : g.*items) {
+      if (std::none_of(out.begin(), out.end(), [&](const LegendEntry& e) { return e.label == item.arm; }))
+        out.push_back({item.arm, plot::bgr(item.colour), LegendEntry::Style::kBox});
+    }
+  }
+  return out;
+}
+
+//! Rows of a horizontal chart: one band per group, one row per arm in it.
+struct RowLayout {
+  static constexpr int kRow = 20;       // [px] per arm
+  static constexpr int kGroupPad = 14;  // [px] between groups
+  std::vector<int> group_top;
+  int height = 0;
+  template <class F>
+  RowLayout(std::size_t groups, F rows_of) {
+    int y = kGroupPad / 2;
+    for (std::size_t g = 0; g < groups; ++g) {
+      group_top.push_back(y);
+      y += std::max<int>(1, static_cast<int>(rows_of(g))) * kRow + kGroupPad;
+    }
+    height = y - kGroupPad / 2;
+  }
+};
+
+void drawGroupLabels(cv::Mat& img, const Frame& f, const RowLayout& rows,
+                     const std::vector<std::string>& labels, const std::vector<std::size_t>& counts) {
+  for (std::size_t g = 0; g < labels.size(); ++g) {
+    const int top = f.area.y + rows.group_top[g];
+    const int h = static_cast<int>(std::max<std::size_t>(1, counts[g])) * RowLayout::kRow;
+    plot::text(img, labels[g], {f.area.x - 10, top + h / 2 + 5}, Font{}, plot::kInk, Align::kRight);
+    if (g > 0) {
+      const int sep = top - RowLayout::kGroupPad / 2;
+      cv::line(img, {f.area.x, sep}, {f.area.x + f.area.width, sep}, {200, 200, 200}, 1);
+    }
+  }
+}
+
+//! Canvas and frame of a horizontal chart with a numeric x axis and group labels on the left.
+struct HorizontalChart {
+  cv::Mat img;
+  Frame frame;
+  RowLayout rows;
+  HorizontalChart(const std::string& t, const std::vector<std::string>& labels,
+                  const std::vector<std::size_t>& counts, const std::vector<LegendEntry>& legend, Axis x,
+                  int right_margin)
+      : rows(labels.size(), [&](std::size_t g) { return counts[g]; }) {
+    const int left = std::max(110, widestLabel(labels) + 26);
+    const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
+    const int top = kTitleHeight + legend_h + 10;
+    frame.area = cv::Rect(left, top, kWidth - left - right_margin, rows.height);
+    frame.x = x;
+    frame.y_numeric = false;
+    img = blank(kWidth, top + rows.height + 52);
+    title(img, t);
+    plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
+  }
+  int rowCentre(std::size_t g, std::size_t i) const {
+    return frame.area.y + rows.group_top[g] + static_cast<int>(i) * RowLayout::kRow + RowLayout::kRow / 2;
+  }
+};
+
+cv::Mat loadGeoImage(const GeoImage& g, bool composite_on_rviz) {
+  cv::Mat img = cv::imread(g.png_path, cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw std::runtime_error(g.png_path + ": cannot read the image");
+  if (img.depth() != CV_8U) img.convertTo(img, CV_8U, 1.0 / 256.0);
+  if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
+  if (img.channels() == 4) {
+    // RViz draws free cells transparent: composite over its background (or white for maps).
+    const cv::Scalar bg = composite_on_rviz ? kRvizBackground : plot::kWhite;
+    cv::Mat out(img.rows, img.cols, CV_8UC3);
+    for (int r = 0; r < img.rows; ++r) {
+      for (int c = 0; c < img.cols; ++c) {
+        const auto& p = img.at<cv::Vec4b>(r, c);
+        const double a = p[3] / 255.0;
+        out.at<cv::Vec3b>(r, c) = cv::Vec3b(cv::saturate_cast<uchar>(p[0] * a + bg[0] * (1 - a)),
+                                            cv::saturate_cast<uchar>(p[1] * a + bg[1] * (1 - a)),
+                                            cv::saturate_cast<uchar>(p[2] * a + bg[2] * (1 - a)));
+      }
+    }
+    img = out;
+  }
+  return img;
+}
+
+cv::Mat scaled(const cv::Mat& img, double s) {
+  cv::Mat out;
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(img.cols * s))),
+                      std::max(1, static_cast<int>(std::lround(img.rows * s))));
+  const int interp = s < 1.0 ? cv::INTER_AREA : (s >= 2.0 ? cv::INTER_NEAREST : cv::INTER_LINEAR);
+  cv::resize(img, out, size, 0, 0, interp);
+  return out;
+}
+
+//! A frame whose axes are the world extent of a georeferenced image drawn into `area`.
+Frame worldFrame(const GeoImage& g, const cv::Mat& original, cv::Rect area) {
+  Frame f;
+  f.area = area;
+  f.grid = false;
+  const double w = original.cols * g.resolution, h = original.rows * g.resolution;
+  const int x_ticks = std::max(2, area.width / 90), y_ticks = std::max(2, area.height / 70);
+  f.x = plot::niceAxis(g.origin_x, g.origin_x + w, x_ticks, true);
+  f.y = plot::niceAxis(g.origin_y, g.origin_y + h, y_ticks, true);
+  // Tight axes keep the image's extent exactly, so pixels and world coordinates agree.
+  f.x.lo = g.origin_x;
+  f.x.hi = g.origin_x + w;
+  f.y.lo = g.origin_y;
+  f.y.hi = g.origin_y + h;
+  return f;
+}
+
+void drawWorldPaths(cv::Mat& img, const Frame& f, const std::vector<WorldPath>& paths, bool outline) {
+  cv::Mat clip = img(f.area);  // paths never spill over the axes
+  const cv::Point2d offset(f.area.x, f.area.y);
+  for (const auto& p : paths) {
+    for (const auto& segment : p.segments) {
+      std::vector<cv::Point2d> pts;
+      for (const auto& [x, y] : segment) pts.push_back(cv::Point2d(f.px(x), f.py(y)) - offset);
+      if (pts.size() < 2) continue;
+      std::vector<cv::Point> ipts;
+      for (const auto& q : pts) ipts.emplace_back(cvRound(q.x), cvRound(q.y));
+      if (p.dashed) {
+        if (outline) plot::dashedPolyline(clip, pts, plot::kWhite, 5);
+        plot::dashedPolyline(clip, pts, plot::bgr(p.colour), 2);
+      } else {
+        if (outline) cv::polylines(clip, ipts, false, plot::kWhite, 6, cv::LINE_AA);
+        cv::polylines(clip, ipts, false, plot::bgr(p.colour), 3, cv::LINE_AA);
+      }
+    }
+  }
+}
+
+void drawMarkers(cv::Mat& img, const Frame& f, const std::vector<WorldMarker>& markers) {
+  for (const auto& m : markers) {
+    const cv::Point c = f.at(m.x, m.y);
+    if (!f.area.contains(c)) continue;
+    const int r = m.label.size() > 1 ? 10 : 8;
+    cv::circle(img, c, r, plot::kWhite, cv::FILLED, cv::LINE_AA);
+    cv::circle(img, c, r, plot::kInk, 1, cv::LINE_AA);
+    plot::text(img, m.label, {c.x, c.y + 5}, plot::kSmall, plot::kInk, Align::kCentre);
+  }
+}
+
+std::vector<LegendEntry> pathLegend(const std::vector<WorldPath>& paths) {
+  std::vector<LegendEntry> out;
+  for (const auto& p : paths) {
+    out.push_back(
+        {p.label, plot::bgr(p.colour), p.dashed ? LegendEntry::Style::kDashed : LegendEntry::Style::kLine});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<unsigned char> rateChart(const std::string& t, const std::string& x_label,
+                                     const std::vector<RateGroup>& groups) {
+  std::vector<std::string> labels;
+  std::vector<std::size_t> counts;
+  for (const auto& g : groups) {
+    labels.push_back(g.label);
+    counts.push_back(g.bars.size());
+  }
+  Axis x = plot::niceAxis(0, 100, 10);
+  HorizontalChart c(t, labels, counts, armLegend(groups, &RateGroup::bars), x, 110);
+  auto& img = c.img;
+  const Frame& f = c.frame;
+  f.draw(img, x_label, "");
+  drawGroupLabels(img, f, c.rows, labels, counts);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t i = 0; i < groups[g].bars.size(); ++i) {
+      const auto& b = groups[g].bars[i];
+      const int yc = c.rowCentre(g, i);
+      if (b.n == 0) {
+        plot::text(img, "no goals", {f.area.x + 6, yc + 5}, plot::kSmall, plot::kMuted);
+        continue;
+      }
+      const double rate = 100.0 * b.k / b.n;
+      const int x0 = f.area.x, x1 = static_cast<int>(std::lround(f.px(rate)));
+      if (x1 > x0)
+        cv::rectangle(img, cv::Point(x0, yc - 6), cv::Point(x1, yc + 6), plot::bgr(b.colour), cv::FILLED);
+      cv::line(img, {x0, yc - 7}, {x0, yc + 7}, plot::bgr(b.colour), 2);  // a 0% bar is still seen
+      const int lo = static_cast<int>(std::lround(f.px(100.0 * b.ci.lo)));
+      const int hi = static_cast<int>(std::lround(f.px(100.0 * b.ci.hi)));
+      cv::line(img, {lo, yc}, {hi, yc}, plot::kInk, 1, cv::LINE_AA);
+      cv::line(img, {lo, yc - 4}, {lo, yc + 4}, plot::kInk, 1);
+      cv::line(img, {hi, yc - 4}, {hi, yc + 4}, plot::kInk, 1);
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%.0f%% (%d/%d)", rate, b.k, b.n);
+      plot::text(img, buf, {f.area.x + f.area.width + 8, yc + 5}, plot::kSmall);
+    }
+  }
+  return plot::encodePng(img);
+}
+
+std::vector<unsigned char> boxChart(const std::string& t, const std::string& x_label,
+                                    const std::vector<BoxGroup>& groups, std::optional<double> reference) {
+  std::vector<std::string> labels;
+  std::vector<std::size_t> counts;
+  double lo = reference.value_or(INFINITY), hi = reference.value_or(-INFINITY);
+  for (const auto& g : groups) {
+    labels.push_back(g.label);
+    counts.push_back(g.series.size());
+    for (const auto& s : g.series) {
+      for (double v : s.values) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi)) lo = 0, hi = 1;
+  const double pad = std::max(1e-3, (hi - lo) * 0.04);
+  Axis x = plot::niceAxis(lo - pad, hi + pad, 10);
+  HorizontalChart c(t, labels, counts, armLegend(groups, &BoxGroup::series), x, 70);
+  auto& img = c.img;
+  const Frame& f = c.frame;
+  f.draw(img, x_label, "");
+  drawGroupLabels(img, f, c.rows, labels, counts);
+  if (reference) {
+    const double xr = f.px(*reference);
+    plot::dashedPolyline(
+        img, {{xr, static_cast<double>(f.area.y)}, {xr, static_cast<double>(f.area.y + f.area.height)}},
+        plot::kMuted, 1, 6, 4);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t i = 0; i < groups[g].series.size(); ++i) {
+      const auto& s = groups[g].series[i];
+      const int yc = c.rowCentre(g, i);
+      plot::text(img, "n=" + std::to_string(s.values.size()), {f.area.x + f.area.width + 8, yc + 5},
+                 plot::kSmall);
+      if (s.values.empty()) {
+        plot::text(img, "no values", {f.area.x + 6, yc + 5}, plot::kSmall, plot::kMuted);
+        continue;
+      }
+      std::vector<double> v = s.values;
+      std::sort(v.begin(), v.end());
+      const double q1 = quantile(v, 0.25), q3 = quantile(v, 0.75), med = quantile(v, 0.5);
+      const double iqr = q3 - q1;
+      double wlo = q1, whi = q3;
+      for (double x : v) {
+        if (x >= q1 - 1.5 * iqr) wlo = std::min(wlo, x);
+        if (x <= q3 + 1.5 * iqr) whi = std::max(whi, x);
+      }
+      const auto X = [&](double x) { return static_cast<int>(std::lround(f.px(x))); };
+      cv::line(img, {X(wlo), yc}, {X(q1), yc}, plot::kInk, 1);
+      cv::line(img, {X(q3), yc}, {X(whi), yc}, plot::kInk, 1);
+      cv::line(img, {X(wlo), yc - 4}, {X(wlo), yc + 4}, plot::kInk, 1);
+      cv::line(img, {X(whi), yc - 4}, {X(whi), yc + 4}, plot::kInk, 1);
+      cv::rectangle(img, cv::Point(X(q1), yc - 7), cv::Point(std::max(X(q3), X(q1) + 1), yc + 7),
+                    lighter(s.colour), cv::FILLED);
+      cv::rectangle(img, cv::Point(X(q1), yc - 7), cv::Point(std::max(X(q3), X(q1) + 1), yc + 7),
+                    plot::bgr(s.colour), 1);
+      cv::line(img, {X(med), yc - 8}, {X(med), yc + 8}, plot::kInk, 2);
+      // Every value as a dot, spread over the row in a fixed pattern so that equal values stay visible.
+      for (std::size_t k = 0; k < s.values.size(); ++k) {
+        const int dy = static_cast<int>(k % 5) * 3 - 6;
+        cv::circle(img, {X(s.values[k]), yc + dy}, 2, plot::bgr(s.colour), cv::FILLED, cv::LINE_AA);
+      }
+    }
+  }
+  return plot::encodePng(img);
+}
+
+std::vector<unsigned char> topDownFigure(const std::string& t, const GeoImage& map,
+                                         const std::vector<WorldPath>& paths,
+                                         const std::vector<WorldMarker>& markers) {
+  const cv::Mat original = loadGeoImage(map, false);
+  const int left = 74, right = 20, bottom = 58;
+  const int max_w = kWidth - left - right, max_h = 640;
+  const double s =
+      std::min(static_cast<double>(max_w) / original.cols, static_cast<double>(max_h) / original.rows);
+  const cv::Mat shown = scaled(original, s);
+  auto legend = pathLegend(paths);
+  if (!markers.empty()) legend.push_back({"start S, goals 1..n", plot::kInk, LegendEntry::Style::kDot});
+  const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
+  const int top = kTitleHeight + legend_h + 12;
+  cv::Mat img = blank(kWidth, top + shown.rows + bottom);
+  title(img, t);
+  plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
+  const cv::Rect area(left + (max_w - shown.cols) / 2, top, shown.cols, shown.rows);
+  shown.copyTo(img(area));
+  Frame f = worldFrame(map, original, area);
+  drawWorldPaths(img, f, paths, true);
+  drawMarkers(img, f, markers);
+  f.draw(img, "x [m]", "y [m]");
+  return plot::encodePng(img);
+}
+
+std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector<CostmapPanel>& panels) {
+  if (panels.empty()) throw std::invalid_argument("costmapFigure: no panel");
+  std::vector<cv::Mat> maps;
+  for (const auto& p : panels) maps.push_back(loadGeoImage(p.costmap, true));
+  const int n = static_cast<int>(panels.size());
+  const int left = 62, gap = 22, max_h = 460;
+  const int panel_w = (kWidth - 2 * kMargin - n * left - (n - 1) * gap) / n;
+  // One scale for every panel [px per costmap pixel], so equal sizes look equal; costmaps of
+  // different resolutions are scaled to the same metres per pixel.
+  double px_per_m = INFINITY;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    const double w_m = maps[i].cols * panels[i].costmap.resolution,
+                 h_m = maps[i].rows * panels[i].costmap.resolution;
+    px_per_m = std::min({px_per_m, panel_w / w_m, max_h / h_m});
+  }
+  std::vector<WorldPath> all_paths;
+  for (const auto& p : panels) {
+    for (const auto& path : p.paths) {
+      if (std::none_of(all_paths.begin(), all_paths.end(),
+                       [&](const WorldPath& q) { return q.label == path.label; }))
+        all_paths.push_back(path);
+    }
+  }
+  std::vector<LegendEntry> key = {
+      {"free (0)", kRvizBackground, LegendEntry::Style::kBox},
+      {"inflated (1-252, blue to red)", {128, 0, 128}, LegendEntry::Style::kBox},
+      {"inscribed (253)", {255, 255, 0}, LegendEntry::Style::kBox},
+      {"lethal (254)", {255, 0, 255}, LegendEntry::Style::kBox},
+      {"unknown (255)", {0x86, 0x89, 0x70}, LegendEntry::Style::kBox},
+  };
+  for (const auto& e : pathLegend(all_paths)) key.push_back(e);
+  const int key_h = plot::legendHeight(key, kWidth - 2 * kMargin);
+  const int top = kTitleHeight + 26;
+  int tallest = 0;
+  std::vector<cv::Mat> shown;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    shown.push_back(scaled(maps[i], px_per_m * panels[i].costmap.resolution));
+    tallest = std::max(tallest, shown.back().rows);
+  }
+  cv::Mat img = blank(kWidth, top + tallest + 56 + key_h + 8);
+  title(img, t);
+  for (int i = 0; i < n; ++i) {
+    const int x0 = kMargin + i * (left + panel_w + gap) + left;
+    const cv::Rect area(x0 + (panel_w - shown[i].cols) / 2, top, shown[i].cols, shown[i].rows);
+    shown[i].copyTo(img(area));
+    plot::text(img, panels[i].title, {area.x, top - 8}, Font{0.5, 1});
+    Frame f = worldFrame(panels[i].costmap, maps[i], area);
+    drawWorldPaths(img, f, panels[i].paths, false);
+    drawMarkers(img, f, panels[i].markers);
+    f.draw(img, "x [m]", "y [m]");
+  }
+  plot::drawLegend(img, {kMargin, top + tallest + 56}, kWidth - 2 * kMargin, key);
+  return plot::encodePng(img);
+}
+
+std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<SweepPoint>& points) {
+  std::vector<LegendEntry> legend;
+  for (const auto& p : points) legend.push_back({p.label, plot::bgr(p.colour), LegendEntry::Style::kDot});
+  const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
+  const int top = kTitleHeight + legend_h + 30;
+  const int left = 86, gap_x = 96, plot_w = (kWidth - left - gap_x - kMargin - 10) / 2, plot_h = 240;
+  const int gap_y = 92;
+  cv::Mat img = blank(kWidth, top + 2 * plot_h + gap_y + 56);
+  title(img, t);
+  plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
+
+  const auto range = [&](auto get) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : points) {
+      if (const auto v = get(p)) {
+        lo = std::min(lo, *v);
+        hi = std::max(hi, *v);
+      }
+    }
+    if (!std::isfinite(lo)) lo = 0, hi = 1;
+    const double pad = std::max(0.02, (hi - lo) * 0.08);
+    return std::make_pair(lo - pad, hi + pad);
+  };
+  const auto [rlo, rhi] = range([](const SweepPoint& p) { return std::optional<double>(p.recall); });
+  const auto [plo, phi] = range([](const SweepPoint& p) { return std::optional<double>(p.precision); });
+  const auto [qlo, qhi] = range([](const SweepPoint& p) { return p.path_ratio; });
+  const Axis ax_recall = plot::niceAxis(std::max(0.0, rlo), std::min(1.0, rhi), 6);
+  const Axis ax_precision = plot::niceAxis(std::max(0.0, plo), std::min(1.0, phi), 6);
+  const Axis ax_success = plot::niceAxis(0, 100, 5);
+  const Axis ax_ratio = plot::niceAxis(qlo, qhi, 5);
+
+  for (int row = 0; row < 2; ++row) {
+    for (int col = 0; col < 2; ++col) {
+      Frame f;
+      f.area = cv::Rect(left + col * (plot_w + gap_x), top + row * (plot_h + gap_y), plot_w, plot_h);
+      f.x = col == 0 ? ax_recall : ax_precision;
+      f.y = row == 0 ? ax_success : ax_ratio;
+      const std::string xl =
+          col == 0 ? "recall, traversable class (pixels)" : "precision, traversable class (pixels)";
+      const std::string yl = row == 0 ? "goals reached [%]" : "path / straight line (median)";
+      plot::text(img,
+                 (row == 0 ? "Goals reached vs " : "Path ratio vs ") +
+                     std::string(col == 0 ? "recall" : "precision"),
+                 {f.area.x, f.area.y - 10}, Font{0.5, 1});
+      f.draw(img, xl, yl);
+      for (const auto& p : points) {
+        const double xv = col == 0 ? p.recall : p.precision;
+        std::optional<double> yv;
+        if (row == 0 && p.goals > 0) yv = 100.0 * p.succeeded / p.goals;
+        if (row == 1) yv = p.path_ratio;
+        if (!yv) continue;
+        const cv::Point c = f.at(xv, *yv);
+        if (row == 0) {
+          const cv::Point a = f.at(xv, 100.0 * p.success_ci.lo), b = f.at(xv, 100.0 * p.success_ci.hi);
+          cv::line(img, a, b, plot::bgr(p.colour), 1, cv::LINE_AA);
+          cv::line(img, {a.x - 4, a.y}, {a.x + 4, a.y}, plot::bgr(p.colour), 1);
+          cv::line(img, {b.x - 4, b.y}, {b.x + 4, b.y}, plot::bgr(p.colour), 1);
+        }
+        cv::circle(img, c, 6, plot::bgr(p.colour), cv::FILLED, cv::LINE_AA);
+        cv::circle(img, c, 6, plot::kInk, 1, cv::LINE_AA);
+        // Label beside the point, kept inside the frame (away from the top edge and the right edge).
+        const int w = plot::textSize(p.label, plot::kSmall).width;
+        const bool left = c.x + 9 + w > f.area.x + f.area.width;
+        const int ly = c.y - 8 < f.area.y + 12 ? c.y + 20 : c.y - 8;
+        plot::text(img, p.label, {left ? c.x - 9 : c.x + 9, ly}, plot::kSmall, plot::kInk,
+                   left ? Align::kRight : Align::kLeft);
+      }
+    }
+  }
+  return plot::encodePng(img);
+}
+
+}  // namespace ob::report

@@ -1,0 +1,656 @@
+#include "runner/report/report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/version.hpp"
+#include "runner/report/artefacts.hpp"
+#include "runner/report/figures.hpp"
+#include "runner/report/format.hpp"
+
+namespace ob::report {
+namespace fs = std::filesystem;
+using runner::GoalRecord;
+
+namespace {
+
+// The paper's segmentation figures (shared/reference/paper.md): Table I, the row of the chosen
+// model, and the test-set scores of Section IV-A.
+struct PaperRow {
+  const char* what;
+  double precision, recall, map50, map50_95;
+};
+const PaperRow kPaperRows[] = {
+    {"paper: yolov8n-seg R, validation set (Table I)", 0.827, 0.773, 0.822, 0.631},
+    {"paper: yolov8n-seg R, test set (Sec. IV-A)", 0.832, 0.783, 0.810, 0.632},
+};
+
+const Rgb kPlanGreen{25, 255, 0};       // RViz's default Path colour
+const Rgb kDrivenWhite{255, 255, 255};  // reads on the dark costmap background
+
+struct Builder {
+  const ResultSet& rs;
+  const SuiteAnalysis& an;
+  const ReportOptions& o;
+  std::vector<std::string>* warnings;
+  Document doc;
+  std::map<std::string, Rgb> colours;  // variant name -> colour, the same in every figure
+
+  Builder(const ResultSet& r, const SuiteAnalysis& a, const ReportOptions& opt, std::vector<std::string>* w)
+      : rs(r), an(a), o(opt), warnings(w) {
+    std::size_t next = 0;
+    for (const auto& s : an.scenarios) {
+      for (const auto& v : s.variants) {
+        if (!colours.count(v.variant)) colours[v.variant] = armColour(next++);
+      }
+    }
+  }
+
+  void leftOut(const std::string& figure, const std::string& why) {
+    doc.note("Figure left out (" + figure + "): " + why + ".");
+    if (warnings) warnings->push_back(figure + ": " + why);
+  }
+
+  std::string p(const std::optional<double>& v, const std::string& note) const {
+    return v ? fmtP(*v, o.alpha) : note;
+  }
+
+  void header();
+  void method();
+  void overview();
+  void scenario(const ScenarioAnalysis& sa);
+  void variantTables(const ScenarioAnalysis& sa);
+  void pairedTable(const ScenarioAnalysis& sa);
+  void abortTable(const ScenarioAnalysis& sa);
+  void mapFigures(const ScenarioAnalysis& sa);
+  void sweep(const ScenarioAnalysis& sa);
+  void segmentation();
+};
+
+std::string code(const std::string& s) { return s.empty() ? kMissing : "`" + s + "`"; }
+
+std::string seedsText(const std::vector<std::uint64_t>& seeds) {
+  if (seeds.empty()) return kMissing;
+  bool consecutive = true;
+  for (std::size_t i = 1; i < seeds.size(); ++i) consecutive &= seeds[i] == seeds[i - 1] + 1;
+  if (consecutive && seeds.size() > 3)
+    return std::to_string(seeds.size()) + " (" + std::to_string(seeds.front()) + ".." +
+           std::to_string(seeds.back()) + ")";
+  std::string out;
+  for (auto s : seeds) out += (out.empty() ? "" : ", ") + std::to_string(s);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+void Builder::header() {
+  const auto& m = rs.manifest;
+  doc.heading(1, "orchard-bench report: suite " + (m.suite.empty() ? std::string("(unnamed)") : m.suite));
+  if (!m.note.empty()) doc.paragraph("**Note:** " + m.note);
+  std::string shards = m.shard == "0/1" ? "whole suite" : "shard " + m.shard + " only: partial results";
+  if (!m.merged_from.empty())
+    shards = "merged from " + std::to_string(m.merged_from.size()) + " shard folders (" +
+             join(m.merged_from) + ")";
+  int errors = 0;
+  std::set<std::string> runs;
+  for (const auto& r : rs.records) {
+    errors += r.outcome == "error";
+    runs.insert(r.run_id);
+  }
+  doc.keyValues({
+      {"suite command", code(m.command)},
+      {"git revision", code(m.git_revision)},
+      {"version", m.version.empty() ? kMissing : m.version},
+      {"machine", m.machine.empty() ? kMissing : m.machine},
+      {"shards", shards},
+      {"results", code(rs.dir) + ": " + std::to_string(rs.records.size()) + " goal records of " +
+                      std::to_string(runs.size()) + " runs" +
+                      (errors ? ", " + std::to_string(errors) + " of them errors" : std::string())},
+      {"report", code(o.command_line) + " (orchard-bench " + versionString() + ", " + gitRevision() + ")"},
+  });
+  if (rs.partial_tail)
+    doc.note(
+        "runs.jsonl ends in a cut line (the suite is still running or was killed); that line is ignored.");
+
+  Table t;
+  t.header = {"scenario", "mode", "file", "hash", "seeds", "variants (baseline first)", "goal records"};
+  t.right = {false, false, false, false, false, false, true};
+  for (const auto& sa : an.scenarios) {
+    const ScenarioInfo* info = rs.scenario(sa.name);
+    std::vector<std::string> vars;
+    int n = 0;
+    std::set<std::string> hashes;
+    for (const auto& v : sa.variants) vars.push_back(v.variant);
+    for (const auto& r : rs.records) {
+      if (r.scenario != sa.name) continue;
+      ++n;
+      if (!r.scenario_hash.empty()) hashes.insert(r.scenario_hash);
+    }
+    std::string hash = info ? info->hash : (hashes.size() == 1 ? *hashes.begin() : std::string());
+    if (info && (hashes.size() > 1 || (hashes.size() == 1 && *hashes.begin() != info->hash))) {
+      hash += " (records carry " + join(std::vector<std::string>(hashes.begin(), hashes.end())) + ")";
+      if (warnings)
+        warnings->push_back(sa.name + ": records were made from another version of the scenario file");
+    }
+    t.rows.push_back({sa.name, sa.mode.empty() ? kMissing : sa.mode, code(info ? info->path : ""), code(hash),
+                      info ? seedsText(info->seeds) : kMissing, join(vars), std::to_string(n)});
+  }
+  doc.heading(2, "Scenarios");
+  doc.table(t);
+}
+
+void Builder::method() {
+  doc.heading(2, "How to read this report");
+  doc.bullets({
+      "Each scenario's variants are compared with its **baseline**: the variant with the layer off (the "
+      "first "
+      "such), otherwise the first variant. Goals are paired on (seed, goal index): the variants of one seed "
+      "run on the identical world and sensor noise. Differences are variant − baseline.",
+      "Goals reached / aborted: Wilson score 95% intervals. Paired outcomes: McNemar's exact test (two-sided "
+      "binomial test on the discordant pairs).",
+      "Path ratio: driven length / straight-line distance from start to goal (static mode: planned length); "
+      "path / optimum: the same over the A* optimum on the ground-truth map. Both, and the time to goal, are "
+      "taken over goals the arm reached; their paired tests over goals both arms reached.",
+      "Paired metrics: Wilcoxon signed-rank test on the non-zero differences (exact null distribution for n "
+      "≤ 50 "
+      "without ties, otherwise the normal approximation with tie and continuity correction), and a "
+      "percentile "
+      "bootstrap 95% interval of the median difference (" +
+          std::to_string(o.resamples) + " resamples, fixed seed: the same results give the same interval).",
+      "**n too small**: fewer than " + std::to_string(kMinInformativePairs) +
+          " informative pairs (discordant outcomes, non-zero differences); there no two-sided exact test can "
+          "reach "
+          "p < 0.05, so no p is printed.",
+      "p-values in bold are below α = " + fmt(o.alpha, 3) +
+          ". Each test stands alone: there is no correction for the many scenarios and metrics, so expect "
+          "about "
+          "one false flag in twenty tests where nothing differs.",
+      "Real-time factor (RTF) and wall times depend on the machine named above; every other number is "
+      "determined by the scenario files and seeds.",
+  });
+}
+
+void Builder::overview() {
+  doc.heading(2, "Overview");
+  Table t;
+  t.header = {"scenario",           "variant vs baseline", "pairs",     "goals reached", "McNemar p",
+              "path ratio: median", "Δ median [95% CI]",   "Wilcoxon p"};
+  t.right = {false, false, true, true, true, true, true, true};
+  for (const auto& sa : an.scenarios) {
+    if (sa.comparisons.empty()) {
+      t.rows.push_back({sa.name, sa.baseline + " (the only variant)", kMissing, kMissing, kMissing, kMissing,
+                        kMissing, kMissing});
+      continue;
+    }
+    for (std::size_t i = 0; i < sa.comparisons.size(); ++i) {
+      const auto& c = sa.comparisons[i];
+      const auto& base = sa.variants.front();
+      const auto& var = sa.variants[i + 1];
+      const auto& pr = c.metric("path_ratio");
+      const auto& db = base.metric("path_ratio");
+      const auto& dv = var.metric("path_ratio");
+      const auto rate = [](const VariantSummary& v) {
+        return v.goals ? std::to_string(v.succeeded) + "/" + std::to_string(v.goals) : std::string(kMissing);
+      };
+      t.rows.push_back({sa.name, c.second + " vs " + c.first, std::to_string(c.outcome.pairs),
+                        rate(base) + " → " + rate(var), p(c.outcome.p, c.outcome.note),
+                        (db.n ? fmt(db.median, 3) : kMissing) + " → " + (dv.n ? fmt(dv.median, 3) : kMissing),
+                        fmtSigned(pr.median_diff, 3) + (pr.diff_ci ? " " + fmtInterval(*pr.diff_ci, 3) : ""),
+                        p(pr.p, pr.note)});
+    }
+  }
+  doc.table(t);
+  doc.note(
+      "Goals reached and path ratios read baseline → variant; Δ is the median of the paired differences "
+      "(variant − baseline) over goals both reached.");
+
+  std::vector<RateGroup> rates;
+  std::vector<BoxGroup> boxes;
+  for (const auto& sa : an.scenarios) {
+    RateGroup g{sa.name, {}};
+    BoxGroup b{sa.name, {}};
+    for (const auto& v : sa.variants) {
+      g.bars.push_back({v.variant, colours[v.variant], v.aborted, v.goals, v.aborted_ci});
+      b.series.push_back({v.variant, colours[v.variant], v.metric("path_ratio").values});
+    }
+    rates.push_back(std::move(g));
+    boxes.push_back(std::move(b));
+  }
+  doc.figure({"report_figures/abort_rate.png", "Aborted-goal rate per scenario and variant",
+              "Aborted goals per scenario and variant, with Wilson 95% intervals; k/n at the right.",
+              rateChart("Aborted goals", "aborted goals [%]", rates)});
+  doc.figure(
+      {"report_figures/path_ratio.png", "Path ratio per scenario and variant",
+       "Driven path length / straight-line distance of the goals each variant reached (static mode: the "
+       "planned path). Box: quartiles; bar: median; whiskers: furthest value within 1.5 IQR; dots: every "
+       "goal; dashed: 1.0 (the straight line).",
+       boxChart("Path length / straight line (goals reached)", "path / straight line", boxes, 1.0)});
+}
+
+void Builder::variantTables(const ScenarioAnalysis& sa) {
+  Table a;
+  a.header = {"variant",
+              "layer",
+              "policy",
+              "runs",
+              "goals",
+              "reached",
+              "aborted [95% CI]",
+              "errors",
+              "recoveries",
+              "collisions (goals)"};
+  a.right = {false, false, false, true, true, true, true, true, true, true};
+  Table b;
+  b.header = {"variant",
+              "path / straight",
+              "path / optimum",
+              "time to goal [s]",
+              "false clears",
+              "hidden-rock contacts",
+              "min clearance [m]: min / median",
+              "RTF: overall / slowest"};
+  b.right = {false, true, true, true, true, true, true, true};
+  const auto mi = [](const Distribution& d, int dec) { return fmtMedianIqr(d.n, d.median, d.q1, d.q3, dec); };
+  for (const auto& v : sa.variants) {
+    const std::string name = v.variant + (v.variant == sa.baseline ? " (baseline)" : "");
+    a.rows.push_back(
+        {name, v.layer ? "on" : "off", v.clearing_policy.empty() ? kMissing : v.clearing_policy,
+         std::to_string(v.runs), std::to_string(v.goals), fmtRate(v.succeeded, v.goals),
+         v.goals ? fmtPct(static_cast<double>(v.aborted) / v.goals) + " " + fmtInterval(v.aborted_ci, 1, true)
+                 : kMissing,
+         std::to_string(v.errors), std::to_string(v.recoveries),
+         std::to_string(v.collisions) + " (" + std::to_string(v.goals_with_collision) + ")"});
+    const auto& mc = v.metric("min_clearance");
+    b.rows.push_back({name, mi(v.metric("path_ratio"), 3), mi(v.metric("optimal_ratio"), 3),
+                      mi(v.metric("time_to_goal"), 1), std::to_string(v.false_clears),
+                      std::to_string(v.hidden_rock_contacts),
+                      mc.n ? fmt(mc.min, 2) + " / " + fmt(mc.median, 2) : kMissing,
+                      fmt(v.rtf, 1) + " / " + fmt(v.rtf_min, 1)});
+  }
+  doc.table(a);
+  doc.table(b);
+  doc.note(
+      "Path ratios and time to goal: median [first, third quartile] over the goals the variant reached.");
+  for (const auto& v : sa.variants) {
+    if (v.errors > 0)
+      doc.note(v.variant + ": " + std::to_string(v.errors) + " records are errors (runs that did not run): " +
+               join(v.error_messages, "; ") + ". They are left out of every rate and test.");
+  }
+}
+
+void Builder::pairedTable(const ScenarioAnalysis& sa) {
+  for (const auto& c : sa.comparisons) {
+    doc.heading(4, c.second + " vs " + c.first);
+    Table t;
+    t.header = {"metric", "pairs", c.first + ": median", c.second + ": median", "Δ median", "95% CI of Δ",
+                "p",      "test"};
+    t.right = {false, true, true, true, true, true, true, false};
+    const auto& o2 = c.outcome;
+    t.rows.push_back({"goal reached", std::to_string(o2.pairs),
+                      std::to_string(o2.both_succeeded + o2.only_first) + " reached",
+                      std::to_string(o2.both_succeeded + o2.only_second) + " reached", kMissing, kMissing,
+                      p(o2.p, o2.note),
+                      "McNemar exact; discordant: " + std::to_string(o2.only_first) + " only " + c.first +
+                          ", " + std::to_string(o2.only_second) + " only " + c.second});
+    const auto& defs = pairedMetrics();
+    for (std::size_t i = 0; i < defs.size(); ++i) {
+      const auto& m = c.metrics[i];
+      const int dec = std::string(defs[i].unit) == "s" ? 1 : 3;
+      const std::string label =
+          std::string(defs[i].label) + (*defs[i].unit ? " [" + std::string(defs[i].unit) + "]" : "");
+      t.rows.push_back({label, std::to_string(m.pairs), fmt(m.first_median, dec), fmt(m.second_median, dec),
+                        fmtSigned(m.median_diff, dec), m.diff_ci ? fmtInterval(*m.diff_ci, dec) : kMissing,
+                        p(m.p, m.note),
+                        m.p ? std::string(m.exact ? "Wilcoxon exact" : "Wilcoxon normal approx.") +
+                                  ", n = " + std::to_string(m.nonzero)
+                            : kMissing});
+    }
+    doc.table(t);
+    if (c.unpaired > 0)
+      doc.note(
+          std::to_string(c.unpaired) +
+          " goal records have no partner in the other arm (an error, or a run missing from a partial suite) "
+          "and are left out of the paired tests.");
+  }
+}
+
+void Builder::abortTable(const ScenarioAnalysis& sa) {
+  std::set<std::string> reasons;
+  for (const auto& v : sa.variants) {
+    for (const auto& [r, n] : v.abort_reasons) reasons.insert(r);
+  }
+  std::vector<std::string> kinds_text;
+  for (const auto& v : sa.variants) {
+    std::vector<std::string> parts;
+    for (const auto& [k, n] : v.collision_kinds) parts.push_back(k + " " + std::to_string(n));
+    if (!parts.empty()) kinds_text.push_back(v.variant + ": " + join(parts));
+  }
+  if (reasons.empty() && kinds_text.empty()) {
+    doc.paragraph("No goal was aborted and no collision happened.");
+    return;
+  }
+  if (!reasons.empty()) {
+    Table t;
+    t.header = {"abort reason"};
+    t.right = {false};
+    for (const auto& v : sa.variants) {
+      t.header.push_back(v.variant);
+      t.right.push_back(true);
+    }
+    for (const auto& r : reasons) {
+      std::vector<std::string> row = {code(r)};
+      for (const auto& v : sa.variants) {
+        const auto it = v.abort_reasons.find(r);
+        row.push_back(std::to_string(it == v.abort_reasons.end() ? 0 : it->second));
+      }
+      t.rows.push_back(row);
+    }
+    doc.table(t);
+  }
+  if (!kinds_text.empty()) doc.paragraph("Collisions by object kind: " + join(kinds_text, "; ") + ".");
+}
+
+//! The seeds that have records for every variant of the scenario, in order.
+std::vector<std::uint64_t> commonSeeds(const ResultSet& rs, const ScenarioAnalysis& sa) {
+  std::map<std::uint64_t, std::set<std::string>> seen;
+  for (const auto& r : rs.records) {
+    if (r.scenario == sa.name && r.outcome != "error") seen[r.seed].insert(r.variant);
+  }
+  std::vector<std::uint64_t> out;
+  for (const auto& [seed, vars] : seen) {
+    if (vars.size() == sa.variants.size()) out.push_back(seed);
+  }
+  return out;
+}
+
+std::vector<WorldPoints> segmentsOf(const std::map<int, WorldPoints>& by_goal) {
+  std::vector<WorldPoints> out;
+  for (const auto& [g, pts] : by_goal) out.push_back(pts);
+  return out;
+}
+
+void Builder::mapFigures(const ScenarioAnalysis& sa) {
+  const auto seeds = commonSeeds(rs, sa);
+  const std::string stem = "report_figures/" + fileSafe(sa.name);
+  const bool is_static = sa.mode == "static";
+  // The first seed whose every variant left its artefacts: the top-down map of the baseline's
+  // folder (the world is the same for all variants of a seed) and each variant's costmap.
+  std::optional<std::uint64_t> seed;
+  for (auto s : seeds) {
+    bool ok = fs::exists(fs::path(rs.runDir(sa.name, s, sa.baseline)) / "topdown.png");
+    for (const auto& v : sa.variants) ok = ok && fs::is_directory(rs.runDir(sa.name, s, v.variant));
+    if (ok) {
+      seed = s;
+      break;
+    }
+  }
+  if (!seed) {
+    leftOut(sa.name + " maps", seeds.empty()
+                                   ? "no seed has records of every variant"
+                                   : "no seed has the run folders of every variant with topdown.png");
+    return;
+  }
+  // Markers from the baseline's records of this seed.
+  std::vector<WorldMarker> markers;
+  for (const auto& r : rs.records) {
+    if (r.scenario != sa.name || r.seed != *seed || r.variant != sa.baseline) continue;
+    if (r.goal_index == 0) markers.push_back({r.start_x, r.start_y, "S"});
+    markers.push_back({r.goal_x, r.goal_y, std::to_string(r.goal_index + 1)});
+  }
+  try {
+    const auto map =
+        readGeoImage((fs::path(rs.runDir(sa.name, *seed, sa.baseline)) / "topdown.png").string());
+    std::vector<WorldPath> paths;
+    std::vector<CostmapPanel> local, global;
+    char letter = 'a';
+    for (const auto& v : sa.variants) {
+      const fs::path dir = rs.runDir(sa.name, *seed, v.variant);
+      const auto driven = readTrajectory((dir / "trajectory.csv").string());
+      const auto plans = readPlans((dir / "plan.csv").string());
+      if (!driven.empty())
+        paths.push_back({v.variant + ": driven", colours[v.variant], segmentsOf(driven), false});
+      if (!plans.empty())
+        paths.push_back({v.variant + ": first plan", colours[v.variant], segmentsOf(plans), true});
+      const std::string title = std::string("(") + letter++ + ") " + v.variant;
+      for (auto [file, panels] :
+           {std::make_pair("costmap_local.png", &local), std::make_pair("costmap_global.png", &global)}) {
+        if (const auto cm = readGeoImage((dir / file).string())) {
+          CostmapPanel panel{title, *cm, {}, markers};
+          // The plan is drawn over the driven path, which often runs right beneath it.
+          if (!driven.empty())
+            panel.paths.push_back({"driven path", kDrivenWhite, segmentsOf(driven), false});
+          if (!plans.empty())
+            panel.paths.push_back({"first global plan", kPlanGreen, segmentsOf(plans), true});
+          panels->push_back(std::move(panel));
+        }
+      }
+    }
+    if (map) {
+      doc.figure({stem + "_topdown.png", sa.name + ": top-down map with the paths of every variant",
+                  sa.name + ", seed " + std::to_string(*seed) + ": the world from above with " +
+                      (is_static ? "the first global plan (dashed) of each variant"
+                                 : "each variant's driven path "
+                                   "(solid) and first global "
+                                   "plan (dashed)") +
+                      "; S start, numbers goals.",
+                  topDownFigure(sa.name + " (seed " + std::to_string(*seed) + ")", *map, paths, markers)});
+    } else {
+      leftOut(sa.name + " top-down map", "topdown.json missing beside topdown.png");
+    }
+    const std::string when = is_static ? "after the robot stood at its start pose" : "at the end of the run";
+    if (local.size() == sa.variants.size()) {
+      doc.figure({stem + "_costmap_local.png", sa.name + ": local costmaps side by side",
+                  sa.name + ", seed " + std::to_string(*seed) + ": the local costmap of each variant " +
+                      when + ", in RViz's palette, side by side as in the paper's Fig. 8.",
+                  costmapFigure(sa.name + ": local costmaps (seed " + std::to_string(*seed) + ")", local)});
+    } else {
+      leftOut(sa.name + " local costmaps",
+              "costmap_local.png or its .json missing for a variant of seed " + std::to_string(*seed));
+    }
+    if (global.size() == sa.variants.size()) {
+      doc.figure(
+          {stem + "_costmap_global.png", sa.name + ": global costmaps side by side",
+           sa.name + ", seed " + std::to_string(*seed) + ": the global costmap of each variant " + when + ".",
+           costmapFigure(sa.name + ": global costmaps (seed " + std::to_string(*seed) + ")", global)});
+    }
+  } catch (const std::exception& e) {
+    leftOut(sa.name + " maps", e.what());
+  }
+}
+
+void Builder::sweep(const ScenarioAnalysis& sa) {
+  // A segmenter sweep: at least two variants with the layer on that saw segmented frames and whose
+  // resolved `pipeline:` sections differ.
+  const auto seeds = commonSeeds(rs, sa);
+  if (seeds.empty()) return;
+  std::vector<const VariantSummary*> arms;
+  std::vector<std::map<std::string, std::string>> settings;
+  for (const auto& v : sa.variants) {
+    if (!v.layer || v.segmentation.frames == 0) continue;
+    std::map<std::string, std::string> flat;
+    try {
+      flat = flattenYamlSection(
+          (fs::path(rs.runDir(sa.name, seeds.front(), v.variant)) / "scenario.yaml").string(), "pipeline");
+    } catch (const UserError& e) {
+      if (warnings) warnings->push_back(e.what());
+    }
+    arms.push_back(&v);
+    settings.push_back(std::move(flat));
+  }
+  std::set<std::string> differing;
+  for (std::size_t i = 1; i < settings.size(); ++i) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : settings[0]) keys.insert(k);
+    for (const auto& [k, v] : settings[i]) keys.insert(k);
+    for (const auto& k : keys) {
+      const auto a = settings[0].find(k), b = settings[i].find(k);
+      if (a == settings[0].end() || b == settings[i].end() || a->second != b->second) differing.insert(k);
+    }
+  }
+  if (arms.size() < 2 || differing.empty()) return;
+
+  doc.heading(4, "Segmenter sweep");
+  Table t;
+  t.header = {"variant", "settings", "recall (trav.)", "precision (trav.)", "reached", "path ratio: median"};
+  t.right = {false, false, true, true, true, true};
+  std::vector<SweepPoint> points;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    const auto& v = *arms[i];
+    std::vector<std::string> kv;
+    for (const auto& k : differing) {
+      const auto it = settings[i].find(k);
+      kv.push_back(k + "=" + (it == settings[i].end() ? std::string("(unset)") : it->second));
+    }
+    const auto scores = segmentationScores(v.segmentation);
+    const auto& pr = v.metric("path_ratio");
+    t.rows.push_back({v.variant, code(join(kv)), fmt(scores.recall[1], 3), fmt(scores.precision[1], 3),
+                      fmtRate(v.succeeded, v.goals), pr.n ? fmt(pr.median, 3) : kMissing});
+    if (scores.recall[1] && scores.precision[1]) {
+      points.push_back({v.variant, colours[v.variant], *scores.recall[1], *scores.precision[1], v.succeeded,
+                        v.goals, v.success_ci, pr.n ? std::optional<double>(pr.median) : std::nullopt});
+    }
+  }
+  doc.table(t);
+  if (points.size() >= 2) {
+    doc.figure({"report_figures/" + fileSafe(sa.name) + "_sweep.png",
+                sa.name + ": navigation against measured segmentation",
+                sa.name +
+                    ": goals reached (Wilson 95% interval) and median path ratio of each segmenter setting "
+                    "against the recall and precision it measured on the traversable class (pixels, all "
+                    "frames of all seeds).",
+                sweepFigure(sa.name + ": segmenter sweep", points)});
+  }
+}
+
+void Builder::scenario(const ScenarioAnalysis& sa) {
+  doc.heading(2, "Scenario " + sa.name);
+  doc.paragraph("Mode `" + (sa.mode.empty() ? std::string("?") : sa.mode) + "`, baseline **" + sa.baseline +
+                "**.");
+  doc.heading(3, "Per variant");
+  variantTables(sa);
+  if (!sa.comparisons.empty()) {
+    doc.heading(3, "Paired on (seed, goal) against the baseline");
+    pairedTable(sa);
+  }
+  doc.heading(3, "Aborts and collisions");
+  abortTable(sa);
+  sweep(sa);
+  doc.heading(3, "Maps");
+  mapFigures(sa);
+}
+
+void Builder::segmentation() {
+  doc.heading(2, "Segmentation against the paper's Table I");
+  Table t;
+  t.header = {"source",
+              "frames",
+              "precision (mean of classes)",
+              "recall (mean of classes)",
+              "precision: traversable",
+              "recall: traversable",
+              "IoU: traversable",
+              "mAP@0.5",
+              "mAP@0.5:0.95"};
+  t.right = {false, true, true, true, true, true, true, true, true};
+  for (const auto& sa : an.scenarios) {
+    for (const auto& v : sa.variants) {
+      if (v.segmentation.frames == 0) continue;
+      const auto s = segmentationScores(v.segmentation);
+      t.rows.push_back({sa.name + " / " + v.variant, std::to_string(s.frames), fmt(s.mean_precision, 3),
+                        fmt(s.mean_recall, 3), fmt(s.precision[1], 3), fmt(s.recall[1], 3), fmt(s.iou[1], 3),
+                        "not measured", "not measured"});
+    }
+  }
+  const bool measured = !t.rows.empty();
+  for (const auto& r : kPaperRows) {
+    t.rows.push_back({r.what, kMissing, fmt(r.precision, 3), fmt(r.recall, 3), kMissing, kMissing, kMissing,
+                      fmt(r.map50, 3), fmt(r.map50_95, 3)});
+  }
+  if (!measured) doc.paragraph("No run of this suite recorded segmentation counts (no segmented frame).");
+  doc.table(t);
+  doc.note(
+      "Ours: pixel counts summed over every segmented frame of every seed, against the simulator's "
+      "ground-truth "
+      "labels; precision = TP / (TP + FP), recall = TP / (TP + FN) per class (0 obstacle, 1 traversable), "
+      "and their "
+      "mean over the two classes. The paper's figures are YOLOv8's instance-mask validation metrics: "
+      "precision and "
+      "recall of matched instances at IoU 0.5, averaged over the classes, on its own orchard images. They "
+      "measure "
+      "related but different things, so read the rows side by side, not as a pass/fail. mAP needs "
+      "confidence-ranked "
+      "instances, which a pixel-level comparison does not have: it is not comparable and not computed here.");
+}
+
+}  // namespace
+
+Document buildReport(const ResultSet& results, const SuiteAnalysis& analysis, const ReportOptions& options,
+                     std::vector<std::string>* warnings) {
+  Builder b(results, analysis, options, warnings);
+  b.header();
+  b.method();
+  if (analysis.scenarios.empty()) {
+    b.doc.paragraph("The result folder holds no goal record yet.");
+    return b.doc;
+  }
+  b.overview();
+  for (const auto& sa : analysis.scenarios) b.scenario(sa);
+  b.segmentation();
+  return b.doc;
+}
+
+ReportOutput writeDocument(const Document& doc, const std::string& out_dir, const std::string& stem,
+                           const std::string& title) {
+  ReportOutput out;
+  const fs::path dir(out_dir);
+  std::set<fs::path> figure_dirs, written;
+  for (const auto& f : doc.figures()) {
+    const fs::path p = dir / f.file;
+    writeFileAtomic(p.string(), std::string(f.png.begin(), f.png.end()));
+    out.figure_paths.push_back(p.string());
+    figure_dirs.insert(p.parent_path());
+    written.insert(p.lexically_normal());
+  }
+  // PNGs of an earlier report that this one no longer has would be mistaken for current figures.
+  for (const auto& d : figure_dirs) {
+    for (const auto& e : fs::directory_iterator(d)) {
+      if (e.path().extension() == ".png" && !written.count(e.path().lexically_normal())) fs::remove(e.path());
+    }
+  }
+  out.markdown_path = (dir / (stem + ".md")).string();
+  out.html_path = (dir / (stem + ".html")).string();
+  writeFileAtomic(out.markdown_path, doc.markdown());
+  writeFileAtomic(out.html_path, doc.html(title));
+  return out;
+}
+
+ReportOutput writeReport(const std::string& results_dir, const ReportOptions& options) {
+  const ResultSet rs = loadResultSet(results_dir);
+  AnalysisOptions ao;
+  ao.baseline = options.baseline;
+  ao.resamples = options.resamples;
+  const SuiteAnalysis an = analyse(rs, ao);
+  if (!options.baseline.empty()) {
+    const bool found = std::any_of(an.scenarios.begin(), an.scenarios.end(),
+                                   [&](const ScenarioAnalysis& s) { return s.baseline == options.baseline; });
+    if (!found)
+      throw UserError("--baseline: no scenario of " + results_dir + " has a variant \"" + options.baseline +
+                      "\"");
+  }
+  std::vector<std::string> warnings;
+  const Document doc = buildReport(rs, an, options, &warnings);
+  ReportOutput out = writeDocument(doc, options.out_dir.empty() ? results_dir : options.out_dir, "report",
+                                   "orchard-bench report: " + rs.manifest.suite);
+  out.warnings = std::move(warnings);
+  return out;
+}
+
+}  // namespace ob::report

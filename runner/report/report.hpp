@@ -1,0 +1,43 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runner/report/analysis.hpp"
+#include "runner/report/document.hpp"
+#include "runner/report/result_set.hpp"
+
+namespace ob::report {
+
+struct ReportOptions {
+  std::string out_dir;    //!< where report.md, report.html, report_figures/ go; "" = the results folder
+  std::string baseline;   //!< baseline variant (AnalysisOptions::baseline); "" = layer off, else first
+  double alpha = 0.05;    //!< significance level of the flags (two-sided tests, no multiplicity correction)
+  int resamples = 10000;  //!< bootstrap resamples
+  std::string command_line;  //!< the report command, recorded in the header
+};
+
+//! What writeReport wrote, and what it could not draw (a missing artefact, an unreadable PNG).
+struct ReportOutput {
+  std::string markdown_path;
+  std::string html_path;
+  std::vector<std::string> figure_paths;
+  std::vector<std::string> warnings;
+};
+
+//! The report of a result folder as a Document (tables, notes, figures with their PNG bytes).
+//! Figures that cannot be drawn are left out with a note in the text and a line in `warnings`.
+Document buildReport(const ResultSet& results, const SuiteAnalysis& analysis, const ReportOptions& options,
+                     std::vector<std::string>* warnings = nullptr);
+
+//! Reads `results_dir`, analyses it and writes OUT/report.md, OUT/report.html (self-contained) and
+//! OUT/report_figures/*.png, each atomically. Throws UserError when the folder is not a result
+//! folder.
+ReportOutput writeReport(const std::string& results_dir, const ReportOptions& options);
+
+//! Writes `doc` as OUT/<stem>.md and OUT/<stem>.html plus its figures (paths relative to OUT);
+//! removes PNGs in the figures' folders that `doc` no longer references.
+ReportOutput writeDocument(const Document& doc, const std::string& out_dir, const std::string& stem,
+                           const std::string& title);
+
+}  // namespace ob::report
