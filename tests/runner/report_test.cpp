@@ -1,0 +1,258 @@
+// `orchard-bench report` on synthetic result folders (runner/report/report.hpp).
+#include "runner/report/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/error.hpp"
+#include "runner/scenario.hpp"
+#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/synthetic_results.hpp"
+
+namespace ob::report {
+namespace {
+
+namespace fs = std::filesystem;
+using test::slurp;
+
+TEST(Report, WritesMarkdownHtmlAndEveryFigure) {
+  const std::string dir = test::exampleFolder("report_full");
+  ReportOptions o;
+  o.command_line = "orchard-bench report " + dir;
+  const auto out = writeReport(dir, o);
+  EXPECT_EQ(out.markdown_path, dir + "/report.md");
+  EXPECT_EQ(out.html_path, dir + "/report.html");
+  EXPECT_TRUE(out.warnings.empty()) << out.warnings.front();
+  const std::string md = slurp(out.markdown_path);
+
+  // Header: the exact command, revision, machine and every scenario's hash.
+  EXPECT_NE(md.find("`synthetic (tests/runner/support/synthetic_results.cpp)`"), std::string::npos);
+  EXPECT_NE(md.find("| git revision | `synthetic` |"), std::string::npos);
+  EXPECT_NE(md.find("| machine | none: synthetic records |"), std::string::npos);
+  EXPECT_NE(md.find("`orchard-bench report " + dir + "`"), std::string::npos);
+  for (const char* s : {"grass_crossing", "hidden_rock", "segmenter_sweep", "static_fig8"}) {
+    EXPECT_NE(md.find("`" + runner::hashHex(s) + "`"), std::string::npos) << s;
+    EXPECT_NE(md.find("## Scenario " + std::string(s)), std::string::npos) << s;
+  }
+  // Every figure exists, is a readable PNG and is referenced once from the Markdown.
+  // 2 overview figures; per scenario top-down + local + global costmaps; 1 sweep.
+  ASSERT_EQ(out.figure_paths.size(), 2U + 4U * 3U + 1U);
+  for (const auto& f : out.figure_paths) {
+    const cv::Mat img = cv::imread(f, cv::IMREAD_COLOR);
+    EXPECT_FALSE(img.empty()) << f;
+    EXPECT_GE(img.cols, 600) << f;
+    const std::string rel = fs::relative(f, dir).string();
+    EXPECT_NE(md.find("](" + rel + ")"), std::string::npos) << rel;
+  }
+  // The paper's Table I row and test-set figures beside ours, with the mAP caveat.
+  for (const char* v : {"0.827", "0.773", "0.822", "0.832", "0.783", "0.810", "not comparable"})
+    EXPECT_NE(md.find(v), std::string::npos) << v;
+  EXPECT_NE(md.find("#### Segmenter sweep"), std::string::npos);
+  EXPECT_NE(md.find("`segmenter.confidence=0.45`"), std::string::npos);
+}
+
+//! The data URIs of every <img> of an HTML page, in order.
+std::vector<std::string> imageData(const std::string& html) {
+  std::vector<std::string> out;
+  const std::string marker = "<img alt=\"";
+  for (std::size_t at = html.find(marker); at != std::string::npos; at = html.find(marker, at + 1)) {
+    const std::size_t src = html.find("src=\"data:image/png;base64,", at);
+    const std::size_t begin = src + std::string("src=\"data:image/png;base64,").size();
+    out.push_back(html.substr(begin, html.find('"', begin) - begin));
+  }
+  return out;
+}
+
+TEST(Report, HtmlIsSelfContainedAndEmbedsExactlyTheFigureFiles) {
+  const std::string dir = test::exampleFolder("report_html");
+  const auto out = writeReport(dir, {});
+  const std::string html = slurp(out.html_path);
+  const auto images = imageData(html);
+  ASSERT_EQ(images.size(), out.figure_paths.size());
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const auto png = base64Decode(images[i]);
+    EXPECT_EQ(std::string(png.begin(), png.end()), slurp(out.figure_paths[i])) << out.figure_paths[i];
+    EXPECT_FALSE(cv::imdecode(png, cv::IMREAD_COLOR).empty()) << out.figure_paths[i];
+  }
+  // No script, no network, no external resource of any kind.
+  for (const char* banned : {"<script", "http://", "https://", "url(", "<link", "<iframe", "@import"})
+    EXPECT_EQ(html.find(banned), std::string::npos) << banned;
+  std::size_t src_count = 0;
+  for (std::size_t at = html.find("src=\""); at != std::string::npos; at = html.find("src=\"", at + 1)) {
+    ++src_count;
+    EXPECT_EQ(html.compare(at, 21, "src=\"data:image/png;b"), 0);
+  }
+  EXPECT_EQ(src_count, images.size());
+}
+
+//! Words of a report that read as a non-number ("nan", "inf", "infinity", any case), outside the
+//! base64 payloads (they may spell anything).
+std::vector<std::string> nonNumbers(const std::string& text) {
+  std::vector<std::string> out;
+  std::string word;
+  bool in_base64 = false;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ' ';
+    if (in_base64) {
+      in_base64 = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '=';
+      continue;
+    }
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      continue;
+    }
+    if (word == "nan" || word == "inf" || word == "infinity") out.push_back(word);
+    if (word == "base64" && c == ',') in_base64 = true;
+    word.clear();
+  }
+  return out;
+}
+
+TEST(Report, SmallAndDegenerateArmsNeverPrintNanInfOrAMeaninglessP) {
+  using test::goal;
+  std::vector<runner::GoalRecord> recs;
+  // One seed, two arms: nothing can be tested.
+  recs.push_back(goal("one_seed", 0, "layer_off", false, false));
+  recs.push_back(goal("one_seed", 0, "layer_on", true, true, 10.5));
+  // An arm that only crashed.
+  recs.push_back(goal("crashed", 0, "layer_off", false, true));
+  recs.push_back(goal("crashed", 0, "layer_on", true, true));
+  recs.back().outcome = "error";
+  recs.back().error = "killed by signal 11";
+  // A single variant.
+  recs.push_back(goal("alone", 0, "layer_on", true, true));
+  // Start on the goal (straight line 0), no optimum, no clearance, RTF unknown.
+  auto z = goal("degenerate", 0, "layer_off", false, true, 0.0);
+  z.straight_line = 0;
+  z.optimal_length.reset();
+  z.min_clearance.reset();
+  z.rtf = 0;
+  z.wall_time = 0;
+  recs.push_back(z);
+  z.variant = "layer_on";
+  z.run_id = "degenerate/seed_0/layer_on";
+  z.layer = true;
+  recs.push_back(z);
+  const std::string dir = test::freshDir("report_degenerate");
+  test::FolderOptions fo;
+  fo.artefacts = false;
+  test::writeResultFolder(dir, recs, fo);
+  const auto out = writeReport(dir, {});
+  for (const auto& path : {out.markdown_path, out.html_path}) {
+    const auto bad = nonNumbers(slurp(path));
+    EXPECT_TRUE(bad.empty()) << path << ": " << bad.front();
+  }
+  EXPECT_EQ(nonNumbers("a nan, Inf; base64,nanInf= infinity").size(), 3U) << "the scan itself";
+  const std::string md = slurp(out.markdown_path);
+  EXPECT_NE(md.find("no paired goals"), std::string::npos);
+  EXPECT_NE(md.find("n too small (1 discordant pair)"), std::string::npos);
+  EXPECT_NE(md.find("killed by signal 11"), std::string::npos);
+  EXPECT_NE(md.find("layer_on (the only variant)"), std::string::npos);
+  EXPECT_NE(md.find("no goals"), std::string::npos);
+  EXPECT_NE(md.find("| identical in the one pair |"), std::string::npos);
+}
+
+TEST(Report, KnownStatisticsAppearInTheTables) {
+  using test::goal;
+  std::vector<runner::GoalRecord> recs;
+  // McNemar b = 1, c = 7: p = 18/256 = 0.0703 (not significant at 0.05).
+  for (std::uint64_t s = 0; s < 12; ++s) {
+    recs.push_back(goal("mcnemar", s, "layer_off", false, s >= 8));
+    recs.push_back(goal("mcnemar", s, "layer_on", true, s != 0 && s != 9));
+  }
+  // Hollander & Wolfe: Wilcoxon exact p = 20/512 = 0.039 (significant, bold).
+  const double x[] = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+  const double y[] = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+  for (std::uint64_t s = 0; s < 9; ++s) {
+    recs.push_back(goal("wilcoxon", s, "layer_off", false, true, 10.0 * x[s]));
+    recs.push_back(goal("wilcoxon", s, "layer_on", true, true, 10.0 * y[s]));
+  }
+  const std::string dir = test::freshDir("report_known");
+  test::FolderOptions fo;
+  fo.artefacts = false;
+  test::writeResultFolder(dir, recs, fo);
+  const std::string md = slurp(writeReport(dir, {}).markdown_path);
+  EXPECT_NE(
+      md.find("| goal reached | 12 | 4 reached | 10 reached | — | — | 0.070 | McNemar exact; discordant: "
+              "1 only layer_off, 7 only layer_on |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| path / straight line | 9 | 1.680 | 1.060 | -0.490 | ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| **0.039** | Wilcoxon exact, n = 9 |"), std::string::npos) << md;
+  // Wilson 95% of 8/12 aborted: [39.1, 86.2]%.
+  EXPECT_NE(md.find("66.7% [39.1, 86.2]%"), std::string::npos) << md;
+}
+
+TEST(Report, SameResultsGiveTheSameBytes) {
+  const std::string dir = test::exampleFolder("report_determinism");
+  ReportOptions a, b;
+  a.out_dir = dir + "/a";
+  b.out_dir = dir + "/b";
+  const auto ra = writeReport(dir, a);
+  const auto rb = writeReport(dir, b);
+  EXPECT_EQ(slurp(ra.markdown_path), slurp(rb.markdown_path));
+  EXPECT_EQ(slurp(ra.html_path), slurp(rb.html_path));
+  ASSERT_EQ(ra.figure_paths.size(), rb.figure_paths.size());
+  for (std::size_t i = 0; i < ra.figure_paths.size(); ++i)
+    EXPECT_EQ(slurp(ra.figure_paths[i]), slurp(rb.figure_paths[i])) << ra.figure_paths[i];
+}
+
+TEST(Report, MissingArtefactsLeaveFiguresOutWithANote) {
+  const std::string dir = test::freshDir("report_no_artefacts");
+  std::vector<runner::GoalRecord> recs;
+  for (std::uint64_t s = 0; s < 3; ++s) {
+    recs.push_back(test::goal("bare", s, "layer_off", false, true, 13.0));
+    recs.push_back(test::goal("bare", s, "layer_on", true, true, 10.5));
+  }
+  test::FolderOptions fo;
+  fo.artefacts = false;
+  test::writeResultFolder(dir, recs, fo);
+  fs::create_directories(dir + "/report_figures");
+  { std::ofstream(dir + "/report_figures/stale_scenario_topdown.png") << "old"; }
+  const auto out = writeReport(dir, {});
+  ASSERT_EQ(out.warnings.size(), 1U);
+  EXPECT_EQ(out.warnings[0], "bare maps: no seed has the run folders of every variant with topdown.png");
+  const std::string md = slurp(out.markdown_path);
+  EXPECT_NE(
+      md.find("Figure left out (bare maps): no seed has the run folders of every variant with topdown.png."),
+      std::string::npos);
+  EXPECT_EQ(out.figure_paths.size(), 2U);  // the overview charts need no artefact
+  EXPECT_FALSE(fs::exists(dir + "/report_figures/stale_scenario_topdown.png")) << "a stale figure survived";
+}
+
+TEST(Report, RefusesAFolderThatHoldsNoResults) {
+  const std::string dir = test::freshDir("report_empty");
+  try {
+    writeReport(dir, {});
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir + "/suite.json: missing (expected a result folder written by `suite` or `merge`)");
+  }
+  EXPECT_FALSE(fs::exists(dir + "/report.md"));
+}
+
+TEST(Report, CommandLine) {
+  const std::string dir = test::exampleFolder("report_cli");
+  auto r = test::runCommand(std::string(OB_CLI) + " report " + dir + " --out " + dir + "/rep");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "report: " + dir + "/rep/report.md, " + dir + "/rep/report.html (15 figures)\n");
+  EXPECT_NE(slurp(dir + "/rep/report.md").find("`orchard-bench report " + dir + " --out " + dir + "/rep`"),
+            std::string::npos);
+  r = test::runCommand(std::string(OB_CLI) + " report " + dir + " --baseline nope");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "orchard-bench: error: --baseline: no scenario of " + dir + " has a variant \"nope\"\n");
+  r = test::runCommand(std::string(OB_CLI) + " report " + dir + " --alpha 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  r = test::runCommand(std::string(OB_CLI) + " report " + dir + "/absent");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "orchard-bench: error: " + dir + "/absent: no such result folder\n");
+}
+
+}  // namespace
+}  // namespace ob::report
