@@ -37,8 +37,10 @@ void addCompareCommand(CommandRegistry& registry) {
   app->add_option("b", o->b, "Result folder B (after)")->required();
   app->add_option("--out", o->out, "Also write compare.md and compare.html into this folder");
   app->add_option("--alpha", o->compare.alpha, "Significance level that flags a change")
+      ->capture_default_str()
       ->check(CLI::Range(1e-6, 0.5));
   app->add_option("--resamples", o->compare.resamples, "Bootstrap resamples of each interval")
+      ->capture_default_str()
       ->check(CLI::Range(100, 1000000));
   app->add_flag("--fail-on-change", o->fail_on_change, "Exit with 1 when any change is flagged");
 }

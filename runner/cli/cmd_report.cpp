@@ -29,8 +29,10 @@ void addReportCommand(CommandRegistry& registry) {
   app->add_option("--baseline", o->report.baseline,
                   "Variant to compare the others with (default: the one with the layer off, else the first)");
   app->add_option("--alpha", o->report.alpha, "Significance level of the flagged p-values")
+      ->capture_default_str()
       ->check(CLI::Range(1e-6, 0.5));
   app->add_option("--resamples", o->report.resamples, "Bootstrap resamples of each interval")
+      ->capture_default_str()
       ->check(CLI::Range(100, 1000000));
 }
 

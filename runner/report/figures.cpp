@@ -334,9 +334,11 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
   if (panels.empty()) throw std::invalid_argument("costmapFigure: no panel");
   std::vector<cv::Mat> maps;
   for (const auto& p : panels) maps.push_back(loadGeoImage(p.costmap, true));
+  // At most two panels a row: four costmaps in one row would be too small to read.
   const int n = static_cast<int>(panels.size());
+  const int cols = std::min(n, 2), rows = (n + cols - 1) / cols;
   const int left = 62, gap = 22, max_h = 460;
-  const int panel_w = (kWidth - 2 * kMargin - n * left - (n - 1) * gap) / n;
+  const int panel_w = (kWidth - 2 * kMargin - cols * left - (cols - 1) * gap) / cols;
   // One scale for every panel [px per costmap pixel], so equal sizes look equal; costmaps of
   // different resolutions are scaled to the same metres per pixel.
   double px_per_m = INFINITY;
@@ -369,19 +371,21 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
     shown.push_back(scaled(maps[i], px_per_m * panels[i].costmap.resolution));
     tallest = std::max(tallest, shown.back().rows);
   }
-  cv::Mat img = blank(kWidth, top + tallest + 56 + key_h + 8);
+  const int row_h = tallest + 56 + 30;  // panel, axis labels, the next row's panel title
+  cv::Mat img = blank(kWidth, top + rows * row_h - 30 + key_h + 8);
   title(img, t);
   for (int i = 0; i < n; ++i) {
-    const int x0 = kMargin + i * (left + panel_w + gap) + left;
-    const cv::Rect area(x0 + (panel_w - shown[i].cols) / 2, top, shown[i].cols, shown[i].rows);
+    const int x0 = kMargin + (i % cols) * (left + panel_w + gap) + left;
+    const int y0 = top + (i / cols) * row_h;
+    const cv::Rect area(x0 + (panel_w - shown[i].cols) / 2, y0, shown[i].cols, shown[i].rows);
     shown[i].copyTo(img(area));
-    plot::text(img, panels[i].title, {area.x, top - 8}, Font{0.5, 1});
+    plot::text(img, panels[i].title, {area.x, y0 - 8}, Font{0.5, 1});
     Frame f = worldFrame(panels[i].costmap, maps[i], area);
     drawWorldPaths(img, f, panels[i].paths, false);
     drawMarkers(img, f, panels[i].markers);
     f.draw(img, "x [m]", "y [m]");
   }
-  plot::drawLegend(img, {kMargin, top + tallest + 56}, kWidth - 2 * kMargin, key);
+  plot::drawLegend(img, {kMargin, top + rows * row_h - 30}, kWidth - 2 * kMargin, key);
   return plot::encodePng(img);
 }
 
