@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "common/error.hpp"
-#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::report {
@@ -21,14 +21,7 @@ std::string writeText(const std::string& path, const std::string& text) {
   return path;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using test::errorOf;
 
 //! crossing: layer_off aborts 2 of 4, layer_on reaches all; rock_grass: `clear` hits the hidden
 //! rock once, `respect` never. Every goal has RTF 40.

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "runner/report/analysis.hpp"
-#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::report {

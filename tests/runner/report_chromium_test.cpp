@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "runner/report/report.hpp"
-#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::report {

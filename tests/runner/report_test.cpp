@@ -10,7 +10,7 @@
 
 #include "common/error.hpp"
 #include "runner/scenario.hpp"
-#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::report {

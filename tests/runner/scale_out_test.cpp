@@ -13,7 +13,7 @@
 #include "runner/report/check.hpp"
 #include "runner/report/result_set.hpp"
 #include "runner/suite.hpp"
-#include "tests/runner/support/run_command.hpp"
+#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::runner {
@@ -25,14 +25,7 @@ using test::slurp;
 
 const std::string kSuite = "tests/runner/fixtures/suite_a";  // 5 (scenario, seed) pairs, 12 runs
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using test::errorOf;
 
 //! runs.jsonl as sorted lines: shards finish in any order, the set of records is what counts.
 std::vector<std::string> sortedLines(const std::string& path) {

@@ -1,14 +1,18 @@
 #pragma once
 
-// Runs a shell command for the CLI tests and captures its exit code, stdout and stderr.
+// Small helpers of the runner tests: run a command and capture its output, read a file, the
+// message of a UserError.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+
+#include "common/error.hpp"
 
 namespace ob::test {
 
@@ -38,6 +42,16 @@ inline CommandResult runCommand(const std::string& command) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+//! The message of the UserError `f` throws, or "<no error>".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "<no error>";
 }
 
 }  // namespace ob::test
