@@ -1,7 +1,11 @@
 #include "pipeline/costmap/costmap_2d.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+
+#include "pipeline/costmap/grid_shift.hpp"
 
 namespace ob::costmap {
 
@@ -23,21 +27,36 @@ void Costmap2D::resizeMap(unsigned int size_x, unsigned int size_y, double resol
 }
 
 bool Costmap2D::worldToMap(double wx, double wy, unsigned int& mx, unsigned int& my) const {
-  if (wx < origin_x_ || wy < origin_y_) return false;
+  // Written so that NaN coordinates fail every comparison and are rejected.
+  if (!(wx >= origin_x_ && wy >= origin_y_)) return false;
   const double fx = (wx - origin_x_) / resolution_;
   const double fy = (wy - origin_y_) / resolution_;
-  if (fx >= size_x_ || fy >= size_y_) return false;
+  if (!(fx < size_x_ && fy < size_y_)) return false;
   mx = static_cast<unsigned int>(fx);
   my = static_cast<unsigned int>(fy);
   return mx < size_x_ && my < size_y_;
 }
 
+namespace {
+
+//! floor(v) as an int, saturated to the int range (a cast of an out-of-range double is undefined).
+int floorToInt(double v) {
+  constexpr double kMin = static_cast<double>(std::numeric_limits<int>::min());
+  constexpr double kMax = static_cast<double>(std::numeric_limits<int>::max());
+  if (!(v > kMin)) return std::numeric_limits<int>::min();  // also NaN
+  if (v >= kMax) return std::numeric_limits<int>::max();
+  return static_cast<int>(std::floor(v));
+}
+
+}  // namespace
+
 void Costmap2D::worldToMapNoBounds(double wx, double wy, int& mx, int& my) const {
-  mx = static_cast<int>(std::floor((wx - origin_x_) / resolution_));
-  my = static_cast<int>(std::floor((wy - origin_y_) / resolution_));
+  mx = floorToInt((wx - origin_x_) / resolution_);
+  my = floorToInt((wy - origin_y_) / resolution_);
 }
 
 void Costmap2D::worldToMapEnforceBounds(double wx, double wy, int& mx, int& my) const {
+  // Bounds of an empty update are +-DBL_MAX: clamp before converting to int.
   worldToMapNoBounds(wx, wy, mx, my);
   mx = std::clamp(mx, 0, static_cast<int>(size_x_) - 1);
   my = std::clamp(my, 0, static_cast<int>(size_y_) - 1);
@@ -55,26 +74,11 @@ void Costmap2D::resetMapToValue(unsigned int x0, unsigned int y0, unsigned int x
 
 void Costmap2D::updateOrigin(double new_origin_x, double new_origin_y) {
   // Move by a whole number of cells so that cells keep their meaning.
-  const int cell_ox = static_cast<int>(std::floor((new_origin_x - origin_x_) / resolution_));
-  const int cell_oy = static_cast<int>(std::floor((new_origin_y - origin_y_) / resolution_));
-  if (cell_ox == 0 && cell_oy == 0) return;
-  const double new_grid_ox = origin_x_ + cell_ox * resolution_;
-  const double new_grid_oy = origin_y_ + cell_oy * resolution_;
-
-  const int sx = static_cast<int>(size_x_), sy = static_cast<int>(size_y_);
-  // Overlap of the old and the new window, in old-map cells.
-  const int lower_x = std::clamp(cell_ox, 0, sx), lower_y = std::clamp(cell_oy, 0, sy);
-  const int upper_x = std::clamp(cell_ox + sx, 0, sx), upper_y = std::clamp(cell_oy + sy, 0, sy);
-
-  std::vector<std::uint8_t> next(costmap_.size(), default_value_);
-  for (int y = lower_y; y < upper_y; ++y) {
-    const int ny = y - cell_oy;
-    std::copy_n(costmap_.begin() + static_cast<std::ptrdiff_t>(y) * sx + lower_x, upper_x - lower_x,
-                next.begin() + static_cast<std::ptrdiff_t>(ny) * sx + (lower_x - cell_ox));
-  }
-  costmap_.swap(next);
-  origin_x_ = new_grid_ox;
-  origin_y_ = new_grid_oy;
+  const GridShift shift = computeGridShift(origin_x_, origin_y_, resolution_, new_origin_x, new_origin_y);
+  if (shift.none()) return;
+  shiftCells(costmap_, size_x_, size_y_, shift, default_value_);
+  origin_x_ = shift.new_origin_x;
+  origin_y_ = shift.new_origin_y;
 }
 
 unsigned int Costmap2D::cellDistance(double world_dist) const {

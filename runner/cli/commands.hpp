@@ -5,5 +5,6 @@
 namespace ob::cli {
 
 // Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
+void addCostmapCommand(CommandRegistry& registry);
 
 }  // namespace ob::cli

@@ -1,0 +1,25 @@
+# The costmap library (Nav2 semantics): Costmap2D, the layered costmap and its layers, the
+# map_server loader/saver and the costmap exports. OpenCV (image codecs) stays in map_io.cpp and
+# costmap_export.cpp.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+target_sources(ob_pipeline PRIVATE
+  costmap_layer.cpp
+  costmap_export.cpp
+  costmap_stack.cpp
+  inflation_layer.cpp
+  laser_projection.cpp
+  layer.cpp
+  layer_factory.cpp
+  layered_costmap.cpp
+  map_io.cpp
+  observation_buffer.cpp
+  obstacle_layer.cpp
+  params_util.cpp
+  static_layer.cpp
+  traversability_layer.cpp
+  scan_file.cpp
+  voxel_grid.cpp
+  voxel_layer.cpp)
+target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)

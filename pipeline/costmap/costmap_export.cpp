@@ -1,0 +1,102 @@
+#include "pipeline/costmap/costmap_export.hpp"
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "common/atomic_file.hpp"
+
+namespace ob::costmap {
+
+const std::array<std::int8_t, 256>& costTranslationTable() {
+  static const std::array<std::int8_t, 256> table = [] {
+    std::array<std::int8_t, 256> t{};
+    t[FREE_SPACE] = 0;
+    t[INSCRIBED_INFLATED_OBSTACLE] = 99;
+    t[LETHAL_OBSTACLE] = 100;
+    t[NO_INFORMATION] = -1;
+    // Regular costs 1..252 scale to 1..98.
+    for (int i = 1; i < INSCRIBED_INFLATED_OBSTACLE; ++i)
+      t[i] = static_cast<std::int8_t>(1 + (97 * (i - 1)) / 251);
+    return t;
+  }();
+  return table;
+}
+
+OccupancyGrid costmapToOccupancyGrid(const Costmap2D& costmap, const std::string& frame_id,
+                                     msgs::Time stamp) {
+  OccupancyGrid grid;
+  grid.header.frame_id = frame_id;
+  grid.header.stamp = stamp;
+  grid.resolution = static_cast<float>(costmap.getResolution());
+  grid.width = costmap.getSizeInCellsX();
+  grid.height = costmap.getSizeInCellsY();
+  // Costmap2DPublisher: centre of cell (0, 0) minus half a cell, i.e. the costmap's origin.
+  double wx = 0, wy = 0;
+  costmap.mapToWorld(0, 0, wx, wy);
+  grid.origin.position = {wx - costmap.getResolution() / 2, wy - costmap.getResolution() / 2, 0.0};
+  const auto& table = costTranslationTable();
+  grid.data.resize(costmap.data().size());
+  for (std::size_t i = 0; i < grid.data.size(); ++i) grid.data[i] = table[costmap.data()[i]];
+  return grid;
+}
+
+const std::array<Rgb, 256>& costmapPalette() {
+  static const std::array<Rgb, 256> palette = [] {
+    std::array<Rgb, 256> p{};
+    p[0] = {255, 255, 255};  // free: transparent in RViz, white here
+    for (int i = 1; i <= 98; ++i) {
+      const auto v = static_cast<std::uint8_t>((255 * i) / 100);
+      p[i] = {v, 0, static_cast<std::uint8_t>(255 - v)};
+    }
+    p[99] = {0, 255, 255};                                // inscribed: cyan
+    p[100] = {255, 0, 255};                               // lethal: purple
+    for (int i = 101; i <= 127; ++i) p[i] = {0, 255, 0};  // illegal positive values: green
+    for (int i = 128; i <= 254; ++i) {                    // illegal negative values: red to yellow
+      p[i] = {255, static_cast<std::uint8_t>((255 * (i - 128)) / (254 - 128)), 0};
+    }
+    p[255] = {0x70, 0x89, 0x86};  // -1, unknown
+    return p;
+  }();
+  return palette;
+}
+
+std::string encodeCostmapPng(const Costmap2D& costmap) {
+  const int rows = static_cast<int>(costmap.getSizeInCellsY()),
+            cols = static_cast<int>(costmap.getSizeInCellsX());
+  if (rows == 0 || cols == 0) throw std::invalid_argument("encodeCostmapPng: empty costmap");
+  const auto& table = costTranslationTable();
+  const auto& palette = costmapPalette();
+  cv::Mat image(rows, cols, CV_8UC3);
+  for (int y = 0; y < rows; ++y) {
+    const unsigned int my = static_cast<unsigned>(rows - 1 - y);
+    auto* row = image.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < cols; ++x) {
+      const Rgb c = palette[static_cast<std::uint8_t>(table[costmap.getCost(static_cast<unsigned>(x), my)])];
+      row[x] = cv::Vec3b(c.b, c.g, c.r);  // OpenCV stores BGR
+    }
+  }
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes))
+    throw std::runtime_error("encodeCostmapPng: OpenCV cannot encode png");
+  return std::string(bytes.begin(), bytes.end());
+}
+
+EncodedMap encodeCostmapAsMap(const Costmap2D& costmap, const std::string& frame_id,
+                              const MapSaveParameters& save_parameters) {
+  return encodeMap(costmapToOccupancyGrid(costmap, frame_id), save_parameters);
+}
+
+void writeCostmapFiles(const Costmap2D& costmap, const std::string& frame_id, const std::string& dir) {
+  MapSaveParameters sp;
+  sp.map_file_name = (std::filesystem::path(dir) / "costmap").string();
+  const EncodedMap map = encodeCostmapAsMap(costmap, frame_id, sp);
+  const std::string png = encodeCostmapPng(costmap);
+  ob::writeFileAtomic(map.image_path, map.image_bytes);
+  ob::writeFileAtomic(map.yaml_path, map.yaml_text);
+  ob::writeFileAtomic((std::filesystem::path(dir) / "costmap.png").string(), png);
+}
+
+}  // namespace ob::costmap

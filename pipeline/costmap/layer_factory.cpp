@@ -1,0 +1,65 @@
+#include "pipeline/costmap/layer_factory.hpp"
+
+#include "pipeline/costmap/inflation_layer.hpp"
+#include "pipeline/costmap/obstacle_layer.hpp"
+#include "pipeline/costmap/static_layer.hpp"
+#include "pipeline/costmap/traversability_layer.hpp"
+#include "pipeline/costmap/voxel_layer.hpp"
+
+namespace ob::costmap {
+
+LayerFactory& LayerFactory::instance() {
+  static LayerFactory factory;
+  return factory;
+}
+
+LayerFactory::LayerFactory() {
+  registerType(kStaticLayerType, [](const ob::YamlParams& layer, const ob::YamlParams& costmap) {
+    return std::make_unique<StaticLayer>(StaticLayerConfig::fromParams(layer, costmap));
+  });
+  registerType(kObstacleLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+    return std::make_unique<ObstacleLayer>(ObstacleLayerConfig::fromParams(layer));
+  });
+  registerType(kVoxelLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+    return std::make_unique<VoxelLayer>(VoxelLayerConfig::fromParams(layer));
+  });
+  registerType(kInflationLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+    return std::make_unique<InflationLayer>(InflationLayerConfig::fromParams(layer));
+  });
+  registerType(kTraversabilityLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+    return std::make_unique<TraversabilityLayer>(TraversabilityLayerConfig::fromParams(layer));
+  });
+}
+
+void LayerFactory::registerType(const std::string& type, Maker maker) { makers_[type] = std::move(maker); }
+
+std::vector<std::string> LayerFactory::types() const {
+  std::vector<std::string> out;
+  for (const auto& [type, maker] : makers_) out.push_back(type);
+  return out;
+}
+
+std::string LayerFactory::typeOf(const ob::YamlParams& costmap, const std::string& plugin_name,
+                                 const std::string& default_type) const {
+  const ob::YamlParams section = costmap.child(plugin_name);
+  if (!section.has("plugin") && !default_type.empty()) return default_type;
+  if (!section.has("plugin")) {
+    throw ob::UserError(costmap.file() + ":" + std::to_string(costmap.line(plugin_name)) + ": " +
+                        section.keyPath("plugin") + ": missing key (expected the plugin type, one of: " +
+                        [&] {
+                          std::string list;
+                          for (const auto& t : types()) list += (list.empty() ? "" : ", ") + t;
+                          return list;
+                        }() +
+                        ")");
+  }
+  return section.getChoice("plugin", "", types());
+}
+
+std::unique_ptr<Layer> LayerFactory::create(const ob::YamlParams& costmap, const std::string& plugin_name,
+                                            const std::string& default_type) const {
+  const std::string type = typeOf(costmap, plugin_name, default_type);
+  return makers_.at(type)(costmap.child(plugin_name), costmap);
+}
+
+}  // namespace ob::costmap

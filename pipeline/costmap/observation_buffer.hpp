@@ -1,0 +1,102 @@
+#pragma once
+
+#include <list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/yaml_params.hpp"
+#include "pipeline/msgs/geometry.hpp"
+#include "pipeline/msgs/point_cloud.hpp"
+#include "pipeline/msgs/time.hpp"
+
+namespace ob::costmap {
+
+//! The message type of an observation source (`data_type`).
+enum class SourceDataType { LaserScan, PointCloud2 };
+
+//! One entry of a layer's `observation_sources` — the per-source parameters of Nav2's
+//! ObstacleLayer, with its defaults. Ranges are distances from the sensor origin.
+struct ObservationSourceConfig {
+  std::string name;   // the source's name in `observation_sources`
+  std::string topic;  // normalised (no leading '/'); default: the source name
+  SourceDataType data_type = SourceDataType::LaserScan;
+  double observation_persistence = 0.0;  // [s] keep observations this long; 0 = only the latest
+  double expected_update_rate = 0.0;     // [s] max time between messages before the layer is
+                                         // not current; 0 = never stale (Nav2: a period, not a rate)
+  double min_obstacle_height = 0.0;      // [m], global frame: points below are dropped on arrival
+  double max_obstacle_height = 0.0;      // [m], global frame: points above are dropped on arrival.
+                                         // Nav2's default 0.0 keeps only points at z = 0; set it.
+  bool inf_is_valid = false;             // LaserScan: +inf means "free up to range_max"
+  bool marking = true;
+  bool clearing = false;
+  double obstacle_max_range = 2.5;  // [m]
+  double obstacle_min_range = 0.0;  // [m]
+  double raytrace_max_range = 3.0;  // [m]
+  double raytrace_min_range = 0.0;  // [m]
+
+  //! Reads source `source_name` from a layer's parameters (`layer.<source_name>.*`); absent keys
+  //! take their value from `defaults` (Nav2's unless a layer has its own). Wrong types, negative
+  //! times or ranges and an unknown data_type are UserErrors naming file, line and key.
+  static ObservationSourceConfig fromParams(const ob::YamlParams& layer_params,
+                                            const std::string& source_name,
+                                            const ObservationSourceConfig& defaults);
+  //! The same with Nav2's defaults.
+  static ObservationSourceConfig fromParams(const ob::YamlParams& layer_params,
+                                            const std::string& source_name);
+  //! Throws UserError naming the field when a value is out of range (for configs built in code).
+  void validate() const;
+};
+
+//! Reads `key` ("a b c": source names, space-separated as in Nav2's observation_sources) and each
+//! source's section.
+std::vector<ObservationSourceConfig> readObservationSources(const ob::YamlParams& layer_params,
+                                                            const std::string& key = "observation_sources",
+                                                            const ObservationSourceConfig& defaults = {});
+
+//! A buffered observation: a cloud in the global frame and where it was seen from
+//! (nav2_costmap_2d::Observation).
+struct Observation {
+  msgs::Point origin;                                       // [m], sensor origin, global frame
+  std::shared_ptr<const std::vector<msgs::Point32>> cloud;  // [m], global frame, finite points
+  msgs::Time stamp;
+  double obstacle_max_range = 2.5;  // [m]
+  double obstacle_min_range = 0.0;  // [m]
+  double raytrace_max_range = 3.0;  // [m]
+  double raytrace_min_range = 0.0;  // [m]
+};
+
+//! The observations of one source over its persistence window —
+//! nav2_costmap_2d::ObservationBuffer. Clouds arrive in the global frame (the caller transformed
+//! them); points outside [min_obstacle_height, max_obstacle_height] and non-finite points are
+//! dropped on arrival. Time is the simulation time: a message counts as received at its stamp.
+class ObservationBuffer {
+ public:
+  explicit ObservationBuffer(ObservationSourceConfig config);
+
+  //! Buffers a cloud (global frame) seen from `origin`; stamp = cloud.header.stamp.
+  void bufferCloud(const msgs::PointCloud& cloud_in_global, const msgs::Point& origin);
+  //! Same for points already in a vector (e.g. a projected laser scan).
+  void bufferPoints(const std::vector<msgs::Point32>& points_in_global, const msgs::Point& origin,
+                    msgs::Time stamp);
+
+  //! Appends the observations still within the persistence window at `now`.
+  void getObservations(msgs::Time now, std::vector<Observation>& observations);
+  //! False when expected_update_rate > 0 and no message arrived within it before `now`.
+  bool isCurrent(msgs::Time now);
+  //! Treats `now` as the last update (Nav2 does this on activation and on reset).
+  void resetLastUpdated(msgs::Time now) { last_updated_ = now; }
+
+  const ObservationSourceConfig& config() const { return config_; }
+
+ private:
+  void purgeStaleObservations(msgs::Time now);
+
+  ObservationSourceConfig config_;
+  std::list<Observation> observation_list_;  // newest first
+  std::optional<msgs::Time> last_updated_;   // unset until the first message or query
+  bool warned_stale_ = false;
+};
+
+}  // namespace ob::costmap

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/yaml_params.hpp"
+
+namespace ob::costmap {
+
+//! Logs a warning `FILE:LINE: KEY: unknown parameter, ignored` for every key of `params` that
+//! nobody read — except those in `no_effect`: Nav2 parameters that mean nothing without ROS
+//! (publishers, QoS, tf tolerances), which are accepted silently.
+void warnUnusedKeys(const ob::YamlParams& params, const std::vector<std::string>& no_effect = {});
+
+}  // namespace ob::costmap

@@ -1,0 +1,118 @@
+// orchard-bench costmap: builds one costmap from a map_server map and a Nav2 params file (and,
+// optionally, one laser scan) and writes it as a map_server map (PGM + YAML) and a colour PNG.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "common/error.hpp"
+#include "common/yaml_params.hpp"
+#include "pipeline/costmap/costmap_export.hpp"
+#include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/costmap/map_io.hpp"
+#include "pipeline/costmap/scan_file.hpp"
+#include "pipeline/costmap/static_layer.hpp"
+#include "runner/cli/commands.hpp"
+
+namespace ob::cli {
+namespace {
+
+struct CostmapOptions {
+  std::string map;
+  std::string params;
+  std::string scan;
+  std::string node = "global_costmap";
+  std::string pose;
+  std::string out;
+};
+
+//! "x,y,yaw" [m, m, rad].
+msgs::Pose2D parsePose(const std::string& text) {
+  std::istringstream in(text);
+  msgs::Pose2D pose;
+  char c1 = 0, c2 = 0;
+  if (!(in >> pose.x >> c1 >> pose.y >> c2 >> pose.theta) || c1 != ',' || c2 != ',' ||
+      !(in >> std::ws).eof() || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
+      !std::isfinite(pose.theta)) {
+    throw ob::UserError("--pose: expected X,Y,YAW [m, m, rad], got \"" + text + "\"");
+  }
+  return pose;
+}
+
+int runCostmap(const CostmapOptions& o) {
+  using namespace ob::costmap;
+  const ob::YamlParams params = ob::YamlParams::loadFile(o.params);
+  CostmapStackOptions stack_options;
+  stack_options.ensure_static_layer = true;
+  CostmapStack stack = CostmapStack::fromParams(params, o.node, stack_options);
+
+  OccupancyGrid map = loadMapFromYaml(o.map);
+  // A map file has no frame of its own: it is taken to be in the costmap's global frame.
+  map.header.frame_id = stack.getGlobalFrameID();
+  std::set<std::string> map_topics;
+  for (const auto& plugin : stack.layered().getPlugins()) {
+    if (const auto* s = dynamic_cast<const StaticLayer*>(plugin.get())) map_topics.insert(s->mapTopic());
+  }
+  for (const auto& topic : map_topics) stack.addMap(topic, map);
+
+  // The robot: --pose, else the scan file's, else the map's centre.
+  msgs::Pose2D robot{map.origin.position.x + map.width * map.resolution / 2.0,
+                     map.origin.position.y + map.height * map.resolution / 2.0, 0.0};
+  msgs::Time now;
+  if (!o.scan.empty()) {
+    const ScanFile scan = loadScanFile(o.scan);
+    robot = scan.robot_pose.value_or(msgs::Pose2D{scan.laser_in_global.translation.x,
+                                                  scan.laser_in_global.translation.y,
+                                                  scan.laser_in_global.rotation.yaw()});
+    now = scan.scan.header.stamp;
+    stack.addLaserScan(scan.topic, scan.scan, scan.laser_in_global);
+  }
+  if (!o.pose.empty()) robot = parsePose(o.pose);
+  stack.updateMap(robot, now);
+
+  const Costmap2D& costmap = stack.getCostmap();
+  writeCostmapFiles(costmap, stack.getGlobalFrameID(), o.out);
+
+  std::size_t lethal = 0, inscribed = 0, unknown = 0, free = 0;
+  for (std::uint8_t c : costmap.data()) {
+    lethal += c == LETHAL_OBSTACLE;
+    inscribed += c == INSCRIBED_INFLATED_OBSTACLE;
+    unknown += c == NO_INFORMATION;
+    free += c == FREE_SPACE;
+  }
+  std::cout << "costmap " << o.node << ": " << costmap.getSizeInCellsX() << " x " << costmap.getSizeInCellsY()
+            << " cells at " << costmap.getResolution() << " m/cell in frame " << stack.getGlobalFrameID()
+            << ", origin (" << costmap.getOriginX() << ", " << costmap.getOriginY() << "); " << lethal
+            << " lethal, " << inscribed << " inscribed, " << unknown << " unknown, " << free
+            << " free cells\n"
+            << "wrote " << o.out << "/costmap.pgm, costmap.yaml, costmap.png\n";
+  return 0;
+}
+
+}  // namespace
+
+void addCostmapCommand(CommandRegistry& registry) {
+  auto o = std::make_shared<CostmapOptions>();
+  CLI::App* sub =
+      registry.add("costmap",
+                   "build a costmap from a map_server map and a Nav2 params file (optionally a laser "
+                   "scan) and write it as costmap.pgm/.yaml (map_server format) and costmap.png",
+                   [o] { return runCostmap(*o); });
+  sub->add_option("--map", o->map, "map_server map YAML (its image: PGM or PNG)")->required();
+  sub->add_option("--params", o->params, "Nav2 params YAML (<node>: <node>: ros__parameters: ...)")
+      ->required();
+  sub->add_option("--scan", o->scan, "laser scan file (YAML/JSON, see docs/costmap.md) fed to the layers");
+  sub->add_option("--node", o->node, "costmap node in the params file (default: global_costmap)");
+  sub->add_option("--pose", o->pose,
+                  "robot pose X,Y,YAW [m, m, rad] in the global frame (default: the scan's "
+                  "robot/laser pose, else the map's centre)");
+  sub->add_option("--out", o->out, "output folder")->required();
+}
+
+}  // namespace ob::cli
