@@ -1,5 +1,8 @@
 if(OB_BUILD_TESTS)
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
   ob_add_gtest(costmap_test
     SOURCES costmap_2d_test.cpp footprint_test.cpp
+            costmap_layer_test.cpp layered_costmap_test.cpp obstacle_layer_test.cpp laser_projection_test.cpp
+            voxel_layer_test.cpp inflation_layer_test.cpp
     LIBS ob_pipeline)
 endif()
