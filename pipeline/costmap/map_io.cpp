@@ -39,6 +39,7 @@ MapLoadParameters loadMapYaml(const std::string& yaml_filename) {
     image = (std::filesystem::path(yaml_filename).parent_path() / image).lexically_normal().string();
   }
   lp.image_file_name = image;
+  lp.image_line = p.line("image");
   lp.resolution = p.require<double>("resolution");
   if (!(lp.resolution > 0.0)) p.fail("resolution", "a number > 0 [m/pixel]");
   if (!p.has("origin")) p.fail("origin", "a list of 3 numbers [x, y, yaw] (missing)");
@@ -63,20 +64,19 @@ MapLoadParameters loadMapYaml(const std::string& yaml_filename) {
   return lp;
 }
 
-namespace {
-
-std::string describeImage(const std::string& path) { return "'" + path + "'"; }
-
-}  // namespace
-
 OccupancyGrid loadMapFromFile(const MapLoadParameters& lp, const std::string& yaml_filename) {
-  const cv::Mat img = cv::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
-  if (img.empty()) {
-    throw ob::UserError((yaml_filename.empty() ? lp.image_file_name : yaml_filename) +
-                        ": image: cannot read image " + describeImage(lp.image_file_name));
+  const std::string where = yaml_filename.empty()
+                                ? lp.image_file_name
+                                : yaml_filename + ":" + std::to_string(lp.image_line) + ": image";
+  // Checked first: OpenCV would print its own warning for a missing file.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(lp.image_file_name, ec)) {
+    throw ob::UserError(where + ": no such image file '" + lp.image_file_name + "'");
   }
+  const cv::Mat img = cv::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw ob::UserError(where + ": cannot decode image '" + lp.image_file_name + "'");
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
-    throw ob::UserError(lp.image_file_name + ": expected an 8- or 16-bit image");
+    throw ob::UserError(where + ": expected an 8- or 16-bit image, '" + lp.image_file_name + "' is not");
   }
   const int channels = img.channels();
   const bool has_alpha = channels == 2 || channels == 4;

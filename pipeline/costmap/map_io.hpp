@@ -22,6 +22,7 @@ struct MapLoadParameters {
   double occupied_thresh = 0.0;    // occupancy probability at or above which it is occupied
   MapMode mode = MapMode::Trinary;
   bool negate = false;  // white = occupied instead of black = occupied
+  int image_line = 0;   // line of `image:` in the YAML, for messages
 };
 
 //! Reads a map YAML. `image`, `resolution`, `origin` (3 numbers), `free_thresh`,

@@ -114,14 +114,15 @@ void TraversabilityLayer::onInitialize() {
 void TraversabilityLayer::matchSize() {
   CostmapLayer::matchSize();
   const std::size_t n = static_cast<std::size_t>(getSizeInCellsX()) * getSizeInCellsY();
-  last_seen_ns_.assign(n, 0);
+  last_seen_ns_.assign(n, std::numeric_limits<std::int64_t>::min());
+  newest_stamp_ns_.assign(n, 0);
   point_counts_.assign(n, 0);
   evidence_.assign(n, 0);
 }
 
 void TraversabilityLayer::reset() {
   resetMap();
-  std::fill(last_seen_ns_.begin(), last_seen_ns_.end(), 0);
+  std::fill(last_seen_ns_.begin(), last_seen_ns_.end(), std::numeric_limits<std::int64_t>::min());
   for (auto& b : traversable_buffers_) b->resetLastUpdated(now());
   for (auto& b : obstacle_buffers_) b->resetLastUpdated(now());
   last_modified_.clear();
@@ -170,9 +171,9 @@ void TraversabilityLayer::onPointCloud(const std::string& topic, const msgs::Poi
   route(logPrefix(), obstacle_buffers_, topic, SourceDataType::PointCloud2, buffer);
 }
 
-std::vector<unsigned int> TraversabilityLayer::cellsWithPoints(const std::vector<Observation>& observations,
-                                                               unsigned int min_points, bool lidar_evidence) {
-  std::vector<unsigned int> cells;
+std::vector<TraversabilityLayer::SeenCell> TraversabilityLayer::cellsWithPoints(
+    const std::vector<Observation>& observations, unsigned int min_points, bool lidar_evidence) {
+  std::vector<SeenCell> cells;
   std::vector<unsigned int> counted;  // cells whose counter is non-zero, to reset it afterwards
   for (const auto& obs : observations) {
     const double sq_max = obs.obstacle_max_range * obs.obstacle_max_range;
@@ -186,12 +187,18 @@ std::vector<unsigned int> TraversabilityLayer::cellsWithPoints(const std::vector
       if (!worldToMap(p.x, p.y, mx, my)) continue;
       const unsigned int index = getIndex(mx, my);
       std::uint16_t& count = point_counts_[index];
-      if (count == 0) counted.push_back(index);
+      if (count == 0) {
+        counted.push_back(index);
+        newest_stamp_ns_[index] = obs.stamp.ns;
+      }
+      newest_stamp_ns_[index] = std::max(newest_stamp_ns_[index], obs.stamp.ns);
       if (count < std::numeric_limits<std::uint16_t>::max()) ++count;
-      if (count == min_points) cells.push_back(index);
     }
   }
-  for (unsigned int index : counted) point_counts_[index] = 0;
+  for (unsigned int index : counted) {
+    if (point_counts_[index] >= min_points) cells.push_back({index, newest_stamp_ns_[index]});
+    point_counts_[index] = 0;
+  }
   return cells;
 }
 
@@ -218,7 +225,8 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
                  new_origin_y = robot_y - getSizeInMetersY() / 2;
     const GridShift shift =
         computeGridShift(getOriginX(), getOriginY(), getResolution(), new_origin_x, new_origin_y);
-    shiftCells(last_seen_ns_, getSizeInCellsX(), getSizeInCellsY(), shift, std::int64_t{0});
+    shiftCells(last_seen_ns_, getSizeInCellsX(), getSizeInCellsY(), shift,
+               std::numeric_limits<std::int64_t>::min());
     updateOrigin(new_origin_x, new_origin_y);
   }
   if (!enabled_) return;
@@ -240,7 +248,8 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
       b->getObservations(now(), of_source);
       current = b->isCurrent(now()) && current;
       const bool lidar = b->config().data_type == SourceDataType::LaserScan;
-      for (unsigned int index : cellsWithPoints(of_source, 1, lidar)) {
+      for (const SeenCell& cell : cellsWithPoints(of_source, 1, lidar)) {
+        const unsigned int index = cell.index;
         if (evidence_[index]) continue;
         evidence_[index] = 1;
         evidence_cells.push_back(index);
@@ -250,22 +259,27 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
   }
   current_ = current;
 
-  const std::int64_t now_ns = now().ns;
   const auto min_points = static_cast<unsigned int>(config_.min_points_per_cell);
-  for (unsigned int index : cellsWithPoints(traversable, min_points, false)) {
+  const bool decay = config_.clearing_policy == ClearingPolicy::Decay;
+  const std::int64_t now_ns = now().ns;
+  const std::int64_t expiry_ns = msgs::Duration::fromSeconds(config_.expiry_time).ns;
+  for (const SeenCell& cell : cellsWithPoints(traversable, min_points, false)) {
+    const unsigned int index = cell.index;
     if (evidence_[index]) continue;
-    last_seen_ns_[index] = now_ns;
+    if (decay && cell.stamp_ns < now_ns - expiry_ns) continue;  // a stale message clears nothing
+    // Seen when the message was taken, not now: a buffer hands its latest cloud out again and
+    // again until a new one arrives.
+    last_seen_ns_[index] = std::max(last_seen_ns_[index], cell.stamp_ns);
     if (grid[index] == clear_cost_) continue;
     grid[index] = clear_cost_;
     touchCell(index, min_x, min_y, max_x, max_y);
   }
   for (unsigned int index : evidence_cells) evidence_[index] = 0;
 
-  if (config_.clearing_policy == ClearingPolicy::Decay) {
-    const std::int64_t expiry_ns = msgs::Duration::fromSeconds(config_.expiry_time).ns;
+  if (decay) {
     const std::size_t n = last_seen_ns_.size();
     for (std::size_t index = 0; index < n; ++index) {
-      if (grid[index] != NO_INFORMATION && now_ns - last_seen_ns_[index] > expiry_ns) {
+      if (grid[index] != NO_INFORMATION && last_seen_ns_[index] < now_ns - expiry_ns) {
         revoke(static_cast<unsigned>(index), min_x, min_y, max_x, max_y);
       }
     }

@@ -16,8 +16,8 @@ enum class ClearingPolicy {
   Clear,             // the paper's: set it to FREE_SPACE and keep it so
   Reduce,            // set it to reduced_cost (never raise a lower cost) and keep it so
   RespectObstacles,  // clear, except while the cell holds obstacle evidence (revokes a clear)
-  Decay,             // clear, but the cell returns to the underlying cost expiry_time after it
-                     // was last seen traversable
+  Decay,             // clear, but the cell returns to the underlying cost expiry_time after the
+                     // stamp of the last message that saw it traversable
 };
 
 //! "clear", "reduce", "respect_obstacles", "decay".
@@ -98,9 +98,14 @@ class TraversabilityLayer : public CostmapLayer {
   void onInitialize() override;
 
  private:
-  //! Bins the points of `observations` into cells: returns the cells with at least `min_points`.
-  std::vector<unsigned int> cellsWithPoints(const std::vector<Observation>& observations,
-                                            unsigned int min_points, bool lidar_evidence);
+  struct SeenCell {
+    unsigned int index;     // own (= master) cell
+    std::int64_t stamp_ns;  // newest stamp of the observations that hit it
+  };
+  //! Bins the points of `observations` (within their range; LiDAR evidence: above
+  //! max_clear_height only) into cells; returns the cells with at least `min_points`.
+  std::vector<SeenCell> cellsWithPoints(const std::vector<Observation>& observations, unsigned int min_points,
+                                        bool lidar_evidence);
   void revoke(unsigned int index, double* min_x, double* min_y, double* max_x, double* max_y);
   void touchCell(unsigned int index, double* min_x, double* min_y, double* max_x, double* max_y) const;
 
@@ -108,9 +113,10 @@ class TraversabilityLayer : public CostmapLayer {
   std::uint8_t clear_cost_ = FREE_SPACE;  // what a cleared cell gets: FREE_SPACE or reduced_cost
   std::vector<std::unique_ptr<ObservationBuffer>> traversable_buffers_;
   std::vector<std::unique_ptr<ObservationBuffer>> obstacle_buffers_;
-  std::vector<std::int64_t> last_seen_ns_;   // per own cell: when it was last seen traversable [ns]
-  std::vector<std::uint16_t> point_counts_;  // scratch: points per cell in this update
-  std::vector<std::uint8_t> evidence_;       // scratch: obstacle evidence per cell in this update
+  std::vector<std::int64_t> last_seen_ns_;     // per own cell: stamp it was last seen traversable [ns]
+  std::vector<std::int64_t> newest_stamp_ns_;  // scratch: newest stamp per cell in this update
+  std::vector<std::uint16_t> point_counts_;    // scratch: points per cell in this update
+  std::vector<std::uint8_t> evidence_;         // scratch: obstacle evidence per cell in this update
   std::vector<unsigned int> last_modified_;
   bool rolling_window_ = false;
 };

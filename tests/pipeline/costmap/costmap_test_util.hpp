@@ -97,6 +97,12 @@ class PaintLayer : public costmap::CostmapLayer {
   void updateCosts(costmap::Costmap2D& master, int min_i, int min_j, int max_i, int max_j) override {
     updateWithMax(master, min_i, min_j, max_i, max_j);
   }
+  //! Keeps the painted art across resizes of the master (when it still fits).
+  void matchSize() override {
+    CostmapLayer::matchSize();
+    const auto rows = splitRows(art_);
+    if (!rows.empty() && rows.size() == getSizeInCellsY() && rows[0].size() == getSizeInCellsX()) paint(art_);
+  }
   //! Replaces the painted grid (same size as the master).
   void paint(const std::string& art) {
     const costmap::Costmap2D src = fromAscii(art, getResolution(), getOriginX(), getOriginY());
@@ -117,7 +123,6 @@ class PaintLayer : public costmap::CostmapLayer {
     current_ = true;
     setDefaultValue(costmap::NO_INFORMATION);
     matchSize();
-    if (!art_.empty()) paint(art_);
   }
 
  private:
