@@ -16,8 +16,6 @@ namespace ob::costmap {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::max();
-
 //! Costmap2DROS parameters that mean nothing without ROS (publishing, tf, sim time) or that
 //! only a layer reads (when that layer is absent); accepted without a warning.
 const std::vector<std::string> kNoEffectParams = {"publish_frequency",
@@ -57,7 +55,7 @@ CostmapStackConfig CostmapStackConfig::fromParams(const ob::YamlParams& p) {
   c.origin_y = p.get("origin_y", c.origin_y);
   c.rolling_window = p.get("rolling_window", c.rolling_window);
   c.track_unknown_space = p.get("track_unknown_space", c.track_unknown_space);
-  c.update_frequency = p.getInRange("update_frequency", c.update_frequency, 0.0, kInf);
+  c.update_frequency = getNonNegative(p, "update_frequency", c.update_frequency);
   c.footprint = p.get("footprint", c.footprint);
   if (c.footprint != "" && c.footprint != "[]") {
     Footprint fp;
@@ -65,7 +63,7 @@ CostmapStackConfig CostmapStackConfig::fromParams(const ob::YamlParams& p) {
       p.fail("footprint", "a polygon \"[[x0, y0], [x1, y1], [x2, y2], ...]\" with at least 3 points");
     }
   }
-  c.robot_radius = p.getInRange("robot_radius", c.robot_radius, 0.0, kInf);
+  c.robot_radius = getNonNegative(p, "robot_radius", c.robot_radius);
   c.footprint_padding = p.get("footprint_padding", c.footprint_padding);
   c.plugins = p.getList<std::string>("plugins", c.plugins);
   for (std::size_t i = 0; i < c.plugins.size(); ++i) {

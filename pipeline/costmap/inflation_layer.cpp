@@ -14,11 +14,10 @@
 namespace ob::costmap {
 
 InflationLayerConfig InflationLayerConfig::fromParams(const ob::YamlParams& p) {
-  constexpr double kInf = std::numeric_limits<double>::max();
   InflationLayerConfig c;
   c.enabled = p.get("enabled", c.enabled);
-  c.inflation_radius = p.getInRange("inflation_radius", c.inflation_radius, 0.0, kInf);
-  c.cost_scaling_factor = p.getInRange("cost_scaling_factor", c.cost_scaling_factor, 0.0, kInf);
+  c.inflation_radius = getNonNegative(p, "inflation_radius", c.inflation_radius);
+  c.cost_scaling_factor = getNonNegative(p, "cost_scaling_factor", c.cost_scaling_factor);
   c.inflate_unknown = p.get("inflate_unknown", c.inflate_unknown);
   c.inflate_around_unknown = p.get("inflate_around_unknown", c.inflate_around_unknown);
   c.custom_inscribed_radius = p.get("custom_inscribed_radius", c.custom_inscribed_radius);

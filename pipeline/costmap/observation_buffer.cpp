@@ -16,7 +16,6 @@ ObservationSourceConfig ObservationSourceConfig::fromParams(const ob::YamlParams
                                                             const std::string& source_name,
                                                             const ObservationSourceConfig& defaults) {
   const ob::YamlParams p = layer_params.child(source_name);
-  constexpr double kInf = std::numeric_limits<double>::max();
   ObservationSourceConfig c = defaults;
   c.name = source_name;
   c.topic = normalizeTopic(p.get<std::string>("topic", source_name));
@@ -25,17 +24,17 @@ ObservationSourceConfig ObservationSourceConfig::fromParams(const ob::YamlParams
       p.getChoice("data_type", defaults.data_type == SourceDataType::LaserScan ? "LaserScan" : "PointCloud2",
                   {"LaserScan", "PointCloud2"});
   c.data_type = data_type == "LaserScan" ? SourceDataType::LaserScan : SourceDataType::PointCloud2;
-  c.observation_persistence = p.getInRange("observation_persistence", c.observation_persistence, 0.0, kInf);
-  c.expected_update_rate = p.getInRange("expected_update_rate", c.expected_update_rate, 0.0, kInf);
+  c.observation_persistence = getNonNegative(p, "observation_persistence", c.observation_persistence);
+  c.expected_update_rate = getNonNegative(p, "expected_update_rate", c.expected_update_rate);
   c.min_obstacle_height = p.get("min_obstacle_height", c.min_obstacle_height);
   c.max_obstacle_height = p.get("max_obstacle_height", c.max_obstacle_height);
   c.inf_is_valid = p.get("inf_is_valid", c.inf_is_valid);
   c.marking = p.get("marking", c.marking);
   c.clearing = p.get("clearing", c.clearing);
-  c.obstacle_max_range = p.getInRange("obstacle_max_range", c.obstacle_max_range, 0.0, kInf);
-  c.obstacle_min_range = p.getInRange("obstacle_min_range", c.obstacle_min_range, 0.0, kInf);
-  c.raytrace_max_range = p.getInRange("raytrace_max_range", c.raytrace_max_range, 0.0, kInf);
-  c.raytrace_min_range = p.getInRange("raytrace_min_range", c.raytrace_min_range, 0.0, kInf);
+  c.obstacle_max_range = getNonNegative(p, "obstacle_max_range", c.obstacle_max_range);
+  c.obstacle_min_range = getNonNegative(p, "obstacle_min_range", c.obstacle_min_range);
+  c.raytrace_max_range = getNonNegative(p, "raytrace_max_range", c.raytrace_max_range);
+  c.raytrace_min_range = getNonNegative(p, "raytrace_min_range", c.raytrace_min_range);
   // sensor_frame overrides the origin frame in Nav2; here every message comes with its origin.
   warnUnusedKeys(p, {"sensor_frame"});
 

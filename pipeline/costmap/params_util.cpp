@@ -17,4 +17,16 @@ void warnUnusedKeys(const ob::YamlParams& params, const std::vector<std::string>
   }
 }
 
+double getNonNegative(const ob::YamlParams& params, const std::string& key, double fallback) {
+  const double v = params.get(key, fallback);
+  if (!(v >= 0.0)) params.fail(key, "a number >= 0");
+  return v;
+}
+
+double getPositive(const ob::YamlParams& params, const std::string& key, double fallback) {
+  const double v = params.get(key, fallback);
+  if (!(v > 0.0)) params.fail(key, "a number > 0");
+  return v;
+}
+
 }  // namespace ob::costmap

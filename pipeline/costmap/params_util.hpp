@@ -12,4 +12,9 @@ namespace ob::costmap {
 //! (publishers, QoS, tf tolerances), which are accepted silently.
 void warnUnusedKeys(const ob::YamlParams& params, const std::vector<std::string>& no_effect = {});
 
+//! A number >= 0 (a range, a time, a radius); otherwise `FILE:LINE: KEY: expected a number >= 0`.
+double getNonNegative(const ob::YamlParams& params, const std::string& key, double fallback);
+//! A number > 0; otherwise `FILE:LINE: KEY: expected a number > 0`.
+double getPositive(const ob::YamlParams& params, const std::string& key, double fallback);
+
 }  // namespace ob::costmap

@@ -55,8 +55,7 @@ TraversabilityLayerConfig TraversabilityLayerConfig::fromParams(const ob::YamlPa
   }
   c.reduced_cost = p.getInRange("reduced_cost", c.reduced_cost, 0, static_cast<int>(MAX_NON_OBSTACLE));
   c.max_clear_height = p.get("max_clear_height", c.max_clear_height);
-  c.expiry_time = p.get("expiry_time", c.expiry_time);
-  if (!(c.expiry_time > 0.0)) p.fail("expiry_time", "a number > 0");
+  c.expiry_time = getPositive(p, "expiry_time", c.expiry_time);
   c.min_points_per_cell = p.getInRange("min_points_per_cell", c.min_points_per_cell, 1, 65535);
   p.markUsed("plugin");
   warnUnusedKeys(p);

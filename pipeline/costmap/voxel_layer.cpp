@@ -17,8 +17,7 @@ VoxelLayerConfig VoxelLayerConfig::fromParams(const ob::YamlParams& p) {
   c.obstacle = ObstacleLayerConfig::read(p);
   c.z_voxels = p.getInRange("z_voxels", c.z_voxels, 1, static_cast<int>(VoxelGrid::kMaxSizeZ));
   c.origin_z = p.get("origin_z", c.origin_z);
-  c.z_resolution = p.get("z_resolution", c.z_resolution);
-  if (!(c.z_resolution > 0.0)) p.fail("z_resolution", "a number > 0");
+  c.z_resolution = getPositive(p, "z_resolution", c.z_resolution);
   c.unknown_threshold = p.getInRange("unknown_threshold", c.unknown_threshold, 0, 16);
   c.mark_threshold = p.getInRange("mark_threshold", c.mark_threshold, 0, 16);
   warnUnusedKeys(p, {"publish_voxel_map"});
