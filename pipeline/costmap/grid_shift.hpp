@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <vector>
 
 namespace ob::costmap {
@@ -30,23 +31,44 @@ inline GridShift computeGridShift(double origin_x, double origin_y, double resol
 }
 
 //! Moves row-major cells of a size_x × size_y grid by a shift: cells where the old and the new
-//! window overlap keep their value, the rest become `fill`. Used for every per-cell array that
-//! must follow a rolling window (costs, voxel columns, timestamps).
+//! window overlap keep their value, the rest become `fill`. In place (no allocation: a rolling
+//! window moves on most updates). Used for every per-cell array that must follow a rolling
+//! window (costs, voxel columns, timestamps).
 template <class T>
 void shiftCells(std::vector<T>& cells, unsigned int size_x, unsigned int size_y, const GridShift& shift,
                 const T& fill) {
   if (shift.none()) return;
   const int sx = static_cast<int>(size_x), sy = static_cast<int>(size_y);
-  // Overlap of the old and the new window, in old-grid cells.
-  const int lower_x = std::clamp(shift.cells_x, 0, sx), lower_y = std::clamp(shift.cells_y, 0, sy);
-  const int upper_x = std::clamp(shift.cells_x + sx, 0, sx), upper_y = std::clamp(shift.cells_y + sy, 0, sy);
-  std::vector<T> next(cells.size(), fill);
-  for (int y = lower_y; y < upper_y; ++y) {
-    const int ny = y - shift.cells_y;
-    std::copy_n(cells.begin() + static_cast<std::ptrdiff_t>(y) * sx + lower_x, upper_x - lower_x,
-                next.begin() + static_cast<std::ptrdiff_t>(ny) * sx + (lower_x - shift.cells_x));
+  // New cell (x, y) is old cell (x + cells_x, y + cells_y) where that exists.
+  const int dx = shift.cells_x, dy = shift.cells_y;
+  if (std::abs(dx) >= sx || std::abs(dy) >= sy) {
+    std::fill(cells.begin(), cells.end(), fill);
+    return;
   }
-  cells.swap(next);
+  const int x_begin = std::max(0, -dx), x_end = std::min(sx, sx - dx);  // new columns with an old cell
+  auto row = [&](int y) { return cells.begin() + static_cast<std::ptrdiff_t>(y) * sx; };
+  auto move_row = [&](int y) {
+    const int old_y = y + dy;
+    if (old_y < 0 || old_y >= sy) {
+      std::fill(row(y), row(y) + sx, fill);
+      return;
+    }
+    // Within a row the ranges overlap when dy == 0: copy in the direction that is safe.
+    auto src = row(old_y) + (x_begin + dx), dst = row(y) + x_begin;
+    if (dst <= src) {
+      std::copy(src, src + (x_end - x_begin), dst);
+    } else {
+      std::copy_backward(src, src + (x_end - x_begin), dst + (x_end - x_begin));
+    }
+    std::fill(row(y), row(y) + x_begin, fill);
+    std::fill(row(y) + x_end, row(y) + sx, fill);
+  };
+  // Rows read from later rows go first when moving up (dy > 0), last when moving down.
+  if (dy >= 0) {
+    for (int y = 0; y < sy; ++y) move_row(y);
+  } else {
+    for (int y = sy - 1; y >= 0; --y) move_row(y);
+  }
 }
 
 }  // namespace ob::costmap

@@ -106,7 +106,7 @@ void StaticLayer::processMap(const OccupancyGrid& new_map) {
        master->getResolution() != resolution || master->getOriginX() != origin_x ||
        master->getOriginY() != origin_y || !layered_costmap_->isSizeLocked())) {
     // The whole costmap (every layer) takes the map's geometry.
-    spdlog::info("{}resizing costmap to {} x {} at {:g} m/cell", logPrefix(), size_x, size_y, resolution);
+    spdlog::debug("{}resizing costmap to {} x {} at {:g} m/cell", logPrefix(), size_x, size_y, resolution);
     layered_costmap_->resizeMap(size_x, size_y, resolution, origin_x, origin_y, true);
   } else if (getSizeInCellsX() != size_x || getSizeInCellsY() != size_y || getResolution() != resolution ||
              getOriginX() != origin_x || getOriginY() != origin_y) {

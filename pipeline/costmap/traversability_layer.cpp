@@ -174,6 +174,10 @@ std::vector<TraversabilityLayer::SeenCell> TraversabilityLayer::cellsWithPoints(
     const std::vector<Observation>& observations, unsigned int min_points, bool lidar_evidence) {
   std::vector<SeenCell> cells;
   std::vector<unsigned int> counted;  // cells whose counter is non-zero, to reset it afterwards
+  // With one observation every cell has its stamp; only several need the per-cell newest one.
+  const bool track_stamps = observations.size() > 1;
+  const double origin_x = getOriginX(), origin_y = getOriginY(), resolution = getResolution();
+  const double size_x = getSizeInCellsX(), size_y = getSizeInCellsY();
   for (const auto& obs : observations) {
     const double sq_max = obs.obstacle_max_range * obs.obstacle_max_range;
     const double sq_min = obs.obstacle_min_range * obs.obstacle_min_range;
@@ -182,20 +186,24 @@ std::vector<TraversabilityLayer::SeenCell> TraversabilityLayer::cellsWithPoints(
       const double dx = p.x - obs.origin.x, dy = p.y - obs.origin.y, dz = p.z - obs.origin.z;
       const double sq = dx * dx + dy * dy + dz * dz;
       if (sq > sq_max || sq < sq_min) continue;
-      unsigned int mx = 0, my = 0;
-      if (!worldToMap(p.x, p.y, mx, my)) continue;
-      const unsigned int index = getIndex(mx, my);
+      // Costmap2D::worldToMap, inlined: this loop sees every point of every cloud.
+      const double fx = (p.x - origin_x) / resolution, fy = (p.y - origin_y) / resolution;
+      if (!(fx >= 0.0 && fy >= 0.0 && fx < size_x && fy < size_y)) continue;
+      const unsigned int index = getIndex(static_cast<unsigned>(fx), static_cast<unsigned>(fy));
       std::uint16_t& count = point_counts_[index];
       if (count == 0) {
         counted.push_back(index);
+        if (track_stamps) newest_stamp_ns_[index] = obs.stamp.ns;
+      } else if (track_stamps && obs.stamp.ns > newest_stamp_ns_[index]) {
         newest_stamp_ns_[index] = obs.stamp.ns;
       }
-      newest_stamp_ns_[index] = std::max(newest_stamp_ns_[index], obs.stamp.ns);
       if (count < std::numeric_limits<std::uint16_t>::max()) ++count;
     }
   }
   for (unsigned int index : counted) {
-    if (point_counts_[index] >= min_points) cells.push_back({index, newest_stamp_ns_[index]});
+    if (point_counts_[index] >= min_points) {
+      cells.push_back({index, track_stamps ? newest_stamp_ns_[index] : observations.front().stamp.ns});
+    }
     point_counts_[index] = 0;
   }
   return cells;
@@ -228,8 +236,8 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
                std::numeric_limits<std::int64_t>::min());
     updateOrigin(new_origin_x, new_origin_y);
   }
-  if (!enabled_) return;
   useExtraBounds(min_x, min_y, max_x, max_y);
+  if (!enabled_) return;
 
   std::vector<Observation> traversable;
   bool current = true;
@@ -283,6 +291,14 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
       }
     }
   }
+}
+
+void TraversabilityLayer::setEnabled(bool enabled) {
+  if (enabled != enabled_) {
+    addExtraBounds(getOriginX(), getOriginY(), getOriginX() + getSizeInMetersX(),
+                   getOriginY() + getSizeInMetersY());
+  }
+  CostmapLayer::setEnabled(enabled);
 }
 
 void TraversabilityLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {

@@ -75,6 +75,10 @@ class TraversabilityLayer : public CostmapLayer {
   void updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
                     double* max_x, double* max_y) override;
   void updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) override;
+  //! Switching the layer on or off rebuilds the whole window at the next update, so the cells it
+  //! cleared get their underlying cost back (or lose it again) everywhere, not only where other
+  //! layers happen to change.
+  void setEnabled(bool enabled) override;
 
   std::vector<std::string> subscribedTopics() const override;
   void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,

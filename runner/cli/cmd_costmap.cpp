@@ -47,6 +47,7 @@ msgs::Pose2D parsePose(const std::string& text) {
 
 int runCostmap(const CostmapOptions& o) {
   using namespace ob::costmap;
+  const std::optional<msgs::Pose2D> pose = o.pose.empty() ? std::nullopt : std::optional(parsePose(o.pose));
   const ob::YamlParams params = ob::YamlParams::loadFile(o.params);
   CostmapStackOptions stack_options;
   stack_options.ensure_static_layer = true;
@@ -73,7 +74,7 @@ int runCostmap(const CostmapOptions& o) {
     now = scan.scan.header.stamp;
     stack.addLaserScan(scan.topic, scan.scan, scan.laser_in_global);
   }
-  if (!o.pose.empty()) robot = parsePose(o.pose);
+  if (pose) robot = *pose;
   stack.updateMap(robot, now);
 
   const Costmap2D& costmap = stack.getCostmap();

@@ -22,7 +22,7 @@ using test::laserAt;
 using test::makeCloud;
 using test::makeScan;
 
-constexpr const char* kParams = "assets/params/nav2_params.yaml";  // tests run in the source root
+const std::string kParams = std::string(OB_SOURCE_DIR) + "/assets/params/nav2_params.yaml";
 
 TEST(CostmapStack, LocalCostmapFromTheProjectParams) {
   const CostmapStack local = CostmapStack::fromParams(ob::YamlParams::loadFile(kParams), "local_costmap");

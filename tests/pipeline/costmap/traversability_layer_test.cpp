@@ -292,6 +292,37 @@ TEST(TraversabilityLayer, DisabledDoesNothing) {
   EXPECT_EQ(f.master(), normalize(".#..#.\n.#....\n......\n")) << "the buffered cloud applies once enabled";
 }
 
+TEST(TraversabilityLayer, DisablingRestoresTheUnderlyingCostsEverywhere) {
+  // A layer below that only touches one cell: without the extra bounds, the cleared cells
+  // elsewhere would keep their cleared cost in the master.
+  class OneCell : public test::PaintLayer {
+   public:
+    using PaintLayer::PaintLayer;
+    void updateBounds(double, double, double, double* min_x, double* min_y, double* max_x,
+                      double* max_y) override {
+      touch(0.5, 0.5, min_x, min_y, max_x, max_y);
+    }
+  };
+  LayeredCostmap layered("odom", false, false);
+  layered.resizeMap(6, 3, 1.0, 0.0, 0.0);
+  auto& below = layered.addPlugin(std::make_unique<OneCell>(kLidar));
+  below.initialize(&layered, "voxel_layer");
+  auto& layer = static_cast<TraversabilityLayer&>(
+      layered.addPlugin(std::make_unique<TraversabilityLayer>(policy(ClearingPolicy::Clear))));
+  layer.initialize(&layered, "traversability_layer");
+  layered.getCostmap()->resetMapToValue(0, 0, 6, 3, FREE_SPACE);
+  layer.setEnabled(false);  // first update: the whole window, the LiDAR marks land in the master
+  layered.updateMap(2.5, 1.5, 0.0, {});
+  ASSERT_EQ(toAscii(*layered.getCostmap()), normalize(kLidar));
+  layer.setEnabled(true);
+  layer.onPointCloud("traversable", makeCloud(pointsAt(kGrass, 'T', 1.0, 0.0, 0.0, 0.3F)), {0.5, 0.5, 1.0});
+  layered.updateMap(2.5, 1.5, 0.0, {});
+  ASSERT_EQ(toAscii(*layered.getCostmap()), normalize(".#..#.\n.#....\n......\n"));
+  layer.setEnabled(false);
+  layered.updateMap(2.5, 1.5, 0.0, {});
+  EXPECT_EQ(toAscii(*layered.getCostmap()), normalize(kLidar)) << toAscii(*layered.getCostmap());
+}
+
 TEST(TraversabilityLayer, ResetForgetsClearedCells) {
   Fixture f(policy(ClearingPolicy::Clear));
   f.traversable(kGrass);
