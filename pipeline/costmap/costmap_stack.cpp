@@ -158,12 +158,6 @@ Layer& CostmapStack::addLayer(const std::string& name, std::unique_ptr<Layer> la
   return added;
 }
 
-void CostmapStack::warnUnroutedTopic(const std::string& topic) {
-  if (warned_topics_.insert(topic).second) {
-    spdlog::warn("costmap '{}': no layer subscribes to topic {}; message dropped", name_, topic);
-  }
-}
-
 void CostmapStack::checkFrame(const std::string& frame_id, const char* what) {
   if (frame_id.empty() || frame_id == config_.global_frame) return;
   if (warned_frames_.insert(frame_id).second) {
@@ -172,44 +166,37 @@ void CostmapStack::checkFrame(const std::string& frame_id, const char* what) {
   }
 }
 
-void CostmapStack::addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
-                                const msgs::TransformStamped& laser_in_global) {
-  checkFrame(laser_in_global.header.frame_id, "a laser transform");
+template <class Deliver>
+void CostmapStack::route(const std::string& topic, Deliver deliver) {
   const std::string t = normalizeTopic(topic);
   bool delivered = false;
   for (const auto& plugin : layered_->getPlugins()) {
     const auto topics = plugin->subscribedTopics();
     if (std::find(topics.begin(), topics.end(), t) == topics.end()) continue;
-    plugin->onLaserScan(t, scan, laser_in_global);
+    deliver(*plugin, t);
     delivered = true;
   }
-  if (!delivered) warnUnroutedTopic(t);
+  if (!delivered && warned_topics_.insert(t).second) {
+    spdlog::warn("costmap '{}': no layer subscribes to topic {}; message dropped", name_, t);
+  }
+}
+
+void CostmapStack::addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+                                const msgs::TransformStamped& laser_in_global) {
+  checkFrame(laser_in_global.header.frame_id, "a laser transform");
+  route(topic, [&](Layer& layer, const std::string& t) { layer.onLaserScan(t, scan, laser_in_global); });
 }
 
 void CostmapStack::addPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
                                  const msgs::Point& sensor_origin_in_global) {
   checkFrame(cloud_in_global.header.frame_id, "a point cloud");
-  const std::string t = normalizeTopic(topic);
-  bool delivered = false;
-  for (const auto& plugin : layered_->getPlugins()) {
-    const auto topics = plugin->subscribedTopics();
-    if (std::find(topics.begin(), topics.end(), t) == topics.end()) continue;
-    plugin->onPointCloud(t, cloud_in_global, sensor_origin_in_global);
-    delivered = true;
-  }
-  if (!delivered) warnUnroutedTopic(t);
+  route(topic, [&](Layer& layer, const std::string& t) {
+    layer.onPointCloud(t, cloud_in_global, sensor_origin_in_global);
+  });
 }
 
 void CostmapStack::addMap(const std::string& topic, const OccupancyGrid& map) {
-  const std::string t = normalizeTopic(topic);
-  bool delivered = false;
-  for (const auto& plugin : layered_->getPlugins()) {
-    const auto topics = plugin->subscribedTopics();
-    if (std::find(topics.begin(), topics.end(), t) == topics.end()) continue;
-    plugin->onMap(t, map);
-    delivered = true;
-  }
-  if (!delivered) warnUnroutedTopic(t);
+  route(topic, [&](Layer& layer, const std::string& t) { layer.onMap(t, map); });
 }
 
 std::vector<std::string> CostmapStack::topics() const {

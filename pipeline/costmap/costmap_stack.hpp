@@ -155,7 +155,9 @@ class CostmapStack {
 
  private:
   void clearRegion(double reset_distance, bool invert);
-  void warnUnroutedTopic(const std::string& topic);
+  //! Calls deliver(layer, normalised topic) on every layer listening on `topic`.
+  template <class Deliver>
+  void route(const std::string& topic, Deliver deliver);
   void checkFrame(const std::string& frame_id, const char* what);
 
   std::string name_;

@@ -105,18 +105,24 @@ void ObstacleLayer::updateLayerOrigin(double new_origin_x, double new_origin_y) 
   updateOrigin(new_origin_x, new_origin_y);
 }
 
-void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x,
-                                 double* min_y, double* max_x, double* max_y) {
+bool ObstacleLayer::prepareUpdate(double robot_x, double robot_y, double* min_x, double* min_y, double* max_x,
+                                  double* max_y, std::vector<Observation>& marking_observations) {
   if (rolling_window_) updateLayerOrigin(robot_x - getSizeInMetersX() / 2, robot_y - getSizeInMetersY() / 2);
-  if (!enabled_) return;
+  if (!enabled_) return false;
   useExtraBounds(min_x, min_y, max_x, max_y);
-
-  std::vector<Observation> observations, clearing_observations;
-  bool current = getMarkingObservations(observations);
+  std::vector<Observation> clearing_observations;
+  bool current = getMarkingObservations(marking_observations);
   current = getClearingObservations(clearing_observations) && current;
   current_ = current;
-
+  // Clearing first, so that this update's marks win over this update's rays.
   for (const auto& obs : clearing_observations) raytraceFreespace(obs, min_x, min_y, max_x, max_y);
+  return true;
+}
+
+void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x,
+                                 double* min_y, double* max_x, double* max_y) {
+  std::vector<Observation> observations;
+  if (!prepareUpdate(robot_x, robot_y, min_x, min_y, max_x, max_y, observations)) return;
 
   for (const auto& obs : observations) {
     const unsigned int max_range_cells = cellDistance(obs.obstacle_max_range);
@@ -172,26 +178,29 @@ void ObstacleLayer::clearStaticObservations(bool marking, bool clearing) {
   if (clearing) static_clearing_observations_.clear();
 }
 
-bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) {
+namespace {
+
+//! Appends the observations of `buffers` and the static ones; false when a buffer is not current.
+bool collectObservations(const std::vector<ObservationBuffer*>& buffers,
+                         const std::vector<Observation>& statics, msgs::Time now,
+                         std::vector<Observation>& out) {
   bool current = true;
-  for (auto* buffer : marking_buffers_) {
-    buffer->getObservations(now(), marking_observations);
-    current = buffer->isCurrent(now()) && current;
+  for (auto* buffer : buffers) {
+    buffer->getObservations(now, out);
+    current = buffer->isCurrent(now) && current;
   }
-  marking_observations.insert(marking_observations.end(), static_marking_observations_.begin(),
-                              static_marking_observations_.end());
+  out.insert(out.end(), statics.begin(), statics.end());
   return current;
 }
 
+}  // namespace
+
+bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) {
+  return collectObservations(marking_buffers_, static_marking_observations_, now(), marking_observations);
+}
+
 bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_observations) {
-  bool current = true;
-  for (auto* buffer : clearing_buffers_) {
-    buffer->getObservations(now(), clearing_observations);
-    current = buffer->isCurrent(now()) && current;
-  }
-  clearing_observations.insert(clearing_observations.end(), static_clearing_observations_.begin(),
-                               static_clearing_observations_.end());
-  return current;
+  return collectObservations(clearing_buffers_, static_clearing_observations_, now(), clearing_observations);
 }
 
 void ObstacleLayer::raytraceFreespace(const Observation& clearing_observation, double* min_x, double* min_y,

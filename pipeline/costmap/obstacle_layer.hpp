@@ -70,6 +70,11 @@ class ObstacleLayer : public CostmapLayer {
  protected:
   void onInitialize() override;
 
+  //! The start of updateBounds both obstacle layers share: follow the rolling window; when enabled,
+  //! add pending extra bounds, gather the observations (setting current_) and raytrace the clearing
+  //! ones. False when the layer is disabled.
+  bool prepareUpdate(double robot_x, double robot_y, double* min_x, double* min_y, double* max_x,
+                     double* max_y, std::vector<Observation>& marking_observations);
   bool getMarkingObservations(std::vector<Observation>& marking_observations);
   bool getClearingObservations(std::vector<Observation>& clearing_observations);
   //! Clears the cells along the rays of one observation and grows the bounds over them.

@@ -87,16 +87,8 @@ void VoxelLayer::updateLayerOrigin(double new_origin_x, double new_origin_y) {
 
 void VoxelLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
                               double* max_x, double* max_y) {
-  if (rolling_window_) updateLayerOrigin(robot_x - getSizeInMetersX() / 2, robot_y - getSizeInMetersY() / 2);
-  if (!enabled_) return;
-  useExtraBounds(min_x, min_y, max_x, max_y);
-
-  std::vector<Observation> observations, clearing_observations;
-  bool current = getMarkingObservations(observations);
-  current = getClearingObservations(clearing_observations) && current;
-  current_ = current;
-
-  for (const auto& obs : clearing_observations) raytraceFreespace(obs, min_x, min_y, max_x, max_y);
+  std::vector<Observation> observations;
+  if (!prepareUpdate(robot_x, robot_y, min_x, min_y, max_x, max_y, observations)) return;
 
   const double origin_z = voxel_config_.origin_z;
   const double max_height = voxel_config_.obstacle.max_obstacle_height;

@@ -30,10 +30,7 @@ TEST_P(CombinationTest, MatchesNav2) {
   const CombinationCase& c = GetParam();
   LayeredCostmap layered("map", false, true);
   layered.resizeMap(22, 1, 1.0, 0.0, 0.0);
-  auto owned = std::make_unique<PaintLayer>(kLayer);
-  PaintLayer& layer = *owned;
-  layered.addPlugin(std::move(owned));
-  layer.initialize(&layered, "paint");
+  PaintLayer& layer = test::addLayer<PaintLayer>(layered, "paint", kLayer);
   Costmap2D master = fromAscii(kMaster);
   (layer.*c.combine)(master, 0, 0, 22, 1);
   EXPECT_EQ(toAscii(master), normalize(c.expected))
@@ -59,10 +56,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CostmapLayer, UpdateWithAdditionSumsAndCapsBelowInscribed) {
   LayeredCostmap layered("map", false, true);
   layered.resizeMap(5, 1, 1.0, 0.0, 0.0);
-  auto owned = std::make_unique<PaintLayer>("?22#2");
-  PaintLayer& layer = *owned;
-  layered.addPlugin(std::move(owned));
-  layer.initialize(&layered, "paint");
+  PaintLayer& layer = test::addLayer<PaintLayer>(layered, "paint", "?22#2");
   Costmap2D master = fromAscii("2?842");
   layer.updateWithAddition(master, 0, 0, 5, 1);
   // ? in the layer: skipped; ? in the master: the layer value; 200 + 50 = 250; 200 + 254 and
@@ -77,14 +71,11 @@ TEST(CostmapLayer, UpdateWithAdditionSumsAndCapsBelowInscribed) {
 TEST(CostmapLayer, HelpersStayInsideTheWindowAndDoNothingWhenDisabled) {
   LayeredCostmap layered("map", false, false);
   layered.resizeMap(4, 3, 1.0, 0.0, 0.0);
-  auto owned = std::make_unique<PaintLayer>(R"(
+  PaintLayer& layer = test::addLayer<PaintLayer>(layered, "paint", R"(
     ####
     ####
     ####
   )");
-  PaintLayer& layer = *owned;
-  layered.addPlugin(std::move(owned));
-  layer.initialize(&layered, "paint");
   Costmap2D master(4, 3, 1.0, 0.0, 0.0);
   layer.updateWithMax(master, 1, 0, 3, 2);
   EXPECT_EQ(toAscii(master), normalize(R"(
@@ -108,10 +99,7 @@ TEST(CostmapLayer, ClearAreaKeepsOrClearsTheInsideAndAddsExtraBounds) {
   )";
   LayeredCostmap layered("map", false, false);
   layered.resizeMap(5, 5, 1.0, 0.0, 0.0);
-  auto owned = std::make_unique<PaintLayer>(art);
-  PaintLayer& layer = *owned;
-  layered.addPlugin(std::move(owned));
-  layer.initialize(&layered, "paint");
+  PaintLayer& layer = test::addLayer<PaintLayer>(layered, "paint", art);
   // Strictly inside (0, 4) x (0, 4): cells 1..3.
   layer.clearArea(0, 0, 4, 4, false);
   EXPECT_EQ(toAscii(layer), normalize(R"(

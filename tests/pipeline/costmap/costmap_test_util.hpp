@@ -78,6 +78,14 @@ inline std::vector<msgs::Point32> pointsAt(const std::string& art, char mark, do
   return points;
 }
 
+//! Appends a layer of type L (built from `args`) to `layered` and initializes it as `name`.
+template <class L, class... Args>
+L& addLayer(costmap::LayeredCostmap& layered, const std::string& name, Args&&... args) {
+  auto& layer = static_cast<L&>(layered.addPlugin(std::make_unique<L>(std::forward<Args>(args)...)));
+  layer.initialize(&layered, name);
+  return layer;
+}
+
 //! A layer that writes a fixed grid into the master with max (a stand-in for the layers below),
 //! and exposes CostmapLayer's combination helpers to the tests.
 class PaintLayer : public costmap::CostmapLayer {

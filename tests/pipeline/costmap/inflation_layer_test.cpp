@@ -24,8 +24,7 @@ struct InflationFixture {
                    double inscribed)
       : layered("map", false, false) {
     layered.resizeMap(size_x, size_y, resolution, 0.0, 0.0);
-    layer = &static_cast<InflationLayer&>(layered.addPlugin(std::make_unique<InflationLayer>(config)));
-    layer->initialize(&layered, "inflation_layer");
+    layer = &test::addLayer<InflationLayer>(layered, "inflation_layer", config);
     layered.setFootprint(
         {{inscribed, inscribed}, {inscribed, -inscribed}, {-inscribed, -inscribed}, {-inscribed, inscribed}});
   }

@@ -47,10 +47,7 @@ class RecordingLayer : public Layer {
 
 RecordingLayer& add(LayeredCostmap& layered, const std::string& name, std::vector<std::string>* log,
                     double wx, double wy, std::uint8_t cost) {
-  auto& layer =
-      static_cast<RecordingLayer&>(layered.addPlugin(std::make_unique<RecordingLayer>(log, wx, wy, cost)));
-  layer.initialize(&layered, name);
-  return layer;
+  return test::addLayer<RecordingLayer>(layered, name, log, wx, wy, cost);
 }
 
 TEST(LayeredCostmap, RunsBoundsThenCostsInPluginOrderOnTheUnionWindow) {
@@ -115,8 +112,7 @@ TEST(LayeredCostmap, RollingWindowFollowsTheRobotAndKeepsCellsInPlace) {
   source.obstacle_max_range = 10.0;
   config.observation_sources = {source};
   config.footprint_clearing_enabled = false;
-  auto& layer = static_cast<ObstacleLayer&>(layered.addPlugin(std::make_unique<ObstacleLayer>(config)));
-  layer.initialize(&layered, "obstacle_layer");
+  auto& layer = test::addLayer<ObstacleLayer>(layered, "obstacle_layer", config);
 
   // Robot at (2.5, 2.5): window [0.25, 5.0) (size in metres is Nav2's (10 - 1 + 0.5) * 0.5).
   layer.onPointCloud("cloud", test::makeCloud({{3.1F, 3.1F, 0.5F}}), {2.5, 2.5, 0.5});

@@ -47,11 +47,9 @@ struct Fixture {
       : layered("map", false, track_unknown) {
     layered.resizeMap(10, 5, 1.0, 0.0, 0.0);
     if (!paint.empty()) {
-      auto& p = layered.addPlugin(std::make_unique<test::PaintLayer>(paint));
-      p.initialize(&layered, "paint");
+      test::addLayer<test::PaintLayer>(layered, "paint", paint);
     }
-    layer = &static_cast<ObstacleLayer&>(layered.addPlugin(std::make_unique<ObstacleLayer>(config)));
-    layer->initialize(&layered, "obstacle_layer");
+    layer = &test::addLayer<ObstacleLayer>(layered, "obstacle_layer", config);
   }
   //! One beam straight along +x from the laser at cell (0, 2).
   void beam(float range, double t = 0.0, float range_max = 20.0F) {

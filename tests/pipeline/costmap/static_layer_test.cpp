@@ -32,8 +32,7 @@ struct StaticFixture {
   StaticFixture(StaticLayerConfig config, bool track_unknown, bool rolling = false)
       : layered(rolling ? "odom" : "map", rolling, track_unknown) {
     layered.resizeMap(4, 3, 1.0, 0.0, 0.0);
-    layer = &static_cast<StaticLayer&>(layered.addPlugin(std::make_unique<StaticLayer>(config)));
-    layer->initialize(&layered, "static_layer");
+    layer = &test::addLayer<StaticLayer>(layered, "static_layer", config);
   }
   LayeredCostmap layered;
   StaticLayer* layer = nullptr;
@@ -93,12 +92,10 @@ TEST(StaticLayer, UseMaximumKeepsHigherCostsOfEarlierLayers) {
   for (bool use_maximum : {false, true}) {
     LayeredCostmap layered("map", false, false);
     layered.resizeMap(3, 1, 1.0, 0.0, 0.0);
-    auto& paint = layered.addPlugin(std::make_unique<test::PaintLayer>("4?4"));
-    paint.initialize(&layered, "paint");
+    test::addLayer<test::PaintLayer>(layered, "paint", "4?4");
     StaticLayerConfig c;
     c.use_maximum = use_maximum;
-    auto& layer = static_cast<StaticLayer&>(layered.addPlugin(std::make_unique<StaticLayer>(c)));
-    layer.initialize(&layered, "static_layer");
+    auto& layer = test::addLayer<StaticLayer>(layered, "static_layer", c);
     layer.onMap("map", grid({{0, 0, 100}}));
     layered.updateMap(0, 0, 0, {});
     EXPECT_EQ(toAscii(*layered.getCostmap()), normalize(use_maximum ? "4.#" : "..#"))

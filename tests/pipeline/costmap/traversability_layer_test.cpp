@@ -52,17 +52,13 @@ struct Fixture {
     const auto rows = test::splitRows(below);
     layered.resizeMap(static_cast<unsigned>(rows[0].size()), static_cast<unsigned>(rows.size()), 1.0, 0.0,
                       0.0);
-    paint = &static_cast<test::PaintLayer&>(layered.addPlugin(std::make_unique<test::PaintLayer>(below)));
-    paint->initialize(&layered, "voxel_layer");
-    layer =
-        &static_cast<TraversabilityLayer&>(layered.addPlugin(std::make_unique<TraversabilityLayer>(config)));
-    layer->initialize(&layered, "traversability_layer");
+    paint = &test::addLayer<test::PaintLayer>(layered, "voxel_layer", below);
+    layer = &test::addLayer<TraversabilityLayer>(layered, "traversability_layer", config);
     if (with_inflation) {
       InflationLayerConfig ic;
       ic.inflation_radius = 1.0;
       ic.cost_scaling_factor = 1.0;
-      auto& inflation = layered.addPlugin(std::make_unique<InflationLayer>(ic));
-      inflation.initialize(&layered, "inflation_layer");
+      test::addLayer<InflationLayer>(layered, "inflation_layer", ic);
       layered.setFootprint({{0.4, 0.4}, {0.4, -0.4}, {-0.4, -0.4}, {-0.4, 0.4}});
     }
   }
@@ -305,11 +301,9 @@ TEST(TraversabilityLayer, DisablingRestoresTheUnderlyingCostsEverywhere) {
   };
   LayeredCostmap layered("odom", false, false);
   layered.resizeMap(6, 3, 1.0, 0.0, 0.0);
-  auto& below = layered.addPlugin(std::make_unique<OneCell>(kLidar));
-  below.initialize(&layered, "voxel_layer");
-  auto& layer = static_cast<TraversabilityLayer&>(
-      layered.addPlugin(std::make_unique<TraversabilityLayer>(policy(ClearingPolicy::Clear))));
-  layer.initialize(&layered, "traversability_layer");
+  test::addLayer<OneCell>(layered, "voxel_layer", kLidar);
+  auto& layer =
+      test::addLayer<TraversabilityLayer>(layered, "traversability_layer", policy(ClearingPolicy::Clear));
   layered.getCostmap()->resetMapToValue(0, 0, 6, 3, FREE_SPACE);
   layer.setEnabled(false);  // first update: the whole window, the LiDAR marks land in the master
   layered.updateMap(2.5, 1.5, 0.0, {});

@@ -98,8 +98,7 @@ struct VoxelFixture {
       : layered("map", rolling, track_unknown) {
     layered.resizeMap(10, 5, 1.0, 0.0, 0.0);
     layered.setFootprint({{0.2, 0.2}, {0.2, -0.2}, {-0.2, -0.2}, {-0.2, 0.2}});
-    layer = &static_cast<VoxelLayer&>(layered.addPlugin(std::make_unique<VoxelLayer>(config)));
-    layer->initialize(&layered, "voxel_layer");
+    layer = &test::addLayer<VoxelLayer>(layered, "voxel_layer", config);
   }
   void cloud(const std::string& topic, std::vector<msgs::Point32> points, msgs::Point origin,
              double t = 0.0) {
