@@ -199,6 +199,17 @@ void CostmapStack::addMap(const std::string& topic, const OccupancyGrid& map) {
   route(topic, [&](Layer& layer, const std::string& t) { layer.onMap(t, map); });
 }
 
+int CostmapStack::setMap(const OccupancyGrid& map) {
+  int n = 0;
+  for (const auto& plugin : layered_->getPlugins()) {
+    if (auto* s = dynamic_cast<StaticLayer*>(plugin.get())) {
+      s->onMap(s->mapTopic(), map);
+      ++n;
+    }
+  }
+  return n;
+}
+
 std::vector<std::string> CostmapStack::topics() const {
   std::set<std::string> all;
   for (const auto& plugin : layered_->getPlugins()) {

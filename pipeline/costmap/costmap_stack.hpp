@@ -94,6 +94,9 @@ class CostmapStack {
                      const msgs::Point& sensor_origin_in_global);
   //! A map on `topic` (map_server's latched "map"), for StaticLayers listening there.
   void addMap(const std::string& topic, const OccupancyGrid& map);
+  //! The map for every StaticLayer, each on its own map topic (what a running map_server gives
+  //! them); returns how many StaticLayers got it.
+  int setMap(const OccupancyGrid& map);
   //! Every topic some layer listens to, normalised (no leading '/').
   std::vector<std::string> topics() const;
 

@@ -7,7 +7,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 
@@ -17,7 +16,6 @@
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/map_io.hpp"
 #include "pipeline/costmap/scan_file.hpp"
-#include "pipeline/costmap/static_layer.hpp"
 #include "runner/cli/commands.hpp"
 
 namespace ob::cli {
@@ -56,11 +54,7 @@ int runCostmap(const CostmapOptions& o) {
   OccupancyGrid map = loadMapFromYaml(o.map);
   // A map file has no frame of its own: it is taken to be in the costmap's global frame.
   map.header.frame_id = stack.getGlobalFrameID();
-  std::set<std::string> map_topics;
-  for (const auto& plugin : stack.layered().getPlugins()) {
-    if (const auto* s = dynamic_cast<const StaticLayer*>(plugin.get())) map_topics.insert(s->mapTopic());
-  }
-  for (const auto& topic : map_topics) stack.addMap(topic, map);
+  stack.setMap(map);
 
   // The robot: --pose, else the scan file's, else the map's centre.
   msgs::Pose2D robot{map.origin.position.x + map.width * map.resolution / 2.0,

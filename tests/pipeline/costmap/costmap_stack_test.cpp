@@ -69,6 +69,25 @@ TEST(CostmapStack, GlobalCostmapFromTheProjectParams) {
   EXPECT_EQ(global.findLayer<StaticLayer>("static_layer")->mapTopic(), "map");
 }
 
+TEST(CostmapStack, SetMapReachesEveryStaticLayer) {
+  CostmapStack global = CostmapStack::fromParams(ob::YamlParams::loadFile(kParams), "global_costmap");
+  OccupancyGrid map;
+  map.resolution = 0.5F;
+  map.width = 8;
+  map.height = 2;
+  map.origin.position = {1.0, 2.0, 0.0};
+  map.data = {0, 100, -1, 0, 0, 0, 0, 0, /* second row */ 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(global.setMap(map), 1);
+  // The robot stands on the right end (the obstacle layer clears under its footprint).
+  global.updateMap({4.5, 2.5, 0.0}, {});
+  const Costmap2D& grid = global.getCostmap();
+  EXPECT_EQ(grid.getSizeInCellsX(), 8U);
+  EXPECT_DOUBLE_EQ(grid.getOriginX(), 1.0);
+  EXPECT_EQ(grid.getCost(1, 0), LETHAL_OBSTACLE);
+  EXPECT_EQ(grid.getCost(2, 0), NO_INFORMATION) << "track_unknown_space: inflation leaves unknown cells";
+  EXPECT_EQ(grid.getCost(0, 0), 158) << "0.5 m from the trunk: 252 e^(-3 (0.5 - 0.345))";
+}
+
 TEST(CostmapStack, Nav2DefaultsWhenNothingIsSet) {
   const auto root = ob::YamlParams::fromString("c:\n  c:\n    ros__parameters: {}\n", "min.yaml");
   const CostmapStack stack = CostmapStack::fromParams(root, "c");
