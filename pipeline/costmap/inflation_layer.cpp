@@ -82,7 +82,7 @@ void InflationLayer::matchSize() {
   resolution_ = costmap->getResolution();
   cell_inflation_radius_ = resolution_ > 0.0 ? costmap->cellDistance(config_.inflation_radius) : 0;
   computeCaches();
-  seen_.assign(static_cast<std::size_t>(costmap->getSizeInCellsX()) * costmap->getSizeInCellsY(), 0);
+  state_.assign(static_cast<std::size_t>(costmap->getSizeInCellsX()) * costmap->getSizeInCellsY(), 0);
 }
 
 void InflationLayer::onFootprintChanged() {
@@ -176,12 +176,19 @@ unsigned int InflationLayer::generateIntegerDistances() {
 }
 
 void InflationLayer::enqueue(unsigned int index, unsigned int mx, unsigned int my, unsigned int src_x,
-                             unsigned int src_y) {
-  if (seen_[index]) return;
+                             unsigned int src_y, unsigned int current_level) {
+  std::uint16_t& state = state_[index];
+  if (state == kSeen) return;
   const unsigned int c = cacheIndex(mx, my, src_x, src_y);
   // Only cells within the inflation radius of their source join the wave.
   if (cached_distances_[c] > cell_inflation_radius_) return;
-  inflation_cells_[cached_levels_[c]].push_back({index, mx, my, src_x, src_y});
+  const unsigned int level = cached_levels_[c];
+  if (level < current_level) return;  // a bin already walked: Humble never pops it
+  if (level + 1 < kSeen) {
+    if (state != 0 && state <= level + 1) return;  // an earlier copy pops first
+    state = static_cast<std::uint16_t>(level + 1);
+  }  // else (radii of more than ~250 cells): queue every copy, as Humble does
+  inflation_cells_[level].push_back({index, mx, my, src_x, src_y});
 }
 
 void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {
@@ -189,11 +196,11 @@ void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, i
 
   std::uint8_t* master_array = master_grid.getCharMap();
   const unsigned int size_x = master_grid.getSizeInCellsX(), size_y = master_grid.getSizeInCellsY();
-  if (seen_.size() != static_cast<std::size_t>(size_x) * size_y) {
-    spdlog::warn("{}seen_ vector size is wrong", logPrefix());
-    seen_.assign(static_cast<std::size_t>(size_x) * size_y, 0);
+  if (state_.size() != static_cast<std::size_t>(size_x) * size_y) {
+    spdlog::warn("{}state vector size is wrong", logPrefix());
+    state_.assign(static_cast<std::size_t>(size_x) * size_y, 0);
   }
-  std::fill(seen_.begin(), seen_.end(), 0);
+  std::fill(state_.begin(), state_.end(), 0);
 
   // Sources up to the inflation radius outside the window still raise costs inside it.
   const int base_min_i = min_i, base_min_j = min_j, base_max_i = max_i, base_max_j = max_j;
@@ -211,17 +218,19 @@ void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, i
       if (cost == LETHAL_OBSTACLE || (config_.inflate_around_unknown && cost == NO_INFORMATION)) {
         const auto ui = static_cast<unsigned>(i), uj = static_cast<unsigned>(j);
         obs_bin.push_back({index, ui, uj, ui, uj});
+        state_[index] = 1;
       }
     }
   }
 
   // Bins in increasing distance; a bin may grow while it is walked (new cells at the same
   // distance), so index it instead of iterating.
-  for (auto& bin : inflation_cells_) {
+  for (unsigned int level = 0; level < inflation_cells_.size(); ++level) {
+    auto& bin = inflation_cells_[level];
     for (std::size_t k = 0; k < bin.size(); ++k) {
       const CellData cell = bin[k];
-      if (seen_[cell.index]) continue;
-      seen_[cell.index] = 1;
+      if (state_[cell.index] == kSeen) continue;
+      state_[cell.index] = kSeen;
 
       const std::uint8_t cost = cached_costs_[cacheIndex(cell.x, cell.y, cell.src_x, cell.src_y)];
       const std::uint8_t old_cost = master_array[cell.index];
@@ -234,10 +243,11 @@ void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, i
           master_array[cell.index] = std::max(old_cost, cost);
         }
       }
-      if (cell.x > 0) enqueue(cell.index - 1, cell.x - 1, cell.y, cell.src_x, cell.src_y);
-      if (cell.y > 0) enqueue(cell.index - size_x, cell.x, cell.y - 1, cell.src_x, cell.src_y);
-      if (cell.x < size_x - 1) enqueue(cell.index + 1, cell.x + 1, cell.y, cell.src_x, cell.src_y);
-      if (cell.y < size_y - 1) enqueue(cell.index + size_x, cell.x, cell.y + 1, cell.src_x, cell.src_y);
+      if (cell.x > 0) enqueue(cell.index - 1, cell.x - 1, cell.y, cell.src_x, cell.src_y, level);
+      if (cell.y > 0) enqueue(cell.index - size_x, cell.x, cell.y - 1, cell.src_x, cell.src_y, level);
+      if (cell.x < size_x - 1) enqueue(cell.index + 1, cell.x + 1, cell.y, cell.src_x, cell.src_y, level);
+      if (cell.y < size_y - 1)
+        enqueue(cell.index + size_x, cell.x, cell.y + 1, cell.src_x, cell.src_y, level);
     }
   }
   for (auto& bin : inflation_cells_) bin.clear();

@@ -71,7 +71,9 @@ class InflationLayer : public Layer {
   void computeCaches();
   //! Level (rank of the squared distance) for every offset of the cache, and the number of levels.
   unsigned int generateIntegerDistances();
-  void enqueue(unsigned int index, unsigned int mx, unsigned int my, unsigned int src_x, unsigned int src_y);
+  //! Queues a neighbour of a cell of level `current_level` (the bin being walked).
+  void enqueue(unsigned int index, unsigned int mx, unsigned int my, unsigned int src_x, unsigned int src_y,
+               unsigned int current_level);
   unsigned int cacheIndex(unsigned int mx, unsigned int my, unsigned int src_x, unsigned int src_y) const {
     const unsigned int dx = mx > src_x ? mx - src_x : src_x - mx;
     const unsigned int dy = my > src_y ? my - src_y : src_y - my;
@@ -87,7 +89,13 @@ class InflationLayer : public Layer {
   std::vector<std::uint8_t> cached_costs_;              // cost at that offset
   std::vector<unsigned int> cached_levels_;             // distance bin of that offset
   std::vector<std::vector<CellData>> inflation_cells_;  // one bin per distance level
-  std::vector<std::uint8_t> seen_;
+  //! Per master cell: kSeen once it got its cost, else 1 + the lowest level it is queued at in a
+  //! bin not yet walked, 0 when not queued (levels past 0xFFFE are not recorded). Humble queues a cell once
+  //! per neighbour and skips the later copies when it pops them; not queueing a copy that would pop after an
+  //! existing one (same or higher level), nor one into a bin already walked (never popped), gives the same
+  //! costs in fewer pushes.
+  std::vector<std::uint16_t> state_;
+  static constexpr std::uint16_t kSeen = 0xFFFF;
   bool need_reinflation_ = false;
   double last_min_x_, last_min_y_, last_max_x_, last_max_y_;  // [m] bounds of the previous update
 };

@@ -249,7 +249,8 @@ TEST(InflationLayer, SameCostsAsAPlainPortOfHumblesAlgorithmOnRandomMaps) {
   for (const ReferenceParams p : {ReferenceParams{0.05, 0.345, 3.0, 0.70, false, false},
                                   ReferenceParams{0.05, 0.10, 10.0, 0.55, true, false},
                                   ReferenceParams{0.10, 0.22, 1.0, 0.60, false, true},
-                                  ReferenceParams{0.05, 0.345, 3.0, 0.30, true, true}}) {
+                                  ReferenceParams{0.05, 0.345, 3.0, 0.30, true, true},
+                                  ReferenceParams{0.05, 0.345, 1.0, 2.00, false, false}}) {
     for (const double lethal : {0.002, 0.01, 0.05, 0.2}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         const Costmap2D input = randomMap(seed * 7919 + static_cast<std::uint64_t>(lethal * 1000), 64, 48,
@@ -273,7 +274,7 @@ TEST(InflationLayer, SameCostsAsAPlainPortOfHumblesAlgorithmOnRandomMaps) {
       }
     }
   }
-  EXPECT_EQ(cases, 4 * 4 * 3 * 2);
+  EXPECT_EQ(cases, 5 * 4 * 3 * 2);
 }
 
 TEST(InflationLayer, HumblesWaveNeverOverestimatesTheExactCostAndRarelyDiffers) {
