@@ -158,4 +158,20 @@ bool ObservationBuffer::isCurrent(msgs::Time now) {
   return current;
 }
 
+std::vector<ObservationBuffer*> buffersFor(const std::vector<std::unique_ptr<ObservationBuffer>>& buffers,
+                                           const std::string& topic, SourceDataType type,
+                                           const std::string& log_prefix) {
+  std::vector<ObservationBuffer*> out;
+  for (const auto& b : buffers) {
+    if (b->config().topic != topic) continue;
+    if (b->config().data_type != type) {
+      spdlog::warn("{}source '{}' on topic {} expects {}; message ignored", log_prefix, b->config().name,
+                   topic, b->config().data_type == SourceDataType::LaserScan ? "LaserScan" : "PointCloud2");
+      continue;
+    }
+    out.push_back(b.get());
+  }
+  return out;
+}
+
 }  // namespace ob::costmap

@@ -99,4 +99,10 @@ class ObservationBuffer {
   bool warned_stale_ = false;
 };
 
+//! The buffers whose source listens on `topic` for messages of `type`. A source on that topic
+//! with another data_type is left out with a warning (a ROS subscription would not connect).
+std::vector<ObservationBuffer*> buffersFor(const std::vector<std::unique_ptr<ObservationBuffer>>& buffers,
+                                           const std::string& topic, SourceDataType type,
+                                           const std::string& log_prefix);
+
 }  // namespace ob::costmap

@@ -73,31 +73,18 @@ std::vector<std::string> ObstacleLayer::subscribedTopics() const {
 
 void ObstacleLayer::onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                                 const msgs::TransformStamped& laser_in_global) {
-  const msgs::Point origin = laser_in_global.translation;
-  for (auto& buffer : observation_buffers_) {
-    const auto& source = buffer->config();
-    if (source.topic != topic) continue;
-    if (source.data_type != SourceDataType::LaserScan) {
-      spdlog::warn("{}source '{}' expects PointCloud2 on topic {} but got a LaserScan; ignored", logPrefix(),
-                   source.name, topic);
-      continue;
-    }
-    buffer->bufferPoints(projectLaserScan(scan, laser_in_global, source.inf_is_valid), origin,
-                         scan.header.stamp);
+  for (ObservationBuffer* b :
+       buffersFor(observation_buffers_, topic, SourceDataType::LaserScan, logPrefix())) {
+    b->bufferPoints(projectLaserScan(scan, laser_in_global, b->config().inf_is_valid),
+                    laser_in_global.translation, scan.header.stamp);
   }
 }
 
 void ObstacleLayer::onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
                                  const msgs::Point& sensor_origin) {
-  for (auto& buffer : observation_buffers_) {
-    const auto& source = buffer->config();
-    if (source.topic != topic) continue;
-    if (source.data_type != SourceDataType::PointCloud2) {
-      spdlog::warn("{}source '{}' expects LaserScan on topic {} but got a PointCloud2; ignored", logPrefix(),
-                   source.name, topic);
-      continue;
-    }
-    buffer->bufferCloud(cloud_in_global, sensor_origin);
+  for (ObservationBuffer* b :
+       buffersFor(observation_buffers_, topic, SourceDataType::PointCloud2, logPrefix())) {
+    b->bufferCloud(cloud_in_global, sensor_origin);
   }
 }
 

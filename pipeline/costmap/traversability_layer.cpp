@@ -134,40 +134,23 @@ std::vector<std::string> TraversabilityLayer::subscribedTopics() const {
   return topics;
 }
 
-namespace {
-
-//! Hands a message to every buffer whose source listens on `topic` with the message's type.
-template <class Buffer>
-void route(const std::string& layer_prefix, std::vector<std::unique_ptr<ObservationBuffer>>& buffers,
-           const std::string& topic, SourceDataType type, Buffer buffer) {
-  for (auto& b : buffers) {
-    if (b->config().topic != topic) continue;
-    if (b->config().data_type != type) {
-      spdlog::warn("{}source '{}' on topic {} has another data_type; message ignored", layer_prefix,
-                   b->config().name, topic);
-      continue;
-    }
-    buffer(*b);
-  }
-}
-
-}  // namespace
-
 void TraversabilityLayer::onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                                       const msgs::TransformStamped& laser_in_global) {
-  auto buffer = [&](ObservationBuffer& b) {
-    b.bufferPoints(projectLaserScan(scan, laser_in_global, b.config().inf_is_valid),
-                   laser_in_global.translation, scan.header.stamp);
-  };
-  route(logPrefix(), traversable_buffers_, topic, SourceDataType::LaserScan, buffer);
-  route(logPrefix(), obstacle_buffers_, topic, SourceDataType::LaserScan, buffer);
+  for (auto* buffers : {&traversable_buffers_, &obstacle_buffers_}) {
+    for (ObservationBuffer* b : buffersFor(*buffers, topic, SourceDataType::LaserScan, logPrefix())) {
+      b->bufferPoints(projectLaserScan(scan, laser_in_global, b->config().inf_is_valid),
+                      laser_in_global.translation, scan.header.stamp);
+    }
+  }
 }
 
 void TraversabilityLayer::onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
                                        const msgs::Point& sensor_origin) {
-  auto buffer = [&](ObservationBuffer& b) { b.bufferCloud(cloud_in_global, sensor_origin); };
-  route(logPrefix(), traversable_buffers_, topic, SourceDataType::PointCloud2, buffer);
-  route(logPrefix(), obstacle_buffers_, topic, SourceDataType::PointCloud2, buffer);
+  for (auto* buffers : {&traversable_buffers_, &obstacle_buffers_}) {
+    for (ObservationBuffer* b : buffersFor(*buffers, topic, SourceDataType::PointCloud2, logPrefix())) {
+      b->bufferCloud(cloud_in_global, sensor_origin);
+    }
+  }
 }
 
 std::vector<TraversabilityLayer::SeenCell> TraversabilityLayer::cellsWithPoints(
