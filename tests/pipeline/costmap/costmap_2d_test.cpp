@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "tests/support/ascii_costmap.hpp"
 
 namespace ob::costmap {
@@ -34,6 +37,23 @@ TEST(Costmap2D, WorldMapConversionsUseCellCentresAndLowerLeftOrigin) {
   EXPECT_EQ(ix, 9);
   EXPECT_EQ(iy, 0);
   EXPECT_EQ(map.cellDistance(1.1), 3U);
+}
+
+TEST(Costmap2D, NonFiniteAndHugeCoordinatesAreSafe) {
+  Costmap2D map(10, 5, 0.5, -1.0, 2.0);
+  unsigned mx = 7, my = 7;
+  EXPECT_FALSE(map.worldToMap(std::nan(""), 3.0, mx, my));
+  EXPECT_FALSE(map.worldToMap(0.0, std::nan(""), mx, my));
+  EXPECT_FALSE(map.worldToMap(1e300, 3.0, mx, my));
+  int ix = 0, iy = 0;
+  // The bounds of an update no layer touched are +-DBL_MAX: clamped, not undefined.
+  map.worldToMapEnforceBounds(std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(), ix,
+                              iy);
+  EXPECT_EQ(ix, 9);
+  EXPECT_EQ(iy, 0);
+  map.worldToMapNoBounds(-1e300, 1e300, ix, iy);
+  EXPECT_EQ(ix, std::numeric_limits<int>::min());
+  EXPECT_EQ(iy, std::numeric_limits<int>::max());
 }
 
 TEST(Costmap2D, UpdateOriginKeepsOverlapAndResetsTheRest) {

@@ -24,6 +24,8 @@ struct CombinationCase {
   const char* expected;
 };
 
+void PrintTo(const CombinationCase& c, std::ostream* os) { *os << c.name; }
+
 class CombinationTest : public ::testing::TestWithParam<CombinationCase> {};
 
 TEST_P(CombinationTest, MatchesNav2) {
