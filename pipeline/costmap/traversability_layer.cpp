@@ -125,6 +125,7 @@ void TraversabilityLayer::reset() {
   for (auto& b : traversable_buffers_) b->resetLastUpdated(now());
   for (auto& b : obstacle_buffers_) b->resetLastUpdated(now());
   last_modified_.clear();
+  current_ = false;  // until the next update, as Nav2's layers after a reset
 }
 
 std::vector<std::string> TraversabilityLayer::subscribedTopics() const {

@@ -324,6 +324,9 @@ TEST(TraversabilityLayer, ResetForgetsClearedCells) {
   f.layer->reset();
   EXPECT_EQ(f.layer->clearedCellCount(), 0U);
   EXPECT_TRUE(f.layer->lastModifiedCells().empty());
+  EXPECT_FALSE(f.layer->isCurrent());
+  f.update(0.1);
+  EXPECT_TRUE(f.layer->isCurrent());
 }
 
 TEST(TraversabilityLayer, ClearedCellsFollowTheRollingWindow) {
