@@ -4,7 +4,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 ob_add_library(ob_runner
   SOURCES
-    cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp
+    cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp cli/cmd_costmap.cpp
     cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
     report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
     report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp

@@ -11,6 +11,7 @@ struct Thresholds;
 namespace ob::cli {
 
 // Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
+void addCostmapCommand(CommandRegistry& registry);
 void addSuiteCommand(CommandRegistry& registry);
 void addMergeCommand(CommandRegistry& registry);
 void addReportCommand(CommandRegistry& registry);
