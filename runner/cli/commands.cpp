@@ -4,6 +4,9 @@ namespace ob::cli {
 
 // One line per subcommand; each lives in its own runner/cli/cmd_<name>.cpp and is declared in
 // commands.hpp.
-void registerAllCommands(CommandRegistry& registry) { (void)registry; }
+void registerAllCommands(CommandRegistry& registry) {
+  addRenderCommand(registry);
+  addDatasetCommand(registry);
+}
 
 }  // namespace ob::cli

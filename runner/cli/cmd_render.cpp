@@ -1,0 +1,100 @@
+// orchard-bench render SCENARIO --frames N --out DIR: drives the robot from its start pose and
+// writes, per frame, what the sensors see and a top-down map (docs/sim.md, "render").
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "runner/cli/commands.hpp"
+#include "sim/camera_model.hpp"
+#include "sim/scenario_sections.hpp"
+#include "sim/sensor_io.hpp"
+#include "sim/simulator.hpp"
+#include "sim/top_down_map.hpp"
+
+namespace ob::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scenario;
+  std::string out;
+  int frames = 1;
+  std::optional<unsigned long long> seed;
+  double speed = 0.5;     // [m/s]
+  double yaw_rate = 0.0;  // [rad/s]
+  int threads = 0;
+};
+
+int runRender(const RenderArgs& a) {
+  if (a.frames < 1) throw UserError("render: --frames: expected at least 1, got " + std::to_string(a.frames));
+  sim::SimScenario sc = sim::loadSimScenario(a.scenario);
+  if (!sc.sensors.camera.enabled)
+    throw UserError(a.scenario + ": sensors.camera.enabled: expected true for render");
+  const std::uint64_t seed = a.seed.value_or(sc.seed);
+  sim::Simulator sim(sc.world, sc.sensors, seed, {a.threads});
+  sim::StagedDirectory dir(a.out);
+
+  // One frame per camera period; the robot drives at the given twist in between.
+  const double period = 1.0 / sc.sensors.camera.timing.rate;
+  const auto steps = std::max<std::int64_t>(1, std::llround(period / sc.world.robot.step));
+  msgs::Twist cmd;
+  cmd.linear.x = a.speed;
+  cmd.angular.z = a.yaw_rate;
+  sim.setCommand(cmd);
+  for (int i = 0; i < a.frames; ++i) {
+    if (i > 0) sim.step(sim.stepDuration() * static_cast<double>(steps));
+    const msgs::Pose2D pose = sim.robot().pose();
+    const msgs::Time stamp = sim.now();
+    sim::CameraFrame f =
+        sim.captureCamera(pose, stamp, deriveSeed(seed, "render.frame." + std::to_string(i)));
+    const msgs::LaserScan scan = sim.captureScan(pose, stamp);
+    char n[16];
+    std::snprintf(n, sizeof(n), "%04d", i);
+    const std::string s(n);
+    sim::writePng(dir.file("rgb_" + s + ".png"), f.rgb);
+    msgs::Image depth = f.depth;
+    if (depth.encoding != msgs::encodings::k16UC1) {
+      std::vector<float> m(f.true_depth.size());
+      const auto* src = reinterpret_cast<const float*>(f.depth.data.data());
+      for (std::size_t k = 0; k < m.size(); ++k) m[k] = std::isfinite(src[k]) ? src[k] : 0.0F;
+      depth = sim::depthImage(m, static_cast<int>(depth.width), static_cast<int>(depth.height),
+                              msgs::encodings::k16UC1, depth.header);
+    }
+    sim::writePng(dir.file("depth_" + s + ".png"), depth);
+    sim::writePng(dir.file("labels_" + s + ".png"), f.labels);
+    sim::writePng(dir.file("labels_color_" + s + ".png"), sim::colouriseLabels(f.labels));
+    writeFileAtomic(dir.file("camera_info_" + s + ".json"), sim::toJson(f.info));
+    writeFileAtomic(dir.file("camera_pose_" + s + ".json"), sim::toJson(f.camera_pose));
+    writeFileAtomic(dir.file("scan_" + s + ".json"), sim::toJson(scan));
+    const std::vector<sim::Vec2> fp = sim.robot().footprint();
+    sim::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
+  }
+  dir.commit();
+  std::printf("render: %d frame(s) of %s (seed %llu) in %s\n", a.frames, a.scenario.c_str(),
+              static_cast<unsigned long long>(seed), a.out.c_str());
+  spdlog::info("render: {}", sim.camera()->renderer().glInfo());
+  return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CommandRegistry& registry) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd =
+      registry.add("render", "Render camera frames, LiDAR scans and a top-down map of a scenario's world",
+                   [args] { return runRender(*args); });
+  cmd->add_option("scenario", args->scenario, "Scenario YAML (its world: and sensors: sections)")->required();
+  cmd->add_option("--frames", args->frames, "Number of frames, one per camera period")->required();
+  cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
+  cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
+  cmd->add_option("--speed", args->speed, "Robot forward speed between frames [m/s]");
+  cmd->add_option("--yaw-rate", args->yaw_rate, "Robot yaw rate between frames [rad/s]");
+  cmd->add_option("--threads", args->threads,
+                  "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
+}
+
+}  // namespace ob::cli

@@ -1,0 +1,119 @@
+#include "sim/lidar.hpp"
+
+#include <cmath>
+
+namespace ob::sim {
+namespace {
+
+constexpr int kSolidMask = kGroupSolid | kGroupGround;
+
+//! Range of one beam: the nearer of the SOLID/ground hit and a vegetation return, plus noise.
+//! Returns +inf when nothing lies within max_range.
+double measure(const Ray& ray, const RayHit& hit, const VegetationModel& veg, const BeamModel& beam,
+               const std::vector<std::size_t>& candidates, double noise, double bias, Rng& rng) {
+  const double solid = hit.hit ? hit.distance : ray.max_range;
+  double r = solid;
+  bool returned = hit.hit;
+  if (!candidates.empty()) {
+    const auto v = veg.sampleReturn(ray, solid, beam, candidates, rng);
+    if (v.distance < r) {
+      r = v.distance;
+      returned = true;
+    }
+  }
+  if (!returned) return std::numeric_limits<double>::infinity();
+  std::normal_distribution<double> n(bias, noise > 0 ? noise : 1.0);
+  return r + (noise > 0 ? n(rng) : bias);
+}
+
+}  // namespace
+
+Lidar2d::Lidar2d(const LidarConfig& config, const CollisionWorld& world, const VegetationModel& vegetation)
+    : config_(config), world_(world), vegetation_(vegetation) {
+  const int n = static_cast<int>(std::lround(config.fov / config.resolution)) + 1;
+  for (int i = 0; i < n; ++i) {
+    const double a = -config.fov / 2 + i * config.resolution;
+    directions_.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+}
+
+msgs::LaserScan Lidar2d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, Rng& rng) const {
+  msgs::LaserScan s;
+  s.header.stamp = stamp;
+  s.header.frame_id = msgs::frames::kLaser;
+  s.angle_min = static_cast<float>(-config_.fov / 2);
+  s.angle_increment = static_cast<float>(config_.resolution);
+  s.angle_max = static_cast<float>(-config_.fov / 2 + (directions_.size() - 1) * config_.resolution);
+  s.scan_time = static_cast<float>(1.0 / config_.timing.rate);
+  // A rotating mirror sweeps 360° per period; the beams of the sector take their share of it.
+  s.time_increment = static_cast<float>(config_.resolution / (2 * M_PI) / config_.timing.rate);
+  s.range_min = static_cast<float>(config_.range_min);
+  s.range_max = static_cast<float>(config_.range_max);
+
+  rays_.resize(directions_.size());
+  for (std::size_t i = 0; i < directions_.size(); ++i)
+    rays_[i] = Ray{pose.translation(), pose.linear() * directions_[i], config_.range_max};
+  world_.castRays(rays_, kSolidMask, hits_);
+  const auto candidates =
+      vegetation_.near({pose.translation().x(), pose.translation().y()}, config_.range_max);
+  const BeamModel beam{config_.beam_exit_diameter, config_.beam_divergence};
+  s.ranges.resize(directions_.size());
+  for (std::size_t i = 0; i < directions_.size(); ++i) {
+    const double r = measure(rays_[i], hits_[i], vegetation_, beam, candidates, config_.range_noise,
+                             config_.range_bias, rng);
+    if (!std::isfinite(r) || r > config_.range_max) {
+      s.ranges[i] = std::numeric_limits<float>::infinity();
+    } else if (r < config_.range_min) {
+      s.ranges[i] = -std::numeric_limits<float>::infinity();
+    } else {
+      s.ranges[i] = static_cast<float>(r);
+    }
+  }
+  return s;
+}
+
+Lidar3d::Lidar3d(const Lidar3dConfig& config, const CollisionWorld& world, const VegetationModel& vegetation)
+    : config_(config), world_(world), vegetation_(vegetation) {
+  const bool full_circle = config.hfov >= 2 * M_PI - 1e-9;
+  columns_ = static_cast<int>(std::lround(config.hfov / config.resolution)) + (full_circle ? 0 : 1);
+  for (int r = 0; r < config.rings; ++r) {
+    const double el = config.rings == 1
+                          ? config.vfov_min
+                          : config.vfov_min + (config.vfov_max - config.vfov_min) * r / (config.rings - 1);
+    for (int c = 0; c < columns_; ++c) {
+      const double az = -config.hfov / 2 + c * config.resolution;
+      directions_.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    }
+  }
+}
+
+msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, Rng& rng) const {
+  msgs::PointCloud cloud;
+  cloud.header.stamp = stamp;
+  cloud.header.frame_id = kLidar3dFrame;
+  cloud.height = static_cast<std::uint32_t>(config_.rings);
+  cloud.width = static_cast<std::uint32_t>(columns_);
+  cloud.is_dense = false;
+  rays_.resize(directions_.size());
+  for (std::size_t i = 0; i < directions_.size(); ++i)
+    rays_[i] = Ray{pose.translation(), pose.linear() * directions_[i], config_.range_max};
+  world_.castRays(rays_, kSolidMask, hits_);
+  const auto candidates =
+      vegetation_.near({pose.translation().x(), pose.translation().y()}, config_.range_max);
+  const BeamModel beam{config_.beam_exit_diameter, config_.beam_divergence};
+  cloud.points.resize(directions_.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < directions_.size(); ++i) {
+    const double r =
+        measure(rays_[i], hits_[i], vegetation_, beam, candidates, config_.range_noise, 0.0, rng);
+    if (!std::isfinite(r) || r < config_.range_min || r > config_.range_max) {
+      cloud.points[i] = {nan, nan, nan};
+      continue;
+    }
+    const Eigen::Vector3d p = directions_[i] * r;
+    cloud.points[i] = {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+  }
+  return cloud;
+}
+
+}  // namespace ob::sim

@@ -1,0 +1,68 @@
+#pragma once
+// Triangle meshes in the world frame: the one geometry both the Bullet collision world and the
+// GL renderer are built from (so what the camera sees is what a ray hits), plus the builders for
+// the orchard's shapes.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "common/random.hpp"
+#include "sim/world_config.hpp"
+
+namespace ob::sim {
+
+//! Indexed triangles, world frame [m]. Normals are per vertex (unit length), colours sRGB.
+struct Mesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<std::array<std::uint8_t, 3>> colours;
+  std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise seen from outside
+
+  std::size_t vertexCount() const { return positions.size(); }
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  bool empty() const { return indices.empty(); }
+  std::uint32_t addVertex(const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                          const std::array<std::uint8_t, 3>& c);
+  void addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+  void append(const Mesh& other);
+  //! Axis-aligned bounds of the vertices; empty meshes give min > max.
+  void bounds(Eigen::Vector3f& min, Eigen::Vector3f& max) const;
+};
+
+//! A colour drawn uniformly per channel in `range`.
+std::array<std::uint8_t, 3> drawColour(const ColourRange& range, Rng& rng);
+//! `c` scaled by `k` (clamped to 0..255).
+std::array<std::uint8_t, 3> scaleColour(const std::array<std::uint8_t, 3>& c, double k);
+
+//! A closed cylinder of `radius` [m] from `base` along the unit vector `axis` for `length` [m],
+//! `segments` facets around. Side vertices get colours from `colour` with ±8 % jitter.
+Mesh makeCylinder(const Eigen::Vector3d& base, const Eigen::Vector3d& axis, double radius, double length,
+                  int segments, const ColourRange& colour, Rng& rng);
+
+//! An ellipsoid of semi-axes `radii` [m] (axis-aligned after a rotation by `yaw` about z),
+//! `rings` latitude bands (even, so the equator is a ring) by `segments` longitudes. With
+//! `lumpiness` > 0 each vertex's radius is scaled by (1 + lumpiness·noise), noise in [-1, 1]
+//! smooth over the surface (rocks).
+Mesh makeEllipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& radii, double yaw, int rings,
+                   int segments, double lumpiness, const ColourRange& colour, Rng& rng);
+
+//! A box of full extents `size` [m], base centre at `base` (its bottom face on z = base.z),
+//! rotated by `yaw` about z. Flat-shaded (4 vertices per face).
+Mesh makeBox(const Eigen::Vector3d& base, const Eigen::Vector3d& size, double yaw, const ColourRange& colour,
+             Rng& rng);
+
+//! One grass or weed blade: a tapered ribbon of 3 segments (7 vertices, 5 triangles) rising
+//! from `base` to `height` [m] above it, its face turned by `yaw`, its tip displaced
+//! horizontally by `bend` [m] (quadratic bend), `width` [m] at the base. Colour darkens toward
+//! the base (self-shadowing inside a sward).
+void appendBlade(Mesh& mesh, const Eigen::Vector3d& base, double yaw, double height, double width,
+                 double bend, const std::array<std::uint8_t, 3>& colour);
+inline constexpr int kBladeVertices = 7;
+inline constexpr int kBladeTriangles = 5;
+
+//! Convex hull (counter-clockwise, no collinear points) of 2-D points (Andrew's monotone chain).
+std::vector<Vec2> convexHull(std::vector<Vec2> points);
+
+}  // namespace ob::sim

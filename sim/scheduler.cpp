@@ -1,0 +1,34 @@
+#include "sim/scheduler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ob::sim {
+
+SensorClock::SensorClock(const SensorTiming& timing, Rng rng, msgs::Time start)
+    : timing_(timing), rng_(std::move(rng)), period_(msgs::Duration::fromSeconds(1.0 / timing.rate)) {
+  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  first_slot_ = start + period_ * phase(rng_);
+  draw();
+}
+
+void SensorClock::draw() {
+  const msgs::Time nominal = first_slot_ + msgs::Duration{period_.ns * static_cast<std::int64_t>(slot_)};
+  double jitter = 0.0;
+  if (timing_.jitter > 0) {
+    std::normal_distribution<double> n(0.0, timing_.jitter);
+    jitter = std::clamp(n(rng_), -0.4 * period_.seconds(), 0.4 * period_.seconds());
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  next_.dropped = timing_.drop_probability > 0 && u(rng_) < timing_.drop_probability;
+  next_.stamp = nominal + msgs::Duration::fromSeconds(jitter);
+  next_.delivery = next_.stamp + msgs::Duration::fromSeconds(timing_.latency);
+  next_.sequence = slot_;
+}
+
+void SensorClock::advance() {
+  ++slot_;
+  draw();
+}
+
+}  // namespace ob::sim

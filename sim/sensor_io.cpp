@@ -1,0 +1,181 @@
+#include "sim/sensor_io.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "pipeline/msgs/labels.hpp"
+
+namespace ob::sim {
+namespace {
+
+nlohmann::json number(float v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+nlohmann::json headerJson(const msgs::Header& h) {
+  return {{"stamp", {{"sec", h.stamp.ns / 1000000000}, {"nanosec", h.stamp.ns % 1000000000}}},
+          {"frame_id", h.frame_id}};
+}
+
+}  // namespace
+
+std::string encodePng(const msgs::Image& im) {
+  const int w = static_cast<int>(im.width), h = static_cast<int>(im.height);
+  cv::Mat mat;
+  if (im.encoding == msgs::encodings::kRgb8 || im.encoding == msgs::encodings::kBgr8) {
+    const cv::Mat src(h, w, CV_8UC3, const_cast<std::uint8_t*>(im.data.data()), im.step);
+    if (im.encoding == msgs::encodings::kRgb8) {
+      mat.create(h, w, CV_8UC3);
+      for (int v = 0; v < h; ++v) {
+        const auto* s = src.ptr<std::uint8_t>(v);
+        auto* d = mat.ptr<std::uint8_t>(v);
+        for (int u = 0; u < w; ++u) {
+          d[3 * u] = s[3 * u + 2];
+          d[3 * u + 1] = s[3 * u + 1];
+          d[3 * u + 2] = s[3 * u];
+        }
+      }
+    } else {
+      mat = src;
+    }
+  } else if (im.encoding == msgs::encodings::kMono8 || im.encoding == msgs::encodings::k8UC1) {
+    mat = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(im.data.data()), im.step);
+  } else if (im.encoding == msgs::encodings::kMono16 || im.encoding == msgs::encodings::k16UC1) {
+    mat = cv::Mat(h, w, CV_16UC1, const_cast<std::uint8_t*>(im.data.data()), im.step);
+  } else {
+    throw std::invalid_argument("encodePng: unsupported encoding " + im.encoding);
+  }
+  std::vector<std::uint8_t> buf;
+  // Fixed compression level: same pixels give the same bytes.
+  if (!cv::imencode(".png", mat, buf, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    throw std::runtime_error("encodePng: OpenCV could not encode the image");
+  return std::string(buf.begin(), buf.end());
+}
+
+msgs::Image decodePng(const std::string& bytes) {
+  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
+  const cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  if (m.empty()) throw std::runtime_error("decodePng: not a PNG");
+  msgs::Image im;
+  if (m.type() == CV_8UC3) {
+    im = msgs::Image::make(static_cast<std::uint32_t>(m.cols), static_cast<std::uint32_t>(m.rows),
+                           msgs::encodings::kRgb8);
+    for (int v = 0; v < m.rows; ++v) {
+      const auto* s = m.ptr<std::uint8_t>(v);
+      auto* d = im.row<std::uint8_t>(static_cast<std::uint32_t>(v));
+      for (int u = 0; u < m.cols; ++u) {
+        d[3 * u] = s[3 * u + 2];
+        d[3 * u + 1] = s[3 * u + 1];
+        d[3 * u + 2] = s[3 * u];
+      }
+    }
+  } else if (m.type() == CV_8UC1 || m.type() == CV_16UC1) {
+    im = msgs::Image::make(static_cast<std::uint32_t>(m.cols), static_cast<std::uint32_t>(m.rows),
+                           m.type() == CV_8UC1 ? msgs::encodings::kMono8 : msgs::encodings::kMono16);
+    for (int v = 0; v < m.rows; ++v)
+      std::memcpy(im.row<std::uint8_t>(static_cast<std::uint32_t>(v)), m.ptr(v), im.step);
+  } else {
+    throw std::runtime_error("decodePng: unsupported PNG type");
+  }
+  return im;
+}
+
+void writePng(const std::string& path, const msgs::Image& image) { writeFileAtomic(path, encodePng(image)); }
+
+msgs::Image colouriseLabels(const msgs::Image& labels) {
+  msgs::Image out = msgs::Image::make(labels.width, labels.height, msgs::encodings::kRgb8, labels.header);
+  for (std::uint32_t v = 0; v < labels.height; ++v) {
+    const auto* s = labels.row<std::uint8_t>(v);
+    auto* d = out.row<std::uint8_t>(v);
+    for (std::uint32_t u = 0; u < labels.width; ++u) {
+      const std::uint8_t id = s[u] < msgs::kLabelCount ? s[u] : 0;
+      const auto& rgb = msgs::kLabelTable[id].rgb;
+      d[3 * u] = rgb[0];
+      d[3 * u + 1] = rgb[1];
+      d[3 * u + 2] = rgb[2];
+    }
+  }
+  return out;
+}
+
+std::string toJson(const msgs::CameraInfo& info) {
+  nlohmann::json j;
+  j["header"] = headerJson(info.header);
+  j["height"] = info.height;
+  j["width"] = info.width;
+  j["distortion_model"] = info.distortion_model;
+  j["d"] = info.d;
+  j["k"] = std::vector<double>(info.k, info.k + 9);
+  j["r"] = std::vector<double>(info.r, info.r + 9);
+  j["p"] = std::vector<double>(info.p, info.p + 12);
+  return j.dump(2) + "\n";
+}
+
+std::string toJson(const msgs::LaserScan& s) {
+  nlohmann::json j;
+  j["header"] = headerJson(s.header);
+  j["angle_min"] = s.angle_min;
+  j["angle_max"] = s.angle_max;
+  j["angle_increment"] = s.angle_increment;
+  j["time_increment"] = s.time_increment;
+  j["scan_time"] = s.scan_time;
+  j["range_min"] = s.range_min;
+  j["range_max"] = s.range_max;
+  nlohmann::json ranges = nlohmann::json::array();
+  for (float r : s.ranges) ranges.push_back(number(r));
+  j["ranges"] = ranges;
+  j["intensities"] = s.intensities;
+  return j.dump(1) + "\n";
+}
+
+std::string toJson(const msgs::Pose& p) {
+  nlohmann::json j;
+  j["position"] = {{"x", p.position.x}, {"y", p.position.y}, {"z", p.position.z}};
+  j["orientation"] = {
+      {"x", p.orientation.x}, {"y", p.orientation.y}, {"z", p.orientation.z}, {"w", p.orientation.w}};
+  return j.dump(2) + "\n";
+}
+
+StagedDirectory::StagedDirectory(const std::string& path) : path_(path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    if (!fs::is_directory(path, ec) || !fs::is_empty(path, ec))
+      throw UserError(path + ": already exists and is not an empty folder (expected a new output folder)");
+  }
+  fs::path p = fs::absolute(path).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  staging_ =
+      (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+  fs::remove_all(staging_, ec);
+  fs::create_directories(staging_);
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove_all(staging_, ec);
+  }
+}
+
+std::string StagedDirectory::file(const std::string& relative) const { return staging_ + "/" + relative; }
+
+void StagedDirectory::commit() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(path_, ec)) fs::remove(path_);  // an empty folder (checked in the constructor)
+  fs::rename(staging_, path_);
+  committed_ = true;
+}
+
+}  // namespace ob::sim

@@ -1,0 +1,197 @@
+#include "sim/vegetation_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ob::sim {
+namespace {
+
+constexpr double kStep = 0.05;  // [m] λ is integrated piecewise linearly over steps this long
+
+//! Upper tail of the standard normal, 1 − Φ(x).
+double upperTail(double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); }
+
+//! Parameter range [t0, t1] ∩ [lo, hi] where the 2-D ray o + t·u stays in the box; false if empty.
+bool clipToBox(const Eigen::Vector3d& o, const Eigen::Vector3d& u, Vec2 bmin, Vec2 bmax, double& t0,
+               double& t1) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const double oa = o[axis], ua = u[axis];
+    const double lo = axis == 0 ? bmin.x : bmin.y, hi = axis == 0 ? bmax.x : bmax.y;
+    if (std::abs(ua) < 1e-12) {
+      if (oa < lo || oa > hi) return false;
+      continue;
+    }
+    double a = (lo - oa) / ua, b = (hi - oa) / ua;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+VegetationModel::VegetationModel(const Scene& scene) : scene_(scene) {
+  for (std::size_t i = 0; i < scene.vegetation().size(); ++i) all_.push_back(i);
+}
+
+std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
+  std::vector<std::size_t> out;
+  const auto& vols = scene_.vegetation();
+  for (std::size_t i = 0; i < vols.size(); ++i) {
+    const VegetationVolume& v = vols[i];
+    const double dx = std::max({v.bbox_min.x - c.x, 0.0, c.x - v.bbox_max.x});
+    const double dy = std::max({v.bbox_min.y - c.y, 0.0, c.y - v.bbox_max.y});
+    if (dx * dx + dy * dy <= radius * radius) out.push_back(i);
+  }
+  return out;
+}
+
+double VegetationModel::stemExtinction(const VegetationVolume& v, double z, double w) {
+  double survival = 1.0;  // P(stem height > z)
+  if (z >= v.height_min) {
+    if (v.height_std <= 0) {
+      survival = z < v.height_mean ? 1.0 : 0.0;
+    } else {
+      survival = upperTail((z - v.height_mean) / v.height_std) /
+                 upperTail((v.height_min - v.height_mean) / v.height_std);
+    }
+  }
+  return v.k * v.stem_density * (v.stem_width + w) * survival;
+}
+
+double VegetationModel::lambda(const VegetationVolume& v, const Ray& ray, double t,
+                               const BeamModel& beam) const {
+  if (v.shape == VegetationVolume::Shape::kEllipsoid) return v.extinction;
+  const Eigen::Vector3d p = ray.origin + ray.direction * t;
+  const double z = p.z() - scene_.ground().height(p.x(), p.y());
+  return stemExtinction(v, z, beam.width(t));
+}
+
+void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<std::size_t>& candidates,
+                                std::vector<Interval>& out) const {
+  out.clear();
+  const Eigen::Vector3d& o = ray.origin;
+  const Eigen::Vector3d& u = ray.direction;
+  const GroundPlane& g = scene_.ground();
+  for (std::size_t idx : candidates) {
+    const VegetationVolume& v = scene_.vegetation()[idx];
+    double t0 = 0.0, t1 = limit;
+    if (!clipToBox(o, u, v.bbox_min, v.bbox_max, t0, t1)) continue;
+    if (v.shape == VegetationVolume::Shape::kEllipsoid) {
+      const Eigen::Vector3d oc = (o - v.centre).cwiseQuotient(v.radii), uc = u.cwiseQuotient(v.radii);
+      const double a = uc.squaredNorm(), b = 2.0 * oc.dot(uc), c = oc.squaredNorm() - 1.0;
+      const double disc = b * b - 4 * a * c;
+      if (disc <= 0) continue;
+      const double sq = std::sqrt(disc);
+      const double e0 = std::max(t0, (-b - sq) / (2 * a)), e1 = std::min(t1, (-b + sq) / (2 * a));
+      if (e0 < e1) out.push_back({idx, e0, e1});
+      continue;
+    }
+    // Stems: only where the beam is below the tallest stems. Height above the ground is linear
+    // in t because the ground is a plane.
+    const double top = v.height_std > 0 ? v.height_mean + 6.0 * v.height_std : v.height_mean;
+    const double z0 = o.z() - g.height(o.x(), o.y());
+    const double dz = u.z() - (g.slope_x * u.x() + g.slope_y * u.y());
+    if (std::abs(dz) < 1e-12) {
+      if (z0 >= top) continue;
+    } else {
+      const double t_top = (top - z0) / dz;
+      if (dz > 0) {
+        t1 = std::min(t1, t_top);
+      } else {
+        t0 = std::max(t0, t_top);
+      }
+      if (t0 >= t1) continue;
+    }
+    // Split [t0, t1] at the polygon's edge crossings and keep the pieces inside it.
+    std::vector<double> cuts{t0, t1};
+    const auto& poly = v.polygon;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+      const double ex = poly[i].x - poly[j].x, ey = poly[i].y - poly[j].y;
+      const double den = u.x() * ey - u.y() * ex;
+      if (std::abs(den) < 1e-15) continue;
+      const double wx = poly[j].x - o.x(), wy = poly[j].y - o.y();
+      const double t = (wx * ey - wy * ex) / den;
+      const double s = (wx * u.y() - wy * u.x()) / den;
+      if (s >= 0.0 && s <= 1.0 && t > t0 && t < t1) cuts.push_back(t);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double a = cuts[k], b = cuts[k + 1];
+      if (b - a < 1e-9) continue;
+      const double m = 0.5 * (a + b);
+      if (pointInPolygon(poly, {o.x() + u.x() * m, o.y() + u.y() * m})) {
+        if (!out.empty() && out.back().volume == idx && std::abs(out.back().t1 - a) < 1e-9) {
+          out.back().t1 = b;
+        } else {
+          out.push_back({idx, a, b});
+        }
+      }
+    }
+  }
+}
+
+VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
+                                                      const std::vector<std::size_t>& candidates,
+                                                      Rng& rng) const {
+  thread_local std::vector<Interval> ivs;
+  intervals(ray, limit, candidates, ivs);
+  Return best;
+  std::exponential_distribution<double> exp1(1.0);
+  // The first return of several independent volumes is the earliest of each one's first return,
+  // so every interval gets its own exponential draw.
+  for (const Interval& iv : ivs) {
+    if (iv.t0 >= best.distance) continue;
+    double remaining = exp1(rng);
+    const VegetationVolume& v = scene_.vegetation()[iv.volume];
+    double a = iv.t0;
+    double la = lambda(v, ray, a, beam);
+    while (a < iv.t1 && a < best.distance) {
+      const double b = std::min(iv.t1, a + kStep);
+      const double lb = lambda(v, ray, b, beam);
+      const double len = b - a;
+      const double mass = 0.5 * (la + lb) * len;
+      if (mass >= remaining) {
+        // Solve la·x + (lb − la)/(2·len)·x² = remaining for x in [0, len].
+        const double slope = (lb - la) / len;
+        double x;
+        if (std::abs(slope) < 1e-12) {
+          x = remaining / la;
+        } else {
+          const double disc = std::max(0.0, la * la + 2.0 * slope * remaining);
+          x = (std::sqrt(disc) - la) / slope;
+        }
+        x = std::clamp(x, 0.0, len);
+        if (a + x < best.distance) best = {a + x, v.object_id};
+        break;
+      }
+      remaining -= mass;
+      a = b;
+      la = lb;
+    }
+  }
+  return best;
+}
+
+double VegetationModel::opticalDepth(const Ray& ray, double limit, const BeamModel& beam) const {
+  std::vector<Interval> ivs;
+  intervals(ray, limit, all_, ivs);
+  double tau = 0.0;
+  for (const Interval& iv : ivs) {
+    const VegetationVolume& v = scene_.vegetation()[iv.volume];
+    double a = iv.t0;
+    double la = lambda(v, ray, a, beam);
+    while (a < iv.t1) {
+      const double b = std::min(iv.t1, a + kStep);
+      const double lb = lambda(v, ray, b, beam);
+      tau += 0.5 * (la + lb) * (b - a);
+      a = b;
+      la = lb;
+    }
+  }
+  return tau;
+}
+
+}  // namespace ob::sim

@@ -1,0 +1,70 @@
+#pragma once
+// How a LiDAR beam fares inside vegetation (perception.md, "LiDAR in vegetation"): a patch of
+// stems with density n [1/m²] and width d, hit by a beam of width w, lets a path of length x
+// through with probability exp(−k·n·(d + w)·x); the first return inside it is at an
+// exponentially distributed depth. Foliage (bushes, canopies) has a constant extinction
+// coefficient instead. Stems only block the beam where they are taller than it: a beam at height
+// z above the ground sees the density n·P(h > z) of the patch's (truncated normal) heights.
+//
+// The model works on the scene's VegetationVolume list, not on the blade meshes: the rendered
+// blades are a visual sample (~10² per m²) of swards whose real stems (10³–10⁴ per m², mm wide)
+// no ray cast could resolve, and the beam (8 mm + 15 mrad) is wider than a stem.
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "common/random.hpp"
+#include "sim/collision_world.hpp"
+#include "sim/scene.hpp"
+
+namespace ob::sim {
+
+//! Beam diameter w(s) = exit_diameter + divergence·s at distance s [m] from the sensor.
+struct BeamModel {
+  double exit_diameter = 0.008;  // [m]
+  double divergence = 0.015;     // [rad]
+  double width(double s) const { return exit_diameter + divergence * s; }
+};
+
+class VegetationModel {
+ public:
+  explicit VegetationModel(const Scene& scene);
+
+  struct Return {
+    double distance = std::numeric_limits<double>::infinity();  // [m] along the ray
+    std::uint32_t object_id = 0;
+  };
+
+  //! Indices of the volumes whose bounding box comes within `radius` [m] of `centre` (2-D):
+  //! the candidates of one scan.
+  std::vector<std::size_t> near(Vec2 centre, double radius) const;
+
+  //! The first vegetation return along `ray` before `limit` [m] (e.g. the SOLID hit), drawn
+  //! from the model with `rng`; distance +inf when the beam gets through. Only `candidates`
+  //! (from near()) are considered.
+  Return sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
+                      const std::vector<std::size_t>& candidates, Rng& rng) const;
+
+  //! Optical depth ∫ λ(s) ds along `ray` over [0, limit] summed over all volumes: the beam gets
+  //! through with probability exp(−opticalDepth). For tests and expected-value checks.
+  double opticalDepth(const Ray& ray, double limit, const BeamModel& beam) const;
+
+  //! Extinction coefficient [1/m] of a stem patch at height `z` [m] above the ground for a beam
+  //! of width `w` [m].
+  static double stemExtinction(const VegetationVolume& v, double z, double w);
+
+ private:
+  struct Interval {
+    std::size_t volume;
+    double t0, t1;
+  };
+  void intervals(const Ray& ray, double limit, const std::vector<std::size_t>& candidates,
+                 std::vector<Interval>& out) const;
+  double lambda(const VegetationVolume& v, const Ray& ray, double t, const BeamModel& beam) const;
+
+  const Scene& scene_;
+  std::vector<std::size_t> all_;
+};
+
+}  // namespace ob::sim

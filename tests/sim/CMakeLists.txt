@@ -1,0 +1,30 @@
+# Tests of sim/ (mirroring the source tree) and its Google Benchmarks. Everything runs headless:
+# the renderer uses OSMesa (llvmpipe), no display and no GPU.
+if(OB_BUILD_TESTS)
+  ob_add_gtest(sim_test
+    SOURCES
+      world_config_test.cpp
+      scene_test.cpp
+      render_agreement_test.cpp
+      lidar_test.cpp
+      robot_test.cpp
+      scheduler_test.cpp
+      ground_truth_test.cpp
+      determinism_test.cpp
+      dataset_test.cpp
+      camera_model_test.cpp
+    LIBS ob_sim
+    LABELS sim)
+  # The CLI end to end: a small render and dataset, and a bad scenario that must exit 2 with one
+  # line and write nothing.
+  foreach(mode render dataset bad_scenario)
+    add_test(NAME sim.cli_${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DBIN=$<TARGET_FILE:orchard-bench>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(sim.cli_${mode} PROPERTIES LABELS "unit;sim" TIMEOUT 120)
+  endforeach()
+endif()
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_sim SOURCES bench_sim.cpp LIBS ob_sim)
+endif()

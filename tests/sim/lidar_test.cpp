@@ -1,0 +1,205 @@
+// LiDAR: exact ranges against a known layout of SOLID objects, and penetration statistics
+// through a grass patch against the stem-density model's closed form.
+#include "sim/lidar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/collision_world.hpp"
+#include "sim/scene.hpp"
+#include "sim/vegetation_model.hpp"
+#include "tests/sim/test_worlds.hpp"
+
+namespace ob::sim {
+namespace {
+
+Eigen::Isometry3d sensorAt(double x, double y, double z, double yaw = 0.0) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+std::size_t beamAt(const msgs::LaserScan& s, double angle) {
+  return static_cast<std::size_t>(std::lround((angle - s.angle_min) / s.angle_increment));
+}
+
+TEST(Lidar2d, Lms111Geometry) {
+  const Scene scene = Scene::build(test::emptyWorld(), 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  const Lidar2d lidar(LidarConfig{}, world, veg);
+  Rng rng(1);
+  const msgs::LaserScan s = lidar.scan(sensorAt(10, 10, 0.4), msgs::Time::fromSeconds(2.0), rng);
+  EXPECT_EQ(s.size(), 541U);
+  EXPECT_NEAR(s.angle_min, -135.0 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(s.angle_max, 135.0 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(s.angle_increment, 0.5 * M_PI / 180, 1e-7);
+  EXPECT_FLOAT_EQ(s.range_min, 0.5F);
+  EXPECT_FLOAT_EQ(s.range_max, 20.0F);
+  EXPECT_FLOAT_EQ(s.scan_time, 0.04F);
+  EXPECT_EQ(s.header.frame_id, "laser");
+  EXPECT_EQ(s.header.stamp, msgs::Time::fromSeconds(2.0));
+  // Nothing but flat ground below a level scanner: no returns.
+  for (float r : s.ranges) EXPECT_TRUE(std::isinf(r) && r > 0) << r;
+}
+
+TEST(Lidar2d, ExactRangesToAWallAndAPost) {
+  WorldConfig w = test::emptyWorld(30, 30);
+  // A wall: a long crate whose near face is the plane x = 8.
+  w.obstacles.push_back(test::crate(8.25, 10, 0.5, 12.0, 1.0));
+  // A post at (5, 13): its mesh has a vertex pointing at -x, so a +x beam meets it at x = 5 - r.
+  w.obstacles.push_back(test::post(5, 13, 0.1, 1.0));
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  LidarConfig lc;
+  lc.range_noise = 0;
+  const Lidar2d lidar(lc, world, veg);
+  Rng rng(1);
+  const msgs::LaserScan s = lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
+  // Beams at angle a meet the wall plane at 6 / cos(a) while they stay on its 12 m face.
+  for (double deg : {0.0, 10.0, -20.0, 30.0, -40.0}) {
+    const double a = deg * M_PI / 180;
+    const std::size_t i = beamAt(s, a);
+    ASSERT_NEAR(s.angle(i), a, 1e-6);
+    EXPECT_NEAR(s.ranges[i], 6.0 / std::cos(a), 1e-4) << deg << " deg";
+  }
+  // Behind the sensor: nothing within 20 m on an empty field edge at x = 0... the ground edge.
+  EXPECT_TRUE(std::isinf(s.ranges[beamAt(s, 2.3)]));
+  // The post, from a scanner on its row facing +x.
+  const msgs::LaserScan p = lidar.scan(sensorAt(2, 13, 0.4), {}, rng);
+  EXPECT_NEAR(p.ranges[beamAt(p, 0.0)], 3.0 - 0.1, 1e-4);
+}
+
+TEST(Lidar2d, RangesOutsideTheSensorsLimits) {
+  WorldConfig w = test::emptyWorld(30, 30);
+  w.obstacles.push_back(test::crate(2.5, 10, 0.2, 4.0, 1.0));  // face at x = 2.4, 0.4 m ahead
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  LidarConfig lc;
+  lc.range_noise = 0;
+  const Lidar2d lidar(lc, world, veg);
+  Rng rng(1);
+  const msgs::LaserScan s = lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
+  const float r = s.ranges[beamAt(s, 0.0)];
+  EXPECT_TRUE(std::isinf(r) && r < 0) << "closer than range_min must be -inf (REP 117), got " << r;
+}
+
+TEST(Lidar2d, RangeNoiseHasTheConfiguredSpread) {
+  WorldConfig w = test::emptyWorld(30, 30);
+  w.obstacles.push_back(test::crate(8.25, 10, 0.5, 12.0, 1.0));
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  const Lidar2d lidar(LidarConfig{}, world, veg);  // sigma 12 mm
+  Rng rng(4);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int k = 0; k < 200; ++k) {
+    const msgs::LaserScan s = lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
+    const double e = s.ranges[beamAt(s, 0.0)] - 6.0;
+    sum += e;
+    sum2 += e * e;
+    ++n;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 4 * 0.012 / std::sqrt(n));
+  EXPECT_NEAR(sd, 0.012, 0.003);
+}
+
+//! A scanner in front of a grass strip of depth L with stems taller than the beam, no divergence:
+//! the extinction is λ = k·n·(d + w) everywhere inside, so a beam at angle a crossing a path of
+//! L / cos(a) gets through with probability exp(−λ L / cos a) and otherwise returns at a depth
+//! with the truncated exponential's mean.
+TEST(Lidar2d, PenetrationThroughGrassMatchesTheStemDensityModel) {
+  WorldConfig w = test::emptyWorld(40, 40);
+  PatchConfig g = test::grass(5, 5, 6.5, 35, 40, 1.0, 0.0);  // 1.5 m deep, 1 m tall, uniform height
+  g.blade_width = 0.01;
+  g.extinction_k = 1.0;
+  w.patches.push_back(g);
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  LidarConfig lc;
+  lc.range_noise = 0.0;
+  lc.beam_divergence = 0.0;
+  lc.beam_exit_diameter = 0.008;
+  const Lidar2d lidar(lc, world, veg);
+  const double lambda = 1.0 * 40 * (0.01 + 0.008);  // 0.72 per metre
+  const double x0 = 3.0;                            // sensor 2 m in front of the strip
+  Rng rng(2024);
+  const std::vector<double> degrees{0.0, 20.0, -35.0};
+  const int scans = 3000;
+  std::vector<int> passed(degrees.size(), 0), returned(degrees.size(), 0);
+  std::vector<double> depth_sum(degrees.size(), 0.0);
+  for (int k = 0; k < scans; ++k) {
+    const msgs::LaserScan s = lidar.scan(sensorAt(x0, 20, 0.4), {}, rng);
+    for (std::size_t j = 0; j < degrees.size(); ++j) {
+      const double a = degrees[j] * M_PI / 180;
+      const double entry = 2.0 / std::cos(a), path = 1.5 / std::cos(a);
+      const float r = s.ranges[beamAt(s, a)];
+      if (std::isinf(r)) {
+        ++passed[j];
+        continue;
+      }
+      ++returned[j];
+      depth_sum[j] += r - entry;
+      ASSERT_GE(r, entry - 1e-4);
+      ASSERT_LE(r, entry + path + 1e-4);
+    }
+  }
+  for (std::size_t j = 0; j < degrees.size(); ++j) {
+    const double a = degrees[j] * M_PI / 180;
+    const double path = 1.5 / std::cos(a);
+    const double p_pass = std::exp(-lambda * path);
+    const double mean_depth = 1.0 / lambda - path * p_pass / (1.0 - p_pass);  // truncated exponential
+    const double pass_sd = std::sqrt(p_pass * (1 - p_pass) / scans);
+    EXPECT_NEAR(static_cast<double>(passed[j]) / scans, p_pass, 4 * pass_sd) << degrees[j] << " deg";
+    // The depth spread of a truncated exponential is below 1/λ: 4/(λ√n) is a safe 4σ bound.
+    EXPECT_NEAR(depth_sum[j] / returned[j], mean_depth, 4.0 / (lambda * std::sqrt(returned[j])))
+        << degrees[j] << " deg";
+  }
+}
+
+TEST(VegetationModel, BeamAboveTheStemsPassesAndOpticalDepthGrowsWithWidth) {
+  WorldConfig w = test::emptyWorld(40, 40);
+  w.patches.push_back(test::grass(5, 5, 10, 35, 40, 0.3, 0.0));
+  const Scene scene = Scene::build(w, 1);
+  const VegetationModel veg(scene);
+  Ray high{{2, 20, 0.4}, {1, 0, 0}, 20};
+  Ray low{{2, 20, 0.2}, {1, 0, 0}, 20};
+  const BeamModel narrow{0.008, 0.0}, wide{0.008, 0.015};
+  EXPECT_DOUBLE_EQ(veg.opticalDepth(high, 20, narrow), 0.0);
+  EXPECT_NEAR(veg.opticalDepth(low, 20, narrow), 40 * (0.01 + 0.008) * 5.0, 1e-9);
+  // Beam width grows linearly from 3 m to 8 m: ∫ n (d + w0 + div s) ds over [3, 8].
+  const double expected = 40 * ((0.01 + 0.008) * 5.0 + 0.015 * (8 * 8 - 3 * 3) / 2.0);
+  EXPECT_NEAR(veg.opticalDepth(low, 20, wide), expected, 1e-9);
+  // A SOLID hit before the patch hides it.
+  EXPECT_DOUBLE_EQ(veg.opticalDepth(low, 2.5, narrow), 0.0);
+}
+
+TEST(Lidar3d, RingsColumnsAndGroundReturns) {
+  const Scene scene = Scene::build(test::emptyWorld(200, 200), 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  Lidar3dConfig lc;
+  lc.range_noise = 0;
+  const Lidar3d lidar(lc, world, veg);
+  Rng rng(1);
+  const msgs::PointCloud c = lidar.scan(sensorAt(100, 100, 0.75), {}, rng);
+  EXPECT_EQ(c.height, 16U);
+  EXPECT_EQ(c.width, 1800U);
+  EXPECT_FALSE(c.is_dense);
+  ASSERT_EQ(c.points.size(), 16U * 1800U);
+  // Ring 0 (−15°) hits the ground at 0.75 / tan(15°) = 2.80 m; rings at or above 0° see nothing.
+  const auto& p = c.points[0];
+  EXPECT_NEAR(std::hypot(p.x, p.y), 0.75 / std::tan(15 * M_PI / 180), 1e-3);
+  EXPECT_NEAR(p.z, -0.75, 1e-4);
+  EXPECT_TRUE(std::isnan(c.points[15 * 1800 + 7].x));
+}
+
+}  // namespace
+}  // namespace ob::sim

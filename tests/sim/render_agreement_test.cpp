@@ -1,0 +1,189 @@
+// The rendered camera and the Bullet world are built from one scene description, so they must
+// agree: along each pixel's ray the rendered depth equals the Bullet hit within 1 cm, and the
+// rendered label and object are those of the hit object. Silhouette pixels (a different object
+// in the 3×3 neighbourhood) are left out: there a pixel centre's ray and the rasteriser's
+// coverage rule may legitimately pick different sides of the edge.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "sim/camera.hpp"
+#include "sim/collision_world.hpp"
+#include "sim/renderer.hpp"
+#include "sim/robot.hpp"
+#include "sim/transforms.hpp"
+#include "tests/sim/test_worlds.hpp"
+
+namespace ob::sim {
+namespace {
+
+WorldConfig agreementWorld() {
+  WorldConfig w = test::emptyWorld(30, 20);
+  w.ground.slope_x = 0.03;  // a tilted ground plane, so depth is not trivially planar
+  w.rows.count = 2;
+  w.rows.origin = {6, 6};
+  w.rows.trees_per_row = 5;
+  w.rows.jitter = 0.05;
+  w.patches.push_back(test::grass(8, 8.5, 16, 10.5, 40, 0.4, 0.1));
+  PatchConfig bush;
+  bush.kind = PatchKind::kBush;
+  bush.polygon = {{18, 8}, {21, 8}, {21, 10}, {18, 10}};
+  bush.density = 0.8;
+  bush.height_mean = 0.8;
+  bush.colour = defaultColour(PatchKind::kBush);
+  w.patches.push_back(bush);
+  w.obstacles.push_back(test::crate(9, 7.5, 0.6, 0.4, 0.35, 0.3));
+  w.obstacles.push_back(test::post(11, 9.5, 0.05, 1.2));
+  w.obstacles.push_back(test::rock(13, 7.2, 0.5, 0.4, 0.3));
+  ObstacleConfig branch;
+  branch.kind = ObstacleKind::kBranch;
+  branch.position = {15, 7.8};
+  branch.yaw = 0.7;
+  branch.radius = 0.06;
+  branch.length = 1.5;
+  branch.colour = defaultColour(branch.kind);
+  w.obstacles.push_back(branch);
+  return w;
+}
+
+struct Agreement {
+  int checked_solid = 0, checked_ground = 0, silhouette = 0;
+  int depth_mismatch = 0, object_mismatch = 0, label_mismatch = 0;  // on SOLID pixels
+  int ground_mismatch = 0;  // ground pixels whose ray Bullet ends elsewhere
+  int ground_on_blade = 0;  // ... of them: on a grass blade thinner than the pixel
+  int ground_checked_ok = 0;
+  double max_error = 0.0;
+  std::string first_failures;
+};
+
+Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderOutput& out,
+                  const PinholeIntrinsics& k, const Eigen::Isometry3d& cam) {
+  Agreement a;
+  std::ostringstream log;
+  int logged = 0;
+  for (int v = 1; v + 1 < out.height; ++v) {
+    for (int u = 1; u + 1 < out.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * out.width + u;
+      const std::uint32_t id = out.objects[i];
+      const SceneObject* o = scene.object(id);
+      if (!o || (o->info.group != kGroupSolid && o->info.group != kGroupGround)) continue;
+      bool edge = false;
+      for (int dv = -1; dv <= 1 && !edge; ++dv)
+        for (int du = -1; du <= 1; ++du)
+          if (out.objects[i + dv * out.width + du] != id) edge = true;
+      if (edge) {
+        ++a.silhouette;
+        continue;
+      }
+      const Eigen::Vector3d dir_optical = k.ray(u, v);
+      Ray ray;
+      ray.origin = cam.translation();
+      ray.direction = (cam.linear() * dir_optical).normalized();
+      ray.max_range = 150.0;
+      const RayHit hit = world.castRay(ray, kGroupSolid | kGroupVegetation | kGroupGround);
+      const double bullet_z = hit.distance / dir_optical.norm();  // optical z of the hit
+      const double err = hit.hit ? std::abs(bullet_z - out.depth[i]) : INFINITY;
+      const SceneObject* h = scene.object(hit.object_id);
+      if (o->info.group == kGroupGround) {
+        // A blade far narrower than a pixel can cover the pixel centre for a float ray test and
+        // miss it for the rasteriser's fixed-point (1/256 px) vertices, or the other way round.
+        ++a.checked_ground;
+        if (err <= 0.01 && hit.object_id == id) {
+          ++a.ground_checked_ok;
+        } else {
+          ++a.ground_mismatch;
+          a.ground_on_blade +=
+              h && (h->info.kind == ObjectKind::kGrass || h->info.kind == ObjectKind::kWeeds);
+        }
+        continue;
+      }
+      ++a.checked_solid;
+      a.max_error = std::max(a.max_error, std::isfinite(err) ? err : 0.0);
+      const bool bad_depth = !(err <= 0.01), bad_object = hit.object_id != id;
+      const bool bad_label = !h || static_cast<std::uint8_t>(labelOf(h->info.kind)) != out.labels[i];
+      a.depth_mismatch += bad_depth;
+      a.object_mismatch += bad_object;
+      a.label_mismatch += bad_label;
+      if ((bad_depth || bad_object || bad_label) && logged++ < 10) {
+        log << "  pixel (" << u << ", " << v << "): rendered object " << id << " (" << toString(o->info.kind)
+            << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object "
+            << hit.object_id << " (" << (h ? toString(h->info.kind) : "none") << ") depth " << bullet_z
+            << " m\n";
+      }
+    }
+  }
+  a.first_failures = log.str();
+  return a;
+}
+
+TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
+  const Scene scene = Scene::build(agreementWorld(), 11);
+  const CollisionWorld world(scene);
+  CameraConfig cc;
+  RenderSettings rs;
+  rs.intrinsics = PinholeIntrinsics::fromHfov(320, 200, cc.hfov);
+  rs.pixel_noise = 0;
+  Renderer renderer(scene, rs);
+  // Poses along the lane and across it, looking at the obstacles from different sides.
+  const std::vector<msgs::Pose2D> poses{
+      {5.5, 8.0, 0.0}, {17.0, 9.2, M_PI}, {12.0, 12.5, -M_PI / 2}, {8.0, 7.0, 0.3}};
+  int total_solid = 0;
+  for (const auto& p : poses) {
+    SCOPED_TRACE("robot at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+                 std::to_string(p.theta) + ")");
+    CameraConfig c;
+    const Eigen::Isometry3d cam =
+        Robot::pose3dAt(p, scene.ground()) * mountTransform(c.mount) * opticalInLink();
+    RenderOutput out;
+    renderer.render(cam, 0, out);
+    const Agreement a = compare(scene, world, out, rs.intrinsics, cam);
+    total_solid += a.checked_solid;
+    std::printf("solid %d ground %d (blade mismatches %d) silhouette %d max error %.2e m\n", a.checked_solid,
+                a.checked_ground, a.ground_mismatch, a.silhouette, a.max_error);
+    EXPECT_GT(a.checked_ground, 10000);
+    // Ground pixels agree too, except where a sub-pixel blade crosses the pixel centre.
+    EXPECT_EQ(a.ground_mismatch, a.ground_on_blade);
+    EXPECT_LT(a.ground_mismatch, a.checked_ground / 2000) << a.ground_mismatch << " of " << a.checked_ground;
+    EXPECT_EQ(a.depth_mismatch, 0) << "max error " << a.max_error << " m\n" << a.first_failures;
+    EXPECT_EQ(a.object_mismatch, 0) << a.first_failures;
+    EXPECT_EQ(a.label_mismatch, 0) << a.first_failures;
+    EXPECT_LT(a.max_error, 0.01);
+  }
+  // Every kind of SOLID object was seen from somewhere.
+  EXPECT_GT(total_solid, 2000);
+}
+
+TEST(RenderAgreement, ReportsTheGlContext) {
+  const Scene scene = Scene::build(test::emptyWorld(), 1);
+  RenderSettings rs;
+  rs.intrinsics = PinholeIntrinsics::fromHfov(64, 40, 1.2);
+  Renderer r(scene, rs);
+  const std::string info = r.glInfo();
+  EXPECT_NE(info.find("Core Profile"), std::string::npos) << info;
+}
+
+TEST(RenderAgreement, SkyIsLabelZeroWithNoDepth) {
+  const Scene scene = Scene::build(test::emptyWorld(), 1);
+  RenderSettings rs;
+  rs.intrinsics = PinholeIntrinsics::fromHfov(64, 40, 1.2);
+  Renderer r(scene, rs);
+  // Camera 1 m up, looking level along +x: the upper half is sky, the lower half ground.
+  Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
+  cam.translation() = Eigen::Vector3d(1, 10, 1);
+  cam.linear() = opticalInLink().linear();
+  RenderOutput out;
+  r.render(cam, 0, out);
+  EXPECT_EQ(out.labels[0], static_cast<std::uint8_t>(msgs::Label::kSky));
+  EXPECT_EQ(out.depth[0], 0.0F);
+  EXPECT_EQ(out.objects[0], 0U);
+  const std::size_t bottom = static_cast<std::size_t>(39) * 64 + 32;
+  EXPECT_EQ(out.labels[bottom], static_cast<std::uint8_t>(msgs::Label::kGround));
+  // Bottom row centre: ray (0, (39 - cy)/fy, 1) meets z = 0 at optical depth 1 / ((39 - cy)/fy).
+  const double expected = 1.0 / ((39 - rs.intrinsics.cy) / rs.intrinsics.fy);
+  EXPECT_NEAR(out.depth[bottom], expected, 1e-4);
+}
+
+}  // namespace
+}  // namespace ob::sim
