@@ -14,14 +14,13 @@ Camera::Camera(const CameraConfig& config, const Scene& scene, int render_thread
   rs.far_clip = config.far_clip;
   rs.sun = config.sun;
   rs.shadow_map_size = config.shadow_map_size;
-  rs.pixel_noise = config.pixel_noise;
   rs.threads = render_threads;
   renderer_ = std::make_unique<Renderer>(scene, rs);
 }
 
 CameraFrame Camera::capture(const Eigen::Isometry3d& optical_in_world, msgs::Time rgb_stamp,
                             msgs::Time depth_stamp, std::uint64_t seed) {
-  renderer_->render(optical_in_world, seed, render_);
+  renderer_->render(optical_in_world, render_);
   const int w = render_.width, h = render_.height;
   CameraFrame f;
   const msgs::Header rgb_header{rgb_stamp, msgs::frames::kCameraOptical};
@@ -29,6 +28,7 @@ CameraFrame Camera::capture(const Eigen::Isometry3d& optical_in_world, msgs::Tim
   f.rgb = msgs::Image::make(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h),
                             msgs::encodings::kRgb8, rgb_header);
   std::memcpy(f.rgb.data.data(), render_.rgb.data(), render_.rgb.size());
+  applyPixelNoise(f.rgb.data, config_.pixel_noise, seed);
   f.labels = msgs::Image::make(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h),
                                msgs::encodings::k8UC1, rgb_header);
   std::memcpy(f.labels.data.data(), render_.labels.data(), render_.labels.size());

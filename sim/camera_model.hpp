@@ -26,12 +26,17 @@ struct PinholeIntrinsics {
 };
 
 //! Turns the renderer's exact depth [m] (0 = nothing) into what the stereo sensor reports [m]
-//! (0 = invalid): disparity d = f·B/z gets Gaussian noise of `disparity_noise` px, then
+//! (0 = invalid): disparity d = f·B/z gets (Irwin–Hall) Gaussian noise of `disparity_noise` px, then
 //! z' = f·B/d'; readings outside [depth_min, depth_max] and pixels of speckle blobs are 0.
 //! Random numbers are a counter-based hash of (seed, pixel), so a frame's noise does not depend
 //! on how many frames came before it.
 void applyDepthModel(const CameraConfig& config, double fx, int width, int height,
                      const std::vector<float>& truth, std::uint64_t seed, std::vector<float>& measured);
+
+//! Adds the colour sensor's noise to an rgb8 buffer in place: per channel a triangular
+//! (two-uniform) deviate of standard deviation `std` [0..255 levels], from a counter-based hash
+//! of (seed, pixel) like the depth noise.
+void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t seed);
 
 //! A depth image [m] (0 = invalid) as 16UC1 millimetres (rounded) or 32FC1 metres (NaN invalid).
 msgs::Image depthImage(const std::vector<float>& metres, int width, int height, const std::string& encoding,

@@ -198,27 +198,28 @@ void appendBlade(Mesh& mesh, const Eigen::Vector3d& base, double yaw, double hei
   const Eigen::Vector3d across(std::cos(yaw), std::sin(yaw), 0.0);  // blade face direction
   const Eigen::Vector3d lean(-std::sin(yaw), std::cos(yaw), 0.0);   // bend direction
   std::array<std::uint32_t, kBladeVertices> v{};
-  for (int level = 0; level <= 3; ++level) {
-    const double s = level / 3.0;
+  for (int level = 0; level <= kBladeSegments; ++level) {
+    const double s = static_cast<double>(level) / kBladeSegments;
     const Eigen::Vector3d centre = base + lean * (bend * s * s) + Eigen::Vector3d(0, 0, height * s);
     // Tangent of the centre line and the face normal (across × tangent).
     const Eigen::Vector3d tangent = (lean * (2.0 * bend * s) + Eigen::Vector3d(0, 0, height)).normalized();
     const Eigen::Vector3f n = f(across.cross(tangent).normalized());
     const auto c = scaleColour(colour, 0.55 + 0.45 * s);
-    if (level < 3) {
+    if (level < kBladeSegments) {
       const double half = 0.5 * width * (1.0 - s);
       v[2 * level] = mesh.addVertex(f(centre - across * half), n, c);
       v[2 * level + 1] = mesh.addVertex(f(centre + across * half), n, c);
     } else {
-      v[6] = mesh.addVertex(f(centre), n, c);
+      v[2 * level] = mesh.addVertex(f(centre), n, c);
     }
   }
-  for (int level = 0; level < 2; ++level) {
+  for (int level = 0; level + 1 < kBladeSegments; ++level) {
     const std::uint32_t a = v[2 * level], b = v[2 * level + 1], c = v[2 * level + 2], d = v[2 * level + 3];
     mesh.addTriangle(a, b, d);
     mesh.addTriangle(a, d, c);
   }
-  mesh.addTriangle(v[4], v[5], v[6]);
+  const int last = 2 * (kBladeSegments - 1);
+  mesh.addTriangle(v[last], v[last + 1], v[last + 2]);
 }
 
 std::vector<Vec2> convexHull(std::vector<Vec2> pts) {

@@ -53,14 +53,17 @@ Mesh makeEllipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& radii, 
 Mesh makeBox(const Eigen::Vector3d& base, const Eigen::Vector3d& size, double yaw, const ColourRange& colour,
              Rng& rng);
 
-//! One grass or weed blade: a tapered ribbon of 3 segments (7 vertices, 5 triangles) rising
+//! One grass or weed blade: a tapered ribbon of kBladeSegments segments rising
 //! from `base` to `height` [m] above it, its face turned by `yaw`, its tip displaced
 //! horizontally by `bend` [m] (quadratic bend), `width` [m] at the base. Colour darkens toward
 //! the base (self-shadowing inside a sward).
 void appendBlade(Mesh& mesh, const Eigen::Vector3d& base, double yaw, double height, double width,
                  double bend, const std::array<std::uint8_t, 3>& colour);
-inline constexpr int kBladeVertices = 7;
-inline constexpr int kBladeTriangles = 5;
+//! Two segments (a quad and the tip triangle): enough for the bend to show at 640 × 400, and the
+//! triangle count is what bounds llvmpipe's frame rate.
+inline constexpr int kBladeSegments = 2;
+inline constexpr int kBladeVertices = 2 * kBladeSegments + 1;
+inline constexpr int kBladeTriangles = 2 * kBladeSegments - 1;
 
 //! Convex hull (counter-clockwise, no collinear points) of 2-D points (Andrew's monotone chain).
 std::vector<Vec2> convexHull(std::vector<Vec2> points);

@@ -10,6 +10,9 @@
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
+#include <tuple>
+
+#include "common/random.hpp"
 
 namespace ob::sim {
 
@@ -24,9 +27,14 @@ struct GlVertex {
 };
 static_assert(sizeof(GlVertex) == 32, "tightly packed vertex");
 
-constexpr double kChunkSize = 6.0;  // [m] side of the ground tiles the geometry is binned into
+constexpr double kChunkSize = 3.0;       // [m] side of the ground tiles the geometry is binned into
+constexpr int kNoiseSize = 256;          // [texels] side of the ground's noise texture
+constexpr float kLightmapTexel = 0.03F;  // [m] ground light map resolution (capped at 4096 texels)
 
-const char* kMainVs = R"(#version 330 core
+// Objects (everything but the ground): lit per vertex — the sun's shadow map is sampled in the
+// vertex shader — so the fragment shader only writes the three targets. On llvmpipe a texture
+// sample per fragment costs about as much as the whole rest of the frame.
+const char* kObjectVs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_colour;
@@ -34,81 +42,117 @@ layout(location = 3) in uint a_id;
 uniform mat4 u_view_proj;
 uniform mat4 u_view;
 uniform mat4 u_light_view_proj;
-out vec3 v_world;
-out vec3 v_normal;
+uniform vec3 u_camera_pos;
+uniform vec3 u_sun_dir;
+uniform float u_sun_intensity;
+uniform float u_shadow_bias;
+uniform sampler2DShadow u_shadow;
 out vec3 v_colour;
 out float v_depth;
-out vec4 v_light;
 flat out uint v_id;
 void main() {
   vec4 w = vec4(a_pos, 1.0);
   gl_Position = u_view_proj * w;
-  v_world = a_pos;
-  v_normal = a_normal;
-  v_colour = a_colour.rgb;
   v_depth = -(u_view * w).z;
-  v_light = u_light_view_proj * w;
   v_id = a_id;
+  vec3 n = faceforward(a_normal, a_pos - u_camera_pos, a_normal);  // blades are two-sided
+  vec4 l = u_light_view_proj * w;
+  vec3 p = l.xyz / l.w * 0.5 + 0.5;
+  float lit = 1.0;
+  if (all(greaterThan(p, vec3(0.0))) && all(lessThan(p, vec3(1.0))))
+    lit = texture(u_shadow, vec3(p.xy, p.z - u_shadow_bias));
+  float light = 0.30 + 0.12 * n.z + 0.75 * u_sun_intensity * max(dot(n, u_sun_dir), 0.0) * lit;
+  v_colour = a_colour.rgb * light;
 }
 )";
 
-const char* kMainFs = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
+const char* kObjectFs = R"(#version 330 core
 in vec3 v_colour;
 in float v_depth;
-in vec4 v_light;
 flat in uint v_id;
-uniform vec3 u_sun_dir;
-uniform float u_sun_intensity;
-uniform vec3 u_camera_pos;
-uniform sampler2DShadow u_shadow;
-uniform float u_shadow_bias;
-uniform vec3 u_ground_lo;
-uniform vec3 u_ground_hi;
-uniform uint u_noise_seed;
-uniform float u_pixel_noise;
 layout(location = 0) out vec4 o_colour;
 layout(location = 1) out float o_depth;
 layout(location = 2) out uint o_id;
-
-uint mix32(uint h) {
-  h ^= h >> 16; h *= 0x7feb352du; h ^= h >> 15; h *= 0x846ca68bu; h ^= h >> 16;
-  return h;
-}
-float hash12(vec2 p) {
-  uvec2 q = uvec2(ivec2(floor(p)) + ivec2(1 << 20));
-  return float(mix32(q.x * 1597334677u ^ mix32(q.y * 3812015801u))) / 4294967295.0;
-}
-float vnoise(vec2 p) {
-  vec2 i = floor(p), f = fract(p);
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  return mix(mix(hash12(i), hash12(i + vec2(1, 0)), u.x), mix(hash12(i + vec2(0, 1)), hash12(i + vec2(1, 1)), u.x), u.y);
-}
-
 void main() {
-  uint label = v_id & 255u;
-  vec3 base = v_colour;
-  if (label == 1u) {  // ground: soil to dry grass, mixed by two octaves of noise
-    float n = 0.55 * vnoise(v_world.xy * 0.35) + 0.3 * vnoise(v_world.xy * 1.3 + 17.0) + 0.15 * vnoise(v_world.xy * 5.0);
-    base = mix(u_ground_lo, u_ground_hi, smoothstep(0.25, 0.75, n)) * (0.85 + 0.3 * vnoise(v_world.xy * 11.0));
-  }
-  vec3 n = normalize(v_normal);
-  n = faceforward(n, v_world - u_camera_pos, n);  // two-sided: blades are seen from both faces
+  o_colour = vec4(clamp(v_colour, 0.0, 1.0), 1.0);
+  o_depth = v_depth;
+  o_id = v_id;
+}
+)";
+
+// The ground: one sample of a light map baked at start-up (soil/dry-grass noise × sun and
+// shadows, the scene is static), so its shadows keep the shadow map's resolution.
+const char* kGroundVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 3) in uint a_id;
+uniform mat4 u_view_proj;
+uniform mat4 u_view;
+uniform vec2 u_ground_min;
+uniform vec2 u_ground_size;
+out vec2 v_uv;
+out float v_depth;
+flat out uint v_id;
+void main() {
+  vec4 w = vec4(a_pos, 1.0);
+  gl_Position = u_view_proj * w;
+  v_depth = -(u_view * w).z;
+  v_id = a_id;
+  v_uv = (a_pos.xy - u_ground_min) / u_ground_size;
+}
+)";
+
+const char* kGroundFs = R"(#version 330 core
+in vec2 v_uv;
+in float v_depth;
+flat in uint v_id;
+uniform sampler2D u_lightmap;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_id;
+void main() {
+  o_colour = texture(u_lightmap, v_uv);
+  o_depth = v_depth;
+  o_id = v_id;
+}
+)";
+
+// Light map bake: the ground seen from above, orthographically, one texel per few centimetres.
+const char* kBakeVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+uniform vec2 u_ground_min;
+uniform vec2 u_ground_size;
+uniform mat4 u_light_view_proj;
+out vec3 v_world;
+out vec4 v_light;
+void main() {
+  gl_Position = vec4((a_pos.xy - u_ground_min) / u_ground_size * 2.0 - 1.0, 0.0, 1.0);
+  v_world = a_pos;
+  v_light = u_light_view_proj * vec4(a_pos, 1.0);
+}
+)";
+
+const char* kBakeFs = R"(#version 330 core
+in vec3 v_world;
+in vec4 v_light;
+uniform sampler2DShadow u_shadow;
+uniform sampler2D u_noise;  // smooth, tiling value noise in [0, 1]
+uniform float u_shadow_bias;
+uniform vec3 u_ground_lo;
+uniform vec3 u_ground_hi;
+uniform vec3 u_ground_normal;
+uniform vec3 u_sun_dir;
+uniform float u_sun_intensity;
+out vec4 o_colour;
+void main() {
+  float n = 0.6 * texture(u_noise, v_world.xy * 0.05).r + 0.4 * texture(u_noise, v_world.xy * 0.23).r;
+  float grain = texture(u_noise, v_world.xy * 1.7).r;
+  vec3 base = mix(u_ground_lo, u_ground_hi, smoothstep(0.3, 0.7, n)) * (0.8 + 0.4 * grain);
   vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
   float lit = 1.0;
   if (all(greaterThan(p, vec3(0.0))) && all(lessThan(p, vec3(1.0))))
     lit = texture(u_shadow, vec3(p.xy, p.z - u_shadow_bias));
-  float diffuse = max(dot(n, u_sun_dir), 0.0);
-  float ambient = 0.30 + 0.12 * n.z;
-  vec3 c = base * (ambient + 0.75 * u_sun_intensity * diffuse * lit);
-  uvec2 px = uvec2(gl_FragCoord.xy);
-  uint h = mix32(px.x * 0x9E3779B1u ^ mix32(px.y * 0x85EBCA77u ^ u_noise_seed));
-  vec3 r = vec3(float(h & 1023u), float((h >> 10) & 1023u), float((h >> 20) & 1023u)) / 1023.0 - 0.5;
-  c += r * (u_pixel_noise * 3.4641016) / 255.0;  // uniform noise with std dev u_pixel_noise
-  o_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
-  o_depth = v_depth;
-  o_id = v_id;
+  float light = 0.30 + 0.12 * u_ground_normal.z + 0.75 * u_sun_intensity * max(dot(u_ground_normal, u_sun_dir), 0.0) * lit;
+  o_colour = vec4(clamp(base * light, 0.0, 1.0), 1.0);
 }
 )";
 
@@ -175,11 +219,57 @@ Eigen::Matrix4f lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
   return m.cast<float>();
 }
 
+//! How a chunk is drawn: the ground with its light map; closed meshes with back faces culled;
+//! blades two-sided.
+enum class Pass : int { kGround = 0, kClosed = 1, kTwoSided = 2 };
+
 struct Chunk {
   GLsizei first = 0;  // index into the index buffer
   GLsizei count = 0;
+  Pass pass = Pass::kClosed;
   Eigen::Vector3f min, max;
 };
+
+//! Tiling smooth value noise in [0, 255]: two octaves of a random lattice, smoothstep-interpolated.
+std::vector<std::uint8_t> smoothNoise(Rng& rng) {
+  std::vector<double> acc(kNoiseSize * kNoiseSize, 0.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const auto& [cells, weight] : {std::pair<int, double>{8, 0.65}, {32, 0.35}}) {
+    std::vector<double> lattice(cells * cells);
+    for (double& v : lattice) v = u(rng);
+    const double step = static_cast<double>(kNoiseSize) / cells;
+    for (int y = 0; y < kNoiseSize; ++y) {
+      for (int x = 0; x < kNoiseSize; ++x) {
+        const double fx = x / step, fy = y / step;
+        const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+        double tx = fx - x0, ty = fy - y0;
+        tx = tx * tx * (3 - 2 * tx);
+        ty = ty * ty * (3 - 2 * ty);
+        auto at = [&](int i, int j) { return lattice[(j % cells) * cells + (i % cells)]; };
+        const double top = at(x0, y0) * (1 - tx) + at(x0 + 1, y0) * tx;
+        const double bottom = at(x0, y0 + 1) * (1 - tx) + at(x0 + 1, y0 + 1) * tx;
+        acc[y * kNoiseSize + x] += weight * (top * (1 - ty) + bottom * ty);
+      }
+    }
+  }
+  std::vector<std::uint8_t> out(acc.size());
+  for (std::size_t i = 0; i < acc.size(); ++i) out[i] = static_cast<std::uint8_t>(std::lround(255 * acc[i]));
+  return out;
+}
+
+GLuint makeTexture(GLenum internal, GLenum format, const std::vector<std::uint8_t>& data, GLint filter) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), kNoiseSize, kNoiseSize, 0, format,
+               GL_UNSIGNED_BYTE, data.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return t;
+}
 
 //! True when the box is entirely outside one of the frustum planes of `vp` (clip = vp · world).
 bool outsideFrustum(const Eigen::Matrix4f& vp, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
@@ -199,13 +289,13 @@ struct Renderer::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> dummy = std::vector<std::uint8_t>(16 * 16 * 4);
   GLuint vao = 0, vbo = 0, ibo = 0;
-  GLuint main_prog = 0, shadow_prog = 0;
+  GLuint object_prog = 0, ground_prog = 0, shadow_prog = 0;
   GLuint fbo = 0, rb_colour = 0, rb_depth_f = 0, rb_id = 0, rb_z = 0;
-  GLuint shadow_fbo = 0, shadow_tex = 0;
+  GLuint shadow_fbo = 0, shadow_tex = 0, lightmap_tex = 0;
+  std::vector<std::pair<float, std::size_t>> order;  // visible chunks by distance
   std::vector<Chunk> chunks;
   Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
   float shadow_bias = 0.0F;
-  Eigen::Vector3f ground_lo, ground_hi;
   std::size_t last_triangles = 0;
   std::vector<std::uint8_t> rgba;
   std::vector<float> depth;
@@ -238,23 +328,29 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   Impl& g = *impl_;
 
   // --- Geometry: every object's triangles, binned into ground tiles for frustum culling.
-  std::map<std::pair<long, long>, std::pair<std::vector<GlVertex>, std::vector<std::uint32_t>>> bins;
+  using Key = std::tuple<long, long, int>;  // tile x, tile y, Pass
+  std::map<Key, std::pair<std::vector<GlVertex>, std::vector<std::uint32_t>>> bins;
   for (const SceneObject& o : scene.objects()) {
     const Mesh& m = o.mesh;
     const std::uint32_t id = (o.info.id << 8) | static_cast<std::uint32_t>(o.info.label);
-    std::vector<std::pair<std::pair<long, long>, std::uint32_t>> tris;
+    const Pass pass = o.info.kind == ObjectKind::kGround ? Pass::kGround
+                      : (o.info.kind == ObjectKind::kGrass || o.info.kind == ObjectKind::kWeeds)
+                          ? Pass::kTwoSided
+                          : Pass::kClosed;
+    std::vector<std::pair<Key, std::uint32_t>> tris;
     tris.reserve(m.triangleCount());
     for (std::uint32_t t = 0; t < m.triangleCount(); ++t) {
       const Eigen::Vector3f c = (m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] +
                                  m.positions[m.indices[3 * t + 2]]) /
                                 3.0F;
-      tris.push_back(
-          {{std::lround(std::floor(c.x() / kChunkSize)), std::lround(std::floor(c.y() / kChunkSize))}, t});
+      tris.push_back({Key{std::lround(std::floor(c.x() / kChunkSize)),
+                          std::lround(std::floor(c.y() / kChunkSize)), static_cast<int>(pass)},
+                      t});
     }
     std::stable_sort(tris.begin(), tris.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     // Vertices shared by triangles of one bin stay shared; stamp = the bin they were copied to.
-    std::vector<std::pair<long, long>> stamp(m.vertexCount(), {LONG_MIN, LONG_MIN});
+    std::vector<Key> stamp(m.vertexCount(), {LONG_MIN, LONG_MIN, -1});
     std::vector<std::uint32_t> remap(m.vertexCount(), 0);
     for (const auto& [key, t] : tris) {
       auto& bin = bins[key];
@@ -281,6 +377,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   std::vector<std::uint32_t> indices;
   for (auto& [key, bin] : bins) {
     Chunk c;
+    c.pass = static_cast<Pass>(std::get<2>(key));
     c.first = static_cast<GLsizei>(indices.size());
     c.count = static_cast<GLsizei>(bin.second.size());
     c.min = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
@@ -320,8 +417,10 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
                          reinterpret_cast<void*>(offsetof(GlVertex, id)));
   checkGl("vertex buffers");
 
-  g.main_prog = link(kMainVs, kMainFs);
+  g.object_prog = link(kObjectVs, kObjectFs);
+  g.ground_prog = link(kGroundVs, kGroundFs);
   g.shadow_prog = link(kShadowVs, kShadowFs);
+  const GLuint bake_prog = link(kBakeVs, kBakeFs);
 
   // --- Main framebuffer: colour (RGBA8), depth [m] (R32F), id (R32UI), z-buffer.
   const int w = settings.intrinsics.width, h = settings.intrinsics.height;
@@ -405,23 +504,79 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
                      g.light_vp.data());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
-  glFinish();
   checkGl("shadow pass");
 
+  // --- Ground light map: the ground drawn top-down into a texture, a few cm per texel.
+  const GroundPlane& gp = scene.ground();
+  const float gx = static_cast<float>(gp.max.x - gp.min.x), gy = static_cast<float>(gp.max.y - gp.min.y);
+  const int lw = std::clamp(static_cast<int>(std::ceil(gx / kLightmapTexel)), 16, 4096);
+  const int lh = std::clamp(static_cast<int>(std::ceil(gy / kLightmapTexel)), 16, 4096);
+  Rng tex_rng = makeRng(scene.seed(), "render.ground_texture");
+  const GLuint noise_tex = makeTexture(GL_R8, GL_RED, smoothNoise(tex_rng), GL_LINEAR);
+  glGenTextures(1, &g.lightmap_tex);
+  glBindTexture(GL_TEXTURE_2D, g.lightmap_tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, lw, lh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  GLuint bake_fbo = 0;
+  glGenFramebuffers(1, &bake_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, bake_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.lightmap_tex, 0);
+  const GLenum bake_buf = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &bake_buf);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: light map framebuffer incomplete");
+  glViewport(0, 0, lw, lh);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(bake_prog);
   const GroundConfig& gc = scene.config().ground;
-  g.ground_lo = Eigen::Vector3f(gc.colour.min[0], gc.colour.min[1], gc.colour.min[2]) / 255.0F;
-  g.ground_hi = Eigen::Vector3f(gc.colour.max[0], gc.colour.max[1], gc.colour.max[2]) / 255.0F;
+  const Eigen::Vector3f ground_lo =
+      Eigen::Vector3f(gc.colour.min[0], gc.colour.min[1], gc.colour.min[2]) / 255.0F;
+  const Eigen::Vector3f ground_hi =
+      Eigen::Vector3f(gc.colour.max[0], gc.colour.max[1], gc.colour.max[2]) / 255.0F;
+  const Eigen::Vector3f ground_normal = gp.normal().cast<float>();
+  const Eigen::Vector3f sun_dir = to_sun.cast<float>();
+  glUniform2f(glGetUniformLocation(bake_prog, "u_ground_min"), static_cast<float>(gp.min.x),
+              static_cast<float>(gp.min.y));
+  glUniform2f(glGetUniformLocation(bake_prog, "u_ground_size"), gx, gy);
+  glUniformMatrix4fv(glGetUniformLocation(bake_prog, "u_light_view_proj"), 1, GL_FALSE, g.light_vp.data());
+  glUniform1i(glGetUniformLocation(bake_prog, "u_shadow"), 0);
+  glUniform1i(glGetUniformLocation(bake_prog, "u_noise"), 1);
+  glUniform1f(glGetUniformLocation(bake_prog, "u_shadow_bias"), g.shadow_bias);
+  glUniform3fv(glGetUniformLocation(bake_prog, "u_ground_lo"), 1, ground_lo.data());
+  glUniform3fv(glGetUniformLocation(bake_prog, "u_ground_hi"), 1, ground_hi.data());
+  glUniform3fv(glGetUniformLocation(bake_prog, "u_ground_normal"), 1, ground_normal.data());
+  glUniform3fv(glGetUniformLocation(bake_prog, "u_sun_dir"), 1, sun_dir.data());
+  glUniform1f(glGetUniformLocation(bake_prog, "u_sun_intensity"), static_cast<float>(sun.intensity));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, g.shadow_tex);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, noise_tex);
+  for (const Chunk& c : g.chunks) {
+    if (c.pass != Pass::kGround) continue;
+    glDrawElements(GL_TRIANGLES, c.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(static_cast<std::uintptr_t>(c.first) * sizeof(std::uint32_t)));
+  }
+  glFinish();
+  checkGl("light map bake");
+  glDeleteFramebuffers(1, &bake_fbo);
+  glDeleteTextures(1, &noise_tex);
+  glDeleteProgram(bake_prog);
 
-  glUseProgram(g.main_prog);
-  glUniform1i(glGetUniformLocation(g.main_prog, "u_shadow"), 0);
-  glUniformMatrix4fv(glGetUniformLocation(g.main_prog, "u_light_view_proj"), 1, GL_FALSE, g.light_vp.data());
-  glUniform1f(glGetUniformLocation(g.main_prog, "u_shadow_bias"), g.shadow_bias);
-  glUniform3f(glGetUniformLocation(g.main_prog, "u_sun_dir"), static_cast<float>(to_sun.x()),
-              static_cast<float>(to_sun.y()), static_cast<float>(to_sun.z()));
-  glUniform1f(glGetUniformLocation(g.main_prog, "u_sun_intensity"), static_cast<float>(sun.intensity));
-  glUniform3fv(glGetUniformLocation(g.main_prog, "u_ground_lo"), 1, g.ground_lo.data());
-  glUniform3fv(glGetUniformLocation(g.main_prog, "u_ground_hi"), 1, g.ground_hi.data());
-  glUniform1f(glGetUniformLocation(g.main_prog, "u_pixel_noise"), static_cast<float>(settings.pixel_noise));
+  glUseProgram(g.object_prog);
+  glUniform1i(glGetUniformLocation(g.object_prog, "u_shadow"), 0);
+  glUniformMatrix4fv(glGetUniformLocation(g.object_prog, "u_light_view_proj"), 1, GL_FALSE,
+                     g.light_vp.data());
+  glUniform1f(glGetUniformLocation(g.object_prog, "u_shadow_bias"), g.shadow_bias);
+  glUniform3fv(glGetUniformLocation(g.object_prog, "u_sun_dir"), 1, sun_dir.data());
+  glUniform1f(glGetUniformLocation(g.object_prog, "u_sun_intensity"), static_cast<float>(sun.intensity));
+  glUseProgram(g.ground_prog);
+  glUniform1i(glGetUniformLocation(g.ground_prog, "u_lightmap"), 1);
+  glUniform2f(glGetUniformLocation(g.ground_prog, "u_ground_min"), static_cast<float>(gp.min.x),
+              static_cast<float>(gp.min.y));
+  glUniform2f(glGetUniformLocation(g.ground_prog, "u_ground_size"), gx, gy);
   checkGl("uniforms");
 }
 
@@ -429,12 +584,14 @@ Renderer::~Renderer() {
   if (!impl_->ctx) return;
   Impl& g = *impl_;
   if (OSMesaMakeCurrent(g.ctx, g.dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
-    glDeleteTextures(1, &g.shadow_tex);
+    const GLuint textures[] = {g.shadow_tex, g.lightmap_tex};
+    glDeleteTextures(2, textures);
     glDeleteFramebuffers(1, &g.shadow_fbo);
     const GLuint rbs[] = {g.rb_colour, g.rb_depth_f, g.rb_id, g.rb_z};
     glDeleteRenderbuffers(4, rbs);
     glDeleteFramebuffers(1, &g.fbo);
-    glDeleteProgram(g.main_prog);
+    glDeleteProgram(g.object_prog);
+    glDeleteProgram(g.ground_prog);
     glDeleteProgram(g.shadow_prog);
     glDeleteBuffers(1, &g.vbo);
     glDeleteBuffers(1, &g.ibo);
@@ -454,7 +611,7 @@ std::string Renderer::glInfo() const {
 
 std::size_t Renderer::lastTriangleCount() const { return impl_->last_triangles; }
 
-void Renderer::render(const Eigen::Isometry3d& camera_in_world, std::uint64_t noise_seed, RenderOutput& out) {
+void Renderer::render(const Eigen::Isometry3d& camera_in_world, RenderOutput& out) {
   Impl& g = *impl_;
   g.makeCurrent();
   const PinholeIntrinsics& k = settings_.intrinsics;
@@ -474,15 +631,15 @@ void Renderer::render(const Eigen::Isometry3d& camera_in_world, std::uint64_t no
   proj(2, 2) = -(f + n) / (f - n);
   proj(2, 3) = -2.0 * f * n / (f - n);
   proj(3, 2) = -1.0;
-  // The view-projection is formed in double and rounded once, relative to the world origin.
+  // The view-projection is formed in double and rounded once.
   const Eigen::Matrix4f vp = (proj * view).cast<float>();
   const Eigen::Matrix4f viewf = view.cast<float>();
+  const Eigen::Vector3f cam = camera_in_world.translation().cast<float>();
 
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glViewport(0, 0, w, h);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
   const float sky[4] = {0.62F, 0.76F, 0.90F, 1.0F};
   const float zero_f[4] = {0, 0, 0, 0};
   const GLuint zero_u[4] = {0, 0, 0, 0};
@@ -491,25 +648,49 @@ void Renderer::render(const Eigen::Isometry3d& camera_in_world, std::uint64_t no
   glClearBufferuiv(GL_COLOR, 2, zero_u);
   const float one = 1.0F;
   glClearBufferfv(GL_DEPTH, 0, &one);
-
-  glUseProgram(g.main_prog);
-  glUniformMatrix4fv(glGetUniformLocation(g.main_prog, "u_view_proj"), 1, GL_FALSE, vp.data());
-  glUniformMatrix4fv(glGetUniformLocation(g.main_prog, "u_view"), 1, GL_FALSE, viewf.data());
-  const Eigen::Vector3f cam = camera_in_world.translation().cast<float>();
-  glUniform3fv(glGetUniformLocation(g.main_prog, "u_camera_pos"), 1, cam.data());
-  glUniform1ui(glGetUniformLocation(g.main_prog, "u_noise_seed"),
-               static_cast<GLuint>(noise_seed ^ (noise_seed >> 32)));
+  for (GLuint prog : {g.object_prog, g.ground_prog}) {
+    glUseProgram(prog);
+    glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_proj"), 1, GL_FALSE, vp.data());
+    glUniformMatrix4fv(glGetUniformLocation(prog, "u_view"), 1, GL_FALSE, viewf.data());
+  }
+  glUseProgram(g.object_prog);
+  glUniform3fv(glGetUniformLocation(g.object_prog, "u_camera_pos"), 1, cam.data());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, g.shadow_tex);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, g.lightmap_tex);
   glBindVertexArray(g.vao);
 
-  g.last_triangles = 0;
-  for (const Chunk& c : g.chunks) {
+  // Visible chunks front to back, so the depth test rejects hidden fragments before shading;
+  // the ground last, as everything else stands on it.
+  g.order.clear();
+  for (std::size_t i = 0; i < g.chunks.size(); ++i) {
+    const Chunk& c = g.chunks[i];
     if (outsideFrustum(vp, c.min, c.max)) continue;
+    const float d = (0.5F * (c.min + c.max) - cam).squaredNorm();
+    g.order.push_back({c.pass == Pass::kGround ? d + 1e12F : d, i});
+  }
+  std::sort(g.order.begin(), g.order.end());
+  g.last_triangles = 0;
+  glCullFace(GL_BACK);
+  Pass current = Pass::kClosed;
+  glEnable(GL_CULL_FACE);
+  for (const auto& [dist, i] : g.order) {
+    const Chunk& c = g.chunks[i];
+    if (c.pass != current) {
+      if (c.pass == Pass::kTwoSided) {
+        glDisable(GL_CULL_FACE);
+      } else {
+        glEnable(GL_CULL_FACE);
+      }
+      if (c.pass == Pass::kGround) glUseProgram(g.ground_prog);
+      current = c.pass;
+    }
     glDrawElements(GL_TRIANGLES, c.count, GL_UNSIGNED_INT,
                    reinterpret_cast<void*>(static_cast<std::uintptr_t>(c.first) * sizeof(std::uint32_t)));
     g.last_triangles += static_cast<std::size_t>(c.count) / 3;
   }
+  glDisable(GL_CULL_FACE);
 
   const std::size_t px = static_cast<std::size_t>(w) * h;
   g.rgba.resize(px * 4);

@@ -26,7 +26,6 @@ struct RenderSettings {
   double far_clip = 120.0;  // [m]
   SunConfig sun;
   int shadow_map_size = 2048;  // [texels]
-  double pixel_noise = 2.0;    // [0..255] std dev of per-pixel colour noise
   int threads = 0;             // LP_NUM_THREADS when the environment does not set it
 };
 
@@ -41,17 +40,17 @@ struct RenderOutput {
 
 class Renderer {
  public:
-  //! Builds the GL meshes from the scene (the same triangles the collision world holds) and
-  //! renders the sun's shadow map once (the scene is static). Throws std::runtime_error when no
-  //! suitable GL context can be created.
+  //! Builds the GL meshes from the scene (the same triangles the collision world holds), and
+  //! renders the sun's shadow map and the ground's light map once (the scene is static). Throws
+  //! std::runtime_error when no suitable GL context can be created.
   Renderer(const Scene& scene, const RenderSettings& settings);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  //! Renders from the camera optical frame `camera_in_world` (z forward, x right, y down).
-  //! `noise_seed` seeds the colour noise of this frame.
-  void render(const Eigen::Isometry3d& camera_in_world, std::uint64_t noise_seed, RenderOutput& out);
+  //! Renders from the camera optical frame `camera_in_world` (z forward, x right, y down). The
+  //! image is noise-free; sensor noise is the camera's business (sim/camera.hpp).
+  void render(const Eigen::Isometry3d& camera_in_world, RenderOutput& out);
 
   const RenderSettings& settings() const { return settings_; }
   //! GL_VENDOR, GL_RENDERER and GL_VERSION of the context, e.g.

@@ -248,7 +248,7 @@ void Scene::addTrees(Rng& rng) {
       const Eigen::Vector3d centre(x, y, gz + r.trunk_height + canopy_h / 2);
       const Eigen::Vector3d radii(canopy_r, canopy_r, canopy_h / 2);
       SceneObject& canopy =
-          add(ObjectKind::kCanopy, makeEllipsoid(centre, radii, 0.0, 12, 24, 0.0, r.canopy_colour, mesh_rng),
+          add(ObjectKind::kCanopy, makeEllipsoid(centre, radii, 0.0, 10, 20, 0.0, r.canopy_colour, mesh_rng),
               Eigen::Vector3d(x, y, gz), 0.0);
       VegetationVolume v;
       v.object_id = canopy.info.id;

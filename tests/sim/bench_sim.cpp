@@ -65,9 +65,8 @@ void BM_Render640x400(benchmark::State& state) {
   const Eigen::Isometry3d cam =
       Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(cc.mount) * opticalInLink();
   RenderOutput out;
-  std::uint64_t seed = 0;
   for (auto _ : state) {
-    renderer.render(cam, ++seed, out);
+    renderer.render(cam, out);
     benchmark::DoNotOptimize(out.rgb.data());
   }
   state.counters["fps"] =

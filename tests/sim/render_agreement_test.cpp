@@ -50,16 +50,23 @@ WorldConfig agreementWorld() {
 
 struct Agreement {
   int checked_solid = 0, checked_ground = 0, silhouette = 0;
-  int depth_mismatch = 0, object_mismatch = 0, label_mismatch = 0;  // on SOLID pixels
-  int ground_mismatch = 0;  // ground pixels whose ray Bullet ends elsewhere
-  int ground_on_blade = 0;  // ... of them: on a grass blade thinner than the pixel
-  int ground_checked_ok = 0;
+  int depth_mismatch = 0, object_mismatch = 0, label_mismatch = 0;
+  // Pixels where the full ray meets a grass blade the rasteriser did not draw there, and the ray
+  // past the blades agrees with the image (see blade_slivers below).
+  int blade_slivers = 0;
   double max_error = 0.0;
   std::string first_failures;
 };
 
-Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderOutput& out,
-                  const PinholeIntrinsics& k, const Eigen::Isometry3d& cam) {
+//! A grass blade tapers to nothing: near its tip it is far thinner than a pixel, and whether
+//! such a sliver covers a pixel centre differs between Bullet's float ray test and llvmpipe's
+//! fixed-point (1/256 px) rasterisation. Those pixels are counted apart and must stay rare.
+bool isBlade(const SceneObject* o) {
+  return o && (o->info.kind == ObjectKind::kGrass || o->info.kind == ObjectKind::kWeeds);
+}
+
+Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderOutput& out, const PinholeIntrinsics& k,
+                  const Eigen::Isometry3d& cam) {
   Agreement a;
   std::ostringstream log;
   int logged = 0;
@@ -82,35 +89,33 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
       ray.origin = cam.translation();
       ray.direction = (cam.linear() * dir_optical).normalized();
       ray.max_range = 150.0;
-      const RayHit hit = world.castRay(ray, kGroupSolid | kGroupVegetation | kGroupGround);
-      const double bullet_z = hit.distance / dir_optical.norm();  // optical z of the hit
-      const double err = hit.hit ? std::abs(bullet_z - out.depth[i]) : INFINITY;
-      const SceneObject* h = scene.object(hit.object_id);
-      if (o->info.group == kGroupGround) {
-        // A blade far narrower than a pixel can cover the pixel centre for a float ray test and
-        // miss it for the rasteriser's fixed-point (1/256 px) vertices, or the other way round.
-        ++a.checked_ground;
-        if (err <= 0.01 && hit.object_id == id) {
-          ++a.ground_checked_ok;
-        } else {
-          ++a.ground_mismatch;
-          a.ground_on_blade +=
-              h && (h->info.kind == ObjectKind::kGrass || h->info.kind == ObjectKind::kWeeds);
-        }
+      (o->info.group == kGroupSolid ? a.checked_solid : a.checked_ground)++;
+      auto agrees = [&](const RayHit& hit, double& err) {
+        err = hit.hit ? std::abs(hit.distance / dir_optical.norm() - out.depth[i]) : INFINITY;
+        return err <= 0.01 && hit.object_id == id;
+      };
+      double err = 0.0;
+      RayHit hit = world.castRay(ray, kGroupSolid | kGroupVegetation | kGroupGround);
+      if (agrees(hit, err)) {
+        if (o->info.group == kGroupSolid) a.max_error = std::max(a.max_error, err);
         continue;
       }
-      ++a.checked_solid;
-      a.max_error = std::max(a.max_error, std::isfinite(err) ? err : 0.0);
-      const bool bad_depth = !(err <= 0.01), bad_object = hit.object_id != id;
-      const bool bad_label = !h || static_cast<std::uint8_t>(labelOf(h->info.kind)) != out.labels[i];
-      a.depth_mismatch += bad_depth;
-      a.object_mismatch += bad_object;
-      a.label_mismatch += bad_label;
-      if ((bad_depth || bad_object || bad_label) && logged++ < 10) {
+      if (isBlade(scene.object(hit.object_id))) {
+        double err2 = 0.0;
+        if (agrees(world.castRay(ray, kGroupSolid | kGroupGround), err2)) {
+          ++a.blade_slivers;
+          continue;
+        }
+      }
+      const SceneObject* h = scene.object(hit.object_id);
+      const double bullet_z = hit.distance / dir_optical.norm();
+      a.depth_mismatch += !(err <= 0.01);
+      a.object_mismatch += hit.object_id != id;
+      a.label_mismatch += !h || static_cast<std::uint8_t>(labelOf(h->info.kind)) != out.labels[i];
+      if (logged++ < 10) {
         log << "  pixel (" << u << ", " << v << "): rendered object " << id << " (" << toString(o->info.kind)
-            << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object "
-            << hit.object_id << " (" << (h ? toString(h->info.kind) : "none") << ") depth " << bullet_z
-            << " m\n";
+            << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object " << hit.object_id
+            << " (" << (h ? toString(h->info.kind) : "none") << ") depth " << bullet_z << " m\n";
       }
     }
   }
@@ -124,7 +129,6 @@ TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
   CameraConfig cc;
   RenderSettings rs;
   rs.intrinsics = PinholeIntrinsics::fromHfov(320, 200, cc.hfov);
-  rs.pixel_noise = 0;
   Renderer renderer(scene, rs);
   // Poses along the lane and across it, looking at the obstacles from different sides.
   const std::vector<msgs::Pose2D> poses{
@@ -137,15 +141,14 @@ TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
     const Eigen::Isometry3d cam =
         Robot::pose3dAt(p, scene.ground()) * mountTransform(c.mount) * opticalInLink();
     RenderOutput out;
-    renderer.render(cam, 0, out);
+    renderer.render(cam, out);
     const Agreement a = compare(scene, world, out, rs.intrinsics, cam);
     total_solid += a.checked_solid;
-    std::printf("solid %d ground %d (blade mismatches %d) silhouette %d max error %.2e m\n", a.checked_solid,
-                a.checked_ground, a.ground_mismatch, a.silhouette, a.max_error);
+    std::printf("checked %d solid and %d ground pixels (%d blade slivers), %d silhouette; max error %.2e m\n",
+                a.checked_solid, a.checked_ground, a.blade_slivers, a.silhouette, a.max_error);
     EXPECT_GT(a.checked_ground, 10000);
-    // Ground pixels agree too, except where a sub-pixel blade crosses the pixel centre.
-    EXPECT_EQ(a.ground_mismatch, a.ground_on_blade);
-    EXPECT_LT(a.ground_mismatch, a.checked_ground / 2000) << a.ground_mismatch << " of " << a.checked_ground;
+    EXPECT_LT(a.blade_slivers, (a.checked_solid + a.checked_ground) / 2000)
+        << a.blade_slivers << " blade slivers of " << a.checked_solid + a.checked_ground << " pixels";
     EXPECT_EQ(a.depth_mismatch, 0) << "max error " << a.max_error << " m\n" << a.first_failures;
     EXPECT_EQ(a.object_mismatch, 0) << a.first_failures;
     EXPECT_EQ(a.label_mismatch, 0) << a.first_failures;
@@ -174,7 +177,7 @@ TEST(RenderAgreement, SkyIsLabelZeroWithNoDepth) {
   cam.translation() = Eigen::Vector3d(1, 10, 1);
   cam.linear() = opticalInLink().linear();
   RenderOutput out;
-  r.render(cam, 0, out);
+  r.render(cam, out);
   EXPECT_EQ(out.labels[0], static_cast<std::uint8_t>(msgs::Label::kSky));
   EXPECT_EQ(out.depth[0], 0.0F);
   EXPECT_EQ(out.objects[0], 0U);

@@ -84,7 +84,7 @@ TEST(Scene, BladeHeightsFollowTheModelsTruncatedNormal) {
   const VegetationVolume& v = s.vegetation().at(0);
   std::vector<double> tops;
   for (std::size_t i = 0; i < g->mesh.positions.size(); i += kBladeVertices)
-    tops.push_back(g->mesh.positions[i + 6].z());
+    tops.push_back(g->mesh.positions[i + kBladeVertices - 1].z());
   for (double z : {0.2, 0.3, 0.4, 0.5, 0.6}) {
     const double expected =
         VegetationModel::stemExtinction(v, z, 0.0) / (v.k * v.stem_density * v.stem_width);
