@@ -23,6 +23,7 @@ ob_add_library(ob_sim
     ground_truth.cpp
     lidar.cpp
     mesh.cpp
+    polygon.cpp
     renderer.cpp
     robot.cpp
     scenario_sections.cpp

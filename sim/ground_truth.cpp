@@ -4,55 +4,6 @@
 #include <cmath>
 
 namespace ob::sim {
-namespace {
-
-double segmentPointDistance(Vec2 a, Vec2 b, Vec2 p) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
-}
-
-//! True when the projections of a and b on the normals of a's edges are disjoint for some edge.
-bool separatedByEdgesOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++) {
-    const double nx = a[i].y - a[j].y, ny = a[j].x - a[i].x;
-    double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
-    for (const Vec2& p : a) {
-      const double d = p.x * nx + p.y * ny;
-      amin = std::min(amin, d);
-      amax = std::max(amax, d);
-    }
-    for (const Vec2& p : b) {
-      const double d = p.x * nx + p.y * ny;
-      bmin = std::min(bmin, d);
-      bmax = std::max(bmax, d);
-    }
-    if (amax < bmin || bmax < amin) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
-bool convexOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  if (a.size() < 2 || b.size() < 2) return false;
-  return !separatedByEdgesOf(a, b) && !separatedByEdgesOf(b, a);
-}
-
-double convexDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  if (convexOverlap(a, b)) return 0.0;
-  double d = INFINITY;
-  for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++) {
-    for (const Vec2& p : b) d = std::min(d, segmentPointDistance(a[j], a[i], p));
-  }
-  for (std::size_t i = 0, j = b.size() - 1; i < b.size(); j = i++) {
-    for (const Vec2& p : a) d = std::min(d, segmentPointDistance(b[j], b[i], p));
-  }
-  return d;
-}
-
 GroundTruth::GroundTruth(const Scene& scene) {
   const GroundPlane& g = scene.ground();
   bounds_.min = g.min;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pipeline/msgs/geometry.hpp"
+#include "sim/polygon.hpp"
 #include "sim/scene.hpp"
 
 namespace ob::sim {
@@ -56,10 +57,5 @@ class GroundTruth {
   std::vector<double> radius_;      // per object: bounding circle radius [m]
   Bounds bounds_;
 };
-
-//! Separating-axis overlap test of two convex polygons.
-bool convexOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
-//! Distance between two convex polygons, 0 when they overlap.
-double convexDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 }  // namespace ob::sim

@@ -65,7 +65,4 @@ inline constexpr int kBladeSegments = 2;
 inline constexpr int kBladeVertices = 2 * kBladeSegments + 1;
 inline constexpr int kBladeTriangles = 2 * kBladeSegments - 1;
 
-//! Convex hull (counter-clockwise, no collinear points) of 2-D points (Andrew's monotone chain).
-std::vector<Vec2> convexHull(std::vector<Vec2> points);
-
 }  // namespace ob::sim

@@ -33,6 +33,16 @@ msgs::Pose2D integrateArc(const msgs::Pose2D& p, double v, double w, double dt) 
 Robot::Robot(const RobotConfig& config, const Scene& scene, const CollisionWorld& world, std::uint64_t seed)
     : config_(config), scene_(scene), world_(world), rng_(makeRng(seed, "robot.odometry")) {
   pose_ = {config.start.x, config.start.y, config.start_yaw};
+  for (const SceneObject& o : scene.objects()) {
+    if (o.info.group != kGroupVegetation || o.info.bottom >= config.height || o.info.footprint.size() < 3)
+      continue;
+    Vegetation v{o.info.footprint, o.info.footprint.front(), o.info.footprint.front(), o.info.slowdown};
+    for (const Vec2& p : v.outline) {
+      v.min = {std::min(v.min.x, p.x), std::min(v.min.y, p.y)};
+      v.max = {std::max(v.max.x, p.x), std::max(v.max.y, p.y)};
+    }
+    vegetation_.push_back(std::move(v));
+  }
   if (config.odometry_drift) {
     std::normal_distribution<double> sv(1.0, config.odom_linear_scale_std),
         sw(1.0, config.odom_angular_scale_std);
@@ -75,15 +85,34 @@ std::vector<Vec2> Robot::footprint() const {
   return {{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}};
 }
 
-std::vector<std::uint32_t> Robot::contactsAt(const msgs::Pose2D& pose, int mask) const {
-  Eigen::Isometry3d box = pose3dAt(pose, scene_.ground());
-  box.translation() += box.linear().col(2) * (config_.height / 2);
-  return world_.boxContacts(box, Eigen::Vector3d(config_.length / 2, config_.width / 2, config_.height / 2),
-                            mask);
+std::vector<Vec2> Robot::footprintAt(const msgs::Pose2D& pose) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::vector<Vec2> out;
+  for (const Vec2& p : footprint()) out.push_back({pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y});
+  return out;
+}
+
+double Robot::vegetationFactorAt(const msgs::Pose2D& pose) const {
+  const std::vector<Vec2> fp = footprintAt(pose);
+  Vec2 lo = fp.front(), hi = fp.front();
+  for (const Vec2& p : fp) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  double factor = 1.0;
+  for (const Vegetation& v : vegetation_) {
+    if (v.slowdown >= factor || v.max.x < lo.x || v.min.x > hi.x || v.max.y < lo.y || v.min.y > hi.y)
+      continue;
+    if (polygonsIntersect(fp, v.outline)) factor = v.slowdown;
+  }
+  return factor;
 }
 
 std::vector<std::uint32_t> Robot::solidContactsAt(const msgs::Pose2D& pose) const {
-  return contactsAt(pose, kGroupSolid);
+  Eigen::Isometry3d box = pose3dAt(pose, scene_.ground());
+  box.translation() += box.linear().col(2) * (config_.height / 2);
+  return world_.boxContacts(box, Eigen::Vector3d(config_.length / 2, config_.width / 2, config_.height / 2),
+                            kGroupSolid);
 }
 
 void Robot::step(msgs::Time stamp) {
@@ -91,12 +120,7 @@ void Robot::step(msgs::Time stamp) {
   v_ = approach(v_, cmd_v_, config_.max_linear_accel * dt);
   w_ = approach(w_, cmd_w_, config_.max_angular_accel * dt);
 
-  factor_ = 1.0;
-  if (v_ != 0.0 || w_ != 0.0) {
-    for (std::uint32_t id : contactsAt(pose_, kGroupVegetation)) {
-      if (const SceneObject* o = scene_.object(id)) factor_ = std::min(factor_, o->info.slowdown);
-    }
-  }
+  factor_ = (v_ != 0.0 || w_ != 0.0) ? vegetationFactorAt(pose_) : 1.0;
   const double v = v_ * factor_, w = w_ * factor_;
   blocked_ = false;
   if (v != 0.0 || w != 0.0) {

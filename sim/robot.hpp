@@ -2,8 +2,9 @@
 // A Husky-like differential-drive robot: commanded body twist → velocity and acceleration
 // limits → exact arc integration over the fixed sim step. SOLID contact (a Bullet box test of the
 // body) blocks the step and is a collision event; VEGETATION contact scales the speed by the
-// touched objects' slow-down factor. Wheel odometry integrates the measured twist (optionally
-// with seeded scale errors and noise).
+// touched objects' slow-down factor (their outlines on the ground against the footprint: a patch
+// is one mesh of thousands of blades, and what slows the robot is being in the patch). Wheel odometry
+// integrates the measured twist (optionally with seeded scale errors and noise).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -66,7 +67,16 @@ class Robot {
   std::vector<std::uint32_t> solidContactsAt(const msgs::Pose2D& pose) const;
 
  private:
-  std::vector<std::uint32_t> contactsAt(const msgs::Pose2D& pose, int mask) const;
+  std::vector<Vec2> footprintAt(const msgs::Pose2D& pose) const;
+  double vegetationFactorAt(const msgs::Pose2D& pose) const;
+
+  //! VEGETATION the body can touch (lower than the robot), with outline bounds for a quick reject.
+  struct Vegetation {
+    std::vector<Vec2> outline;
+    Vec2 min, max;
+    double slowdown;
+  };
+  std::vector<Vegetation> vegetation_;
 
   RobotConfig config_;
   const Scene& scene_;

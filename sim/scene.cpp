@@ -214,6 +214,7 @@ SceneObject& Scene::add(ObjectKind kind, Mesh mesh, const Eigen::Vector3d& base,
   Eigen::Vector3f lo, hi;
   mesh.bounds(lo, hi);
   o.info.height = mesh.empty() ? 0.0 : hi.z() - o.info.pose.position.z;
+  o.info.bottom = mesh.empty() ? 0.0 : lo.z() - o.info.pose.position.z;
   if (o.info.group == kGroupSolid) o.info.footprint = aboveGroundHull(mesh, ground_);
   o.mesh = std::move(mesh);
   objects_.push_back(std::move(o));

@@ -59,11 +59,14 @@ struct ObjectInfo {
   ObjectKind kind = ObjectKind::kGround;
   Group group = kGroupGround;
   msgs::Label label = msgs::Label::kGround;
-  msgs::Pose pose;              // base centre on the ground and heading, world (map) frame
-  double height = 0.0;          // [m] top of the object above the ground at its pose
-  std::vector<Vec2> footprint;  // [m] convex outline on the ground plane, counter-clockwise
-  bool hidden = false;          // a SOLID object lower than the vegetation it stands in
-  double slowdown = 1.0;        // [-] robot speed factor while touching it (VEGETATION)
+  msgs::Pose pose;      // base centre on the ground and heading, world (map) frame
+  double height = 0.0;  // [m] top of the object above the ground at its pose
+  double bottom = 0.0;  // [m] its lowest point above the ground there (< 0: buried)
+  // [m] outline on the ground plane, counter-clockwise: the convex hull of a SOLID object's
+  // above-ground part, a patch's polygon, a foliage ellipse.
+  std::vector<Vec2> footprint;
+  bool hidden = false;    // a SOLID object lower than the vegetation it stands in
+  double slowdown = 1.0;  // [-] robot speed factor while touching it (VEGETATION)
 };
 
 //! A volume the LiDAR's stochastic vegetation model sees (perception.md, stem-density model).

@@ -6,7 +6,7 @@
 namespace ob::sim {
 namespace {
 
-constexpr double kStep = 0.05;  // [m] λ is integrated piecewise linearly over steps this long
+constexpr double kStep = 0.05;  // [m] steps over which a sloping beam takes the stems' survival as constant
 
 //! Upper tail of the standard normal, 1 − Φ(x).
 double upperTail(double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); }
@@ -33,7 +33,50 @@ bool clipToBox(const Eigen::Vector3d& o, const Eigen::Vector3d& u, Vec2 bmin, Ve
 }  // namespace
 
 VegetationModel::VegetationModel(const Scene& scene) : scene_(scene) {
-  for (std::size_t i = 0; i < scene.vegetation().size(); ++i) all_.push_back(i);
+  for (std::size_t i = 0; i < scene.vegetation().size(); ++i) {
+    all_.push_back(i);
+    const VegetationVolume& v = scene.vegetation()[i];
+    SurvivalTable t;
+    if (v.shape == VegetationVolume::Shape::kPrism && v.height_std > 0) {
+      t.z0 = v.height_min;
+      t.z1 = v.height_mean + 6.0 * v.height_std;
+      const int n = 1024;
+      t.dz = (t.z1 - t.z0) / (n - 1);
+      for (int k = 0; k < n; ++k) t.p.push_back(stemSurvival(v, t.z0 + k * t.dz));
+    }
+    survival_.push_back(std::move(t));
+  }
+}
+
+double VegetationModel::survival(std::size_t index, double z) const {
+  const VegetationVolume& v = scene_.vegetation()[index];
+  if (z < v.height_min) return 1.0;
+  if (v.height_std <= 0) return z < v.height_mean ? 1.0 : 0.0;
+  const SurvivalTable& t = survival_[index];
+  if (z >= t.z1) return 0.0;
+  const double f = (z - t.z0) / t.dz;
+  const auto k = static_cast<std::size_t>(f);
+  const double r = f - static_cast<double>(k);
+  return t.p[k] * (1 - r) + t.p[std::min(k + 1, t.p.size() - 1)] * r;
+}
+
+void VegetationModel::heightAlong(const Ray& ray, double& z0, double& dz) const {
+  const GroundPlane& g = scene_.ground();
+  z0 = ray.origin.z() - g.height(ray.origin.x(), ray.origin.y());
+  dz = ray.direction.z() - (g.slope_x * ray.direction.x() + g.slope_y * ray.direction.y());
+}
+
+double VegetationModel::LinearPiece::reach(double a, double b, double mass) const {
+  // Solve A·(c·(t − a) + div/2·(t² − a²)) = mass for t: a quadratic in t.
+  if (A <= 0) return b;
+  const double rhs = mass / A + c * a + 0.5 * div * a * a;
+  double t;
+  if (std::abs(div) < 1e-15) {
+    t = rhs / c;
+  } else {
+    t = (-c + std::sqrt(std::max(0.0, c * c + 2.0 * div * rhs))) / div;
+  }
+  return std::clamp(t, a, b);
 }
 
 std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
@@ -48,25 +91,15 @@ std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
   return out;
 }
 
-double VegetationModel::stemExtinction(const VegetationVolume& v, double z, double w) {
-  double survival = 1.0;  // P(stem height > z)
-  if (z >= v.height_min) {
-    if (v.height_std <= 0) {
-      survival = z < v.height_mean ? 1.0 : 0.0;
-    } else {
-      survival = upperTail((z - v.height_mean) / v.height_std) /
-                 upperTail((v.height_min - v.height_mean) / v.height_std);
-    }
-  }
-  return v.k * v.stem_density * (v.stem_width + w) * survival;
+double VegetationModel::stemSurvival(const VegetationVolume& v, double z) {
+  if (z < v.height_min) return 1.0;
+  if (v.height_std <= 0) return z < v.height_mean ? 1.0 : 0.0;
+  return upperTail((z - v.height_mean) / v.height_std) /
+         upperTail((v.height_min - v.height_mean) / v.height_std);
 }
 
-double VegetationModel::lambda(const VegetationVolume& v, const Ray& ray, double t,
-                               const BeamModel& beam) const {
-  if (v.shape == VegetationVolume::Shape::kEllipsoid) return v.extinction;
-  const Eigen::Vector3d p = ray.origin + ray.direction * t;
-  const double z = p.z() - scene_.ground().height(p.x(), p.y());
-  return stemExtinction(v, z, beam.width(t));
+double VegetationModel::stemExtinction(const VegetationVolume& v, double z, double w) {
+  return v.k * v.stem_density * (v.stem_width + w) * stemSurvival(v, z);
 }
 
 void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<std::size_t>& candidates,
@@ -140,36 +173,34 @@ VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double lim
   intervals(ray, limit, candidates, ivs);
   Return best;
   std::exponential_distribution<double> exp1(1.0);
+  double z0 = 0, dz = 0;
+  heightAlong(ray, z0, dz);
   // The first return of several independent volumes is the earliest of each one's first return,
   // so every interval gets its own exponential draw.
   for (const Interval& iv : ivs) {
     if (iv.t0 >= best.distance) continue;
     double remaining = exp1(rng);
     const VegetationVolume& v = scene_.vegetation()[iv.volume];
-    double a = iv.t0;
-    double la = lambda(v, ray, a, beam);
-    while (a < iv.t1 && a < best.distance) {
-      const double b = std::min(iv.t1, a + kStep);
-      const double lb = lambda(v, ray, b, beam);
-      const double len = b - a;
-      const double mass = 0.5 * (la + lb) * len;
+    const double end = std::min(iv.t1, best.distance);
+    // λ(t) = A(t)·(c + div·t) with c = d + w0 (stems) or λ constant (foliage). A is constant
+    // for foliage and for a beam parallel to the ground; otherwise it varies with the stems'
+    // height distribution and is taken constant over short steps.
+    const bool stems = v.shape == VegetationVolume::Shape::kPrism;
+    const double c = stems ? v.stem_width + beam.exit_diameter : 1.0;
+    const double div = stems ? beam.divergence : 0.0;
+    const double step = (!stems || std::abs(dz) < 1e-9) ? INFINITY : kStep;
+    for (double a = iv.t0; a < end;) {
+      const double b = std::min(end, a + step);
+      const double A =
+          stems ? v.k * v.stem_density * survival(iv.volume, z0 + dz * 0.5 * (a + b)) : v.extinction;
+      const LinearPiece piece{A, c, div};
+      const double mass = piece.integral(a, b);
       if (mass >= remaining) {
-        // Solve la·x + (lb − la)/(2·len)·x² = remaining for x in [0, len].
-        const double slope = (lb - la) / len;
-        double x;
-        if (std::abs(slope) < 1e-12) {
-          x = remaining / la;
-        } else {
-          const double disc = std::max(0.0, la * la + 2.0 * slope * remaining);
-          x = (std::sqrt(disc) - la) / slope;
-        }
-        x = std::clamp(x, 0.0, len);
-        if (a + x < best.distance) best = {a + x, v.object_id};
+        best = {piece.reach(a, b, remaining), v.object_id};
         break;
       }
       remaining -= mass;
       a = b;
-      la = lb;
     }
   }
   return best;
@@ -178,17 +209,21 @@ VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double lim
 double VegetationModel::opticalDepth(const Ray& ray, double limit, const BeamModel& beam) const {
   std::vector<Interval> ivs;
   intervals(ray, limit, all_, ivs);
+  double z0 = 0, dz = 0;
+  heightAlong(ray, z0, dz);
   double tau = 0.0;
   for (const Interval& iv : ivs) {
     const VegetationVolume& v = scene_.vegetation()[iv.volume];
-    double a = iv.t0;
-    double la = lambda(v, ray, a, beam);
-    while (a < iv.t1) {
-      const double b = std::min(iv.t1, a + kStep);
-      const double lb = lambda(v, ray, b, beam);
-      tau += 0.5 * (la + lb) * (b - a);
+    const bool stems = v.shape == VegetationVolume::Shape::kPrism;
+    const double c = stems ? v.stem_width + beam.exit_diameter : 1.0;
+    const double div = stems ? beam.divergence : 0.0;
+    const double step = (!stems || std::abs(dz) < 1e-9) ? INFINITY : kStep;
+    for (double a = iv.t0; a < iv.t1;) {
+      const double b = std::min(iv.t1, a + step);
+      const double A =
+          stems ? v.k * v.stem_density * survival(iv.volume, z0 + dz * 0.5 * (a + b)) : v.extinction;
+      tau += LinearPiece{A, c, div}.integral(a, b);
       a = b;
-      la = lb;
     }
   }
   return tau;

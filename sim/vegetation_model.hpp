@@ -53,6 +53,8 @@ class VegetationModel {
   //! Extinction coefficient [1/m] of a stem patch at height `z` [m] above the ground for a beam
   //! of width `w` [m].
   static double stemExtinction(const VegetationVolume& v, double z, double w);
+  //! P(a stem of the patch is taller than z [m]): the truncated normal's upper tail.
+  static double stemSurvival(const VegetationVolume& v, double z);
 
  private:
   struct Interval {
@@ -61,10 +63,25 @@ class VegetationModel {
   };
   void intervals(const Ray& ray, double limit, const std::vector<std::size_t>& candidates,
                  std::vector<Interval>& out) const;
-  double lambda(const VegetationVolume& v, const Ray& ray, double t, const BeamModel& beam) const;
+  //! P(stem taller than z) of volume `index`, from a table (erfc per call is the model's cost).
+  double survival(std::size_t index, double z) const;
+  //! Height of the ray above the ground at t = 0 and its change per metre along the ray.
+  void heightAlong(const Ray& ray, double& z0, double& dz) const;
+  //! ∫ λ over [a, b] when λ(t) = A·(c + div·t), and the t in [a, b] where it reaches `mass`
+  //! (b when it does not).
+  struct LinearPiece {
+    double A, c, div;
+    double integral(double a, double b) const { return A * (c * (b - a) + 0.5 * div * (b * b - a * a)); }
+    double reach(double a, double b, double mass) const;
+  };
 
   const Scene& scene_;
   std::vector<std::size_t> all_;
+  struct SurvivalTable {
+    double z0 = 0, z1 = 0, dz = 1;  // [m] table range and spacing
+    std::vector<double> p;          // P(h > z) at z0 + i·dz
+  };
+  std::vector<SurvivalTable> survival_;  // per volume (empty for ellipsoids)
 };
 
 }  // namespace ob::sim

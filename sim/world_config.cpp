@@ -75,33 +75,7 @@ ColourRange defaultColour(ObstacleKind k) {
   return {};
 }
 
-bool pointInPolygon(const std::vector<Vec2>& polygon, Vec2 p) {
-  bool inside = false;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2& a = polygon[i];
-    const Vec2& b = polygon[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
-}
-
-double polygonArea(const std::vector<Vec2>& polygon) {
-  double s = 0.0;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-    s += polygon[j].x * polygon[i].y - polygon[i].x * polygon[j].y;
-  return std::abs(s) / 2.0;
-}
-
 namespace {
-
-//! Proper crossing of segments ab and cd (shared end points of neighbouring edges do not count).
-bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
-  const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-}
 
 void requireInsideGround(const YamlParams& p, const std::string& key, Vec2 v, const GroundConfig& g) {
   const double x1 = g.origin.x + g.size.x, y1 = g.origin.y + g.size.y;

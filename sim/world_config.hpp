@@ -10,14 +10,9 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
+#include "sim/polygon.hpp"
 
 namespace ob::sim {
-
-//! A point in the world (map) frame [m].
-struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
-};
 
 //! An sRGB colour, 0..255 per channel.
 using Rgb = std::array<double, 3>;
@@ -134,10 +129,5 @@ ColourRange defaultColour(ObstacleKind k);
 
 //! Reads the `world:` mapping. Throws UserError on the first bad key (unknown keys included).
 WorldConfig parseWorldConfig(const YamlParams& world);
-
-//! Point-in-polygon (even–odd), polygon in the same frame as p.
-bool pointInPolygon(const std::vector<Vec2>& polygon, Vec2 p);
-//! Area of a simple polygon [m²] (absolute value of the shoelace sum).
-double polygonArea(const std::vector<Vec2>& polygon);
 
 }  // namespace ob::sim

@@ -181,6 +181,37 @@ TEST(VegetationModel, BeamAboveTheStemsPassesAndOpticalDepthGrowsWithWidth) {
   EXPECT_DOUBLE_EQ(veg.opticalDepth(low, 2.5, narrow), 0.0);
 }
 
+//! A beam sloping down through stems of mixed heights: the sampled pass rate matches
+//! exp(−∫ k·n·(d + w(s))·P(h > z(s)) ds), integrated here independently in 0.1 mm steps.
+TEST(VegetationModel, SlopingBeamThroughStemsOfMixedHeights) {
+  WorldConfig w = test::emptyWorld(40, 40);
+  PatchConfig g = test::grass(5, 5, 9, 35, 30, 0.45, 0.12);
+  w.patches.push_back(g);
+  const Scene scene = Scene::build(w, 1);
+  const VegetationModel veg(scene);
+  const VegetationVolume& v = scene.vegetation().at(0);
+  // From 0.9 m up at x = 3, reaching the ground at x = 12: it enters the stems' height range
+  // inside the patch and leaves the patch before the ground.
+  const Eigen::Vector3d dir = Eigen::Vector3d(9.0, 0.0, -0.9).normalized();
+  const Ray ray{{3, 20, 0.9}, dir, 20};
+  const BeamModel beam{0.008, 0.015};
+  double tau = 0.0;
+  for (double t = 0.0; t < 9.0 / dir.x(); t += 1e-4) {
+    const Eigen::Vector3d p = ray.origin + dir * (t + 5e-5);
+    if (p.x() >= 5 && p.x() <= 9)
+      tau += VegetationModel::stemExtinction(v, p.z(), beam.width(t + 5e-5)) * 1e-4;
+  }
+  EXPECT_NEAR(veg.opticalDepth(ray, 20, beam), tau, 0.01 * tau);
+  const auto candidates = veg.near({3, 20}, 20);
+  Rng rng(77);
+  const int n = 20000;
+  int passed = 0;
+  for (int k = 0; k < n; ++k) passed += std::isinf(veg.sampleReturn(ray, 20, beam, candidates, rng).distance);
+  const double p = std::exp(-tau);
+  EXPECT_GT(tau, 0.3);
+  EXPECT_NEAR(static_cast<double>(passed) / n, p, 4 * std::sqrt(p * (1 - p) / n));
+}
+
 TEST(Lidar3d, RingsColumnsAndGroundReturns) {
   const Scene scene = Scene::build(test::emptyWorld(200, 200), 1);
   const CollisionWorld world(scene);

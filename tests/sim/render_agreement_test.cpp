@@ -65,8 +65,8 @@ bool isBlade(const SceneObject* o) {
   return o && (o->info.kind == ObjectKind::kGrass || o->info.kind == ObjectKind::kWeeds);
 }
 
-Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderOutput& out, const PinholeIntrinsics& k,
-                  const Eigen::Isometry3d& cam) {
+Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderOutput& out,
+                  const PinholeIntrinsics& k, const Eigen::Isometry3d& cam) {
   Agreement a;
   std::ostringstream log;
   int logged = 0;
@@ -114,8 +114,9 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
       a.label_mismatch += !h || static_cast<std::uint8_t>(labelOf(h->info.kind)) != out.labels[i];
       if (logged++ < 10) {
         log << "  pixel (" << u << ", " << v << "): rendered object " << id << " (" << toString(o->info.kind)
-            << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object " << hit.object_id
-            << " (" << (h ? toString(h->info.kind) : "none") << ") depth " << bullet_z << " m\n";
+            << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object "
+            << hit.object_id << " (" << (h ? toString(h->info.kind) : "none") << ") depth " << bullet_z
+            << " m\n";
       }
     }
   }
