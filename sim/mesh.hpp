@@ -55,13 +55,14 @@ Mesh makeBox(const Eigen::Vector3d& base, const Eigen::Vector3d& size, double ya
 
 //! One grass or weed blade: a tapered ribbon of kBladeSegments segments rising
 //! from `base` to `height` [m] above it, its face turned by `yaw`, its tip displaced
-//! horizontally by `bend` [m] (quadratic bend), `width` [m] at the base. Colour darkens toward
+//! horizontally by `bend` [m] (quadratic bend when kBladeSegments > 1), `width` [m] at the base. Colour darkens toward
 //! the base (self-shadowing inside a sward).
 void appendBlade(Mesh& mesh, const Eigen::Vector3d& base, double yaw, double height, double width,
                  double bend, const std::array<std::uint8_t, 3>& colour);
-//! Two segments (a quad and the tip triangle): enough for the bend to show at 640 × 400, and the
-//! triangle count is what bounds llvmpipe's frame rate.
-inline constexpr int kBladeSegments = 2;
+//! One segment: a blade is a single tapered triangle from its base to its (leaning) tip. The
+//! triangle count is what bounds llvmpipe's frame rate: at 640 × 400 with 10 000 blades, two
+//! segments (3 triangles, a visible bend) cost 13 ms a frame on one core, one segment 9.4 ms.
+inline constexpr int kBladeSegments = 1;
 inline constexpr int kBladeVertices = 2 * kBladeSegments + 1;
 inline constexpr int kBladeTriangles = 2 * kBladeSegments - 1;
 
