@@ -111,4 +111,17 @@ msgs::Image depthImage(const std::vector<float>& metres, int width, int height, 
   return im;
 }
 
+msgs::Image depthInMillimetres(const msgs::Image& depth) {
+  if (depth.encoding == msgs::encodings::k16UC1) return depth;
+  const std::size_t n = static_cast<std::size_t>(depth.width) * depth.height;
+  std::vector<float> m(n);
+  for (std::uint32_t v = 0; v < depth.height; ++v) {
+    const float* row = depth.row<float>(v);
+    for (std::uint32_t u = 0; u < depth.width; ++u)
+      m[v * depth.width + u] = std::isfinite(row[u]) ? row[u] : 0.0F;
+  }
+  return depthImage(m, static_cast<int>(depth.width), static_cast<int>(depth.height), msgs::encodings::k16UC1,
+                    depth.header);
+}
+
 }  // namespace ob::sim

@@ -42,4 +42,7 @@ void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t s
 msgs::Image depthImage(const std::vector<float>& metres, int width, int height, const std::string& encoding,
                        const msgs::Header& header);
 
+//! A depth image as 16UC1 millimetres: 16UC1 returned as is, 32FC1 converted (NaN → 0).
+msgs::Image depthInMillimetres(const msgs::Image& depth);
+
 }  // namespace ob::sim

@@ -108,15 +108,7 @@ DatasetSummary writeYoloDataset(Simulator& sim, const std::string& out_dir, cons
     std::snprintf(name, sizeof(name), "%06d", i);
     writePng(dir.file("images/" + split + "/" + name + ".png"), f.rgb);
     writePng(dir.file("masks/" + split + "/" + name + ".png"), f.labels);
-    msgs::Image depth_mm = f.depth;
-    if (depth_mm.encoding != msgs::encodings::k16UC1) {
-      std::vector<float> m(f.true_depth.size());
-      const auto* src = reinterpret_cast<const float*>(f.depth.data.data());
-      for (std::size_t k = 0; k < m.size(); ++k) m[k] = std::isfinite(src[k]) ? src[k] : 0.0F;
-      depth_mm = depthImage(m, static_cast<int>(f.depth.width), static_cast<int>(f.depth.height),
-                            msgs::encodings::k16UC1, f.depth.header);
-    }
-    writePng(dir.file("depth/" + split + "/" + name + ".png"), depth_mm);
+    writePng(dir.file("depth/" + split + "/" + name + ".png"), depthInMillimetres(f.depth));
     const auto rows =
         yoloRows(f.objects, std::vector<std::uint8_t>(f.labels.data.begin(), f.labels.data.end()),
                  static_cast<int>(f.rgb.width), static_cast<int>(f.rgb.height), opt);

@@ -28,6 +28,20 @@ double measure(const Ray& ray, const RayHit& hit, const VegetationModel& veg, co
 
 }  // namespace
 
+void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
+               double range_max, const BeamModel& beam, double noise, double bias,
+               const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
+               std::vector<double>& ranges) {
+  scratch.rays.resize(directions.size());
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    scratch.rays[i] = Ray{pose.translation(), pose.linear() * directions[i], range_max};
+  world.castRays(scratch.rays, kSolidMask, scratch.hits);
+  const auto candidates = vegetation.near({pose.translation().x(), pose.translation().y()}, range_max);
+  ranges.resize(directions.size());
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    ranges[i] = measure(scratch.rays[i], scratch.hits[i], vegetation, beam, candidates, noise, bias, rng);
+}
+
 Lidar2d::Lidar2d(const LidarConfig& config, const CollisionWorld& world, const VegetationModel& vegetation)
     : config_(config), world_(world), vegetation_(vegetation) {
   const int n = static_cast<int>(std::lround(config.fov / config.resolution)) + 1;
@@ -50,17 +64,11 @@ msgs::LaserScan Lidar2d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, R
   s.range_min = static_cast<float>(config_.range_min);
   s.range_max = static_cast<float>(config_.range_max);
 
-  rays_.resize(directions_.size());
-  for (std::size_t i = 0; i < directions_.size(); ++i)
-    rays_[i] = Ray{pose.translation(), pose.linear() * directions_[i], config_.range_max};
-  world_.castRays(rays_, kSolidMask, hits_);
-  const auto candidates =
-      vegetation_.near({pose.translation().x(), pose.translation().y()}, config_.range_max);
-  const BeamModel beam{config_.beam_exit_diameter, config_.beam_divergence};
+  castBeams(directions_, pose, config_.range_max, {config_.beam_exit_diameter, config_.beam_divergence},
+            config_.range_noise, config_.range_bias, world_, vegetation_, rng, scratch_, measured_);
   s.ranges.resize(directions_.size());
   for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const double r = measure(rays_[i], hits_[i], vegetation_, beam, candidates, config_.range_noise,
-                             config_.range_bias, rng);
+    const double r = measured_[i];
     if (!std::isfinite(r) || r > config_.range_max) {
       s.ranges[i] = std::numeric_limits<float>::infinity();
     } else if (r < config_.range_min) {
@@ -94,18 +102,12 @@ msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, 
   cloud.height = static_cast<std::uint32_t>(config_.rings);
   cloud.width = static_cast<std::uint32_t>(columns_);
   cloud.is_dense = false;
-  rays_.resize(directions_.size());
-  for (std::size_t i = 0; i < directions_.size(); ++i)
-    rays_[i] = Ray{pose.translation(), pose.linear() * directions_[i], config_.range_max};
-  world_.castRays(rays_, kSolidMask, hits_);
-  const auto candidates =
-      vegetation_.near({pose.translation().x(), pose.translation().y()}, config_.range_max);
-  const BeamModel beam{config_.beam_exit_diameter, config_.beam_divergence};
+  castBeams(directions_, pose, config_.range_max, {config_.beam_exit_diameter, config_.beam_divergence},
+            config_.range_noise, 0.0, world_, vegetation_, rng, scratch_, measured_);
   cloud.points.resize(directions_.size());
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const double r =
-        measure(rays_[i], hits_[i], vegetation_, beam, candidates, config_.range_noise, 0.0, rng);
+    const double r = measured_[i];
     if (!std::isfinite(r) || r < config_.range_min || r > config_.range_max) {
       cloud.points[i] = {nan, nan, nan};
       continue;

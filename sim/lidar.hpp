@@ -22,6 +22,20 @@ namespace ob::sim {
 //! Frame of the 3-D LiDAR's clouds.
 inline constexpr const char* kLidar3dFrame = "lidar3d";
 
+//! Reusable buffers of one sensor's batch of beams.
+struct BeamScratch {
+  std::vector<Ray> rays;
+  std::vector<RayHit> hits;
+};
+
+//! Casts one batch of beams (unit `directions` in the sensor frame) from `pose` and returns each
+//! beam's measured range [m] in `ranges`: the nearer of the SOLID/ground hit and the vegetation
+//! model's return, plus Gaussian noise N(bias, noise); +inf when nothing returns within range_max.
+void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
+               double range_max, const BeamModel& beam, double noise, double bias,
+               const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
+               std::vector<double>& ranges);
+
 class Lidar2d {
  public:
   Lidar2d(const LidarConfig& config, const CollisionWorld& world, const VegetationModel& vegetation);
@@ -39,8 +53,8 @@ class Lidar2d {
   const CollisionWorld& world_;
   const VegetationModel& vegetation_;
   std::vector<Eigen::Vector3d> directions_;  // unit vectors, sensor frame
-  mutable std::vector<Ray> rays_;
-  mutable std::vector<RayHit> hits_;
+  mutable BeamScratch scratch_;
+  mutable std::vector<double> measured_;
 };
 
 class Lidar3d {
@@ -60,8 +74,8 @@ class Lidar3d {
   const VegetationModel& vegetation_;
   int columns_ = 0;
   std::vector<Eigen::Vector3d> directions_;  // ring-major
-  mutable std::vector<Ray> rays_;
-  mutable std::vector<RayHit> hits_;
+  mutable BeamScratch scratch_;
+  mutable std::vector<double> measured_;
 };
 
 }  // namespace ob::sim

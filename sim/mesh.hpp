@@ -55,8 +55,8 @@ Mesh makeBox(const Eigen::Vector3d& base, const Eigen::Vector3d& size, double ya
 
 //! One grass or weed blade: a tapered ribbon of kBladeSegments segments rising
 //! from `base` to `height` [m] above it, its face turned by `yaw`, its tip displaced
-//! horizontally by `bend` [m] (quadratic bend when kBladeSegments > 1), `width` [m] at the base. Colour darkens toward
-//! the base (self-shadowing inside a sward).
+//! horizontally by `bend` [m] (quadratic bend when kBladeSegments > 1), `width` [m] at the base. Colour
+//! darkens toward the base (self-shadowing inside a sward).
 void appendBlade(Mesh& mesh, const Eigen::Vector3d& base, double yaw, double height, double width,
                  double bend, const std::array<std::uint8_t, 3>& colour);
 //! One segment: a blade is a single tapered triangle from its base to its (leaning) tip. The

@@ -246,29 +246,35 @@ void Scene::addTrees(Rng& rng) {
       Mesh trunk = makeCylinder(Eigen::Vector3d(x, y, gz - sink), Eigen::Vector3d::UnitZ(), trunk_r,
                                 sink + r.trunk_height + 0.4 * canopy_h, 24, r.trunk_colour, mesh_rng);
       add(ObjectKind::kTrunk, std::move(trunk), Eigen::Vector3d(x, y, gz), 0.0);
-      const Eigen::Vector3d centre(x, y, gz + r.trunk_height + canopy_h / 2);
-      const Eigen::Vector3d radii(canopy_r, canopy_r, canopy_h / 2);
-      SceneObject& canopy =
-          add(ObjectKind::kCanopy, makeEllipsoid(centre, radii, 0.0, 10, 20, 0.0, r.canopy_colour, mesh_rng),
-              Eigen::Vector3d(x, y, gz), 0.0);
-      VegetationVolume v;
-      v.object_id = canopy.info.id;
-      v.shape = VegetationVolume::Shape::kEllipsoid;
-      v.centre = centre;
-      v.radii = radii;
-      v.extinction = r.canopy_extinction;
-      v.bbox_min = {x - canopy_r, y - canopy_r};
-      v.bbox_max = {x + canopy_r, y + canopy_r};
-      canopy.info.footprint = convexHull([&] {
-        std::vector<Vec2> pts;
-        for (int i = 0; i < 24; ++i)
-          pts.push_back(
-              {x + canopy_r * std::cos(2 * M_PI * i / 24), y + canopy_r * std::sin(2 * M_PI * i / 24)});
-        return pts;
-      }());
-      vegetation_.push_back(v);
+      addFoliage(ObjectKind::kCanopy, Eigen::Vector3d(x, y, gz + r.trunk_height + canopy_h / 2),
+                 Eigen::Vector3d(canopy_r, canopy_r, canopy_h / 2), r.canopy_extinction, r.canopy_colour,
+                 mesh_rng);
     }
   }
+}
+
+SceneObject& Scene::addFoliage(ObjectKind kind, const Eigen::Vector3d& centre, const Eigen::Vector3d& radii,
+                               double extinction, const ColourRange& colour, Rng& rng) {
+  const double gz = ground_.height(centre.x(), centre.y());
+  // Axis-aligned, as the LiDAR model's ellipsoid.
+  SceneObject& o = add(kind, makeEllipsoid(centre, radii, 0.0, 10, 20, 0.0, colour, rng),
+                       Eigen::Vector3d(centre.x(), centre.y(), gz), 0.0);
+  std::vector<Vec2> outline;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2 * M_PI * k / 24;
+    outline.push_back({centre.x() + radii.x() * std::cos(a), centre.y() + radii.y() * std::sin(a)});
+  }
+  o.info.footprint = convexHull(outline);
+  VegetationVolume v;
+  v.object_id = o.info.id;
+  v.shape = VegetationVolume::Shape::kEllipsoid;
+  v.centre = centre;
+  v.radii = radii;
+  v.extinction = extinction;
+  v.bbox_min = {centre.x() - radii.x(), centre.y() - radii.y()};
+  v.bbox_max = {centre.x() + radii.x(), centre.y() + radii.y()};
+  vegetation_.push_back(v);
+  return o;
 }
 
 void Scene::addPatch(std::size_t index, const PatchConfig& p, Rng& rng) {
@@ -284,34 +290,16 @@ void Scene::addPatch(std::size_t index, const PatchConfig& p, Rng& rng) {
       const Vec2 c = drawInPolygon(p.polygon, lo, hi, rng);
       const double h = drawTruncated(rng, p.height_mean, p.height_std, h_min);
       const double rx = p.bush_radius * (0.8 + 0.4 * u01(rng)), ry = p.bush_radius * (0.8 + 0.4 * u01(rng));
-      const double yaw = 2 * M_PI * u01(rng);
       Rng mesh_rng(rng());
       const double gz = ground_.height(c.x, c.y);
       // Woody core (SOLID) inside the foliage (VEGETATION), which starts a little above the ground.
       Mesh stem = makeCylinder(Eigen::Vector3d(c.x, c.y, gz - 0.05), Eigen::Vector3d::UnitZ(), p.stem_radius,
                                0.05 + 0.7 * h, 12, {{70, 55, 40}, {100, 80, 55}}, mesh_rng);
       add(ObjectKind::kBushStem, std::move(stem), Eigen::Vector3d(c.x, c.y, gz), 0.0);
-      const Eigen::Vector3d centre(c.x, c.y, gz + 0.55 * h);
-      // Axis-aligned radii (the LiDAR model's ellipsoid is axis-aligned; yaw only varies the mesh
-      // colours' seam, not the shape).
-      const Eigen::Vector3d radii(rx, ry, 0.45 * h);
       SceneObject& foliage =
-          add(ObjectKind::kBushFoliage, makeEllipsoid(centre, radii, 0.0, 10, 20, 0.0, p.colour, mesh_rng),
-              Eigen::Vector3d(c.x, c.y, gz), yaw);
+          addFoliage(ObjectKind::kBushFoliage, Eigen::Vector3d(c.x, c.y, gz + 0.55 * h),
+                     Eigen::Vector3d(rx, ry, 0.45 * h), p.bush_extinction, p.colour, mesh_rng);
       foliage.info.slowdown = p.slowdown;
-      std::vector<Vec2> outline;
-      for (int k = 0; k < 20; ++k)
-        outline.push_back({c.x + rx * std::cos(2 * M_PI * k / 20), c.y + ry * std::sin(2 * M_PI * k / 20)});
-      foliage.info.footprint = convexHull(outline);
-      VegetationVolume v;
-      v.object_id = foliage.info.id;
-      v.shape = VegetationVolume::Shape::kEllipsoid;
-      v.centre = centre;
-      v.radii = radii;
-      v.extinction = p.bush_extinction;
-      v.bbox_min = {c.x - rx, c.y - ry};
-      v.bbox_max = {c.x + rx, c.y + ry};
-      vegetation_.push_back(v);
     }
     return;
   }

@@ -113,6 +113,9 @@ class Scene {
 
  private:
   SceneObject& add(ObjectKind kind, Mesh mesh, const Eigen::Vector3d& base, double yaw);
+  //! A foliage ellipsoid (canopy or bush): its mesh, outline and LiDAR volume.
+  SceneObject& addFoliage(ObjectKind kind, const Eigen::Vector3d& centre, const Eigen::Vector3d& radii,
+                          double extinction, const ColourRange& colour, Rng& rng);
   void addTrees(Rng& rng);
   void addPatch(std::size_t index, const PatchConfig& patch, Rng& rng);
   void addObstacle(const ObstacleConfig& o, Vec2 position, double yaw, double scale, Rng& rng);

@@ -69,6 +69,17 @@ CameraConfig parseCamera(const YamlParams& p) {
   return c;
 }
 
+//! The range and beam keys both LiDARs have.
+template <class Config>
+void parseRangeAndBeam(const YamlParams& p, Config& l) {
+  l.range_min = readNonNegative(p, "range_min", l.range_min);
+  l.range_max = readPositive(p, "range_max", l.range_max);
+  if (l.range_max <= l.range_min) p.fail("range_max", "a range above range_min");
+  l.range_noise = readNonNegative(p, "range_noise", l.range_noise);
+  l.beam_divergence = readNonNegative(p, "beam_divergence", l.beam_divergence);
+  l.beam_exit_diameter = readNonNegative(p, "beam_exit_diameter", l.beam_exit_diameter);
+}
+
 LidarConfig parseLidar(const YamlParams& p) {
   LidarConfig l;
   l.enabled = p.get("enabled", l.enabled);
@@ -76,13 +87,8 @@ LidarConfig parseLidar(const YamlParams& p) {
   l.timing = parseTiming(p, l.timing);
   l.fov = degrees(p, "fov_deg", l.fov, 1.0, 360.0);
   l.resolution = degrees(p, "resolution_deg", l.resolution, 0.05, 10.0);
-  l.range_min = readNonNegative(p, "range_min", l.range_min);
-  l.range_max = readPositive(p, "range_max", l.range_max);
-  if (l.range_max <= l.range_min) p.fail("range_max", "a range above range_min");
-  l.range_noise = readNonNegative(p, "range_noise", l.range_noise);
+  parseRangeAndBeam(p, l);
   l.range_bias = p.getInRange("range_bias", l.range_bias, -0.5, 0.5);
-  l.beam_divergence = readNonNegative(p, "beam_divergence", l.beam_divergence);
-  l.beam_exit_diameter = readNonNegative(p, "beam_exit_diameter", l.beam_exit_diameter);
   p.rejectUnknownKeys();
   return l;
 }
@@ -99,12 +105,7 @@ Lidar3dConfig parseLidar3d(const YamlParams& p) {
     p.fail("vfov_max_deg", "an angle above vfov_min_deg");
   l.hfov = degrees(p, "hfov_deg", l.hfov, 1.0, 360.0);
   l.resolution = degrees(p, "resolution_deg", l.resolution, 0.05, 10.0);
-  l.range_min = readNonNegative(p, "range_min", l.range_min);
-  l.range_max = readPositive(p, "range_max", l.range_max);
-  if (l.range_max <= l.range_min) p.fail("range_max", "a range above range_min");
-  l.range_noise = readNonNegative(p, "range_noise", l.range_noise);
-  l.beam_divergence = readNonNegative(p, "beam_divergence", l.beam_divergence);
-  l.beam_exit_diameter = readNonNegative(p, "beam_exit_diameter", l.beam_exit_diameter);
+  parseRangeAndBeam(p, l);
   p.rejectUnknownKeys();
   return l;
 }

@@ -56,15 +56,7 @@ int runRender(const RenderArgs& a) {
     std::snprintf(n, sizeof(n), "%04d", i);
     const std::string s(n);
     sim::writePng(dir.file("rgb_" + s + ".png"), f.rgb);
-    msgs::Image depth = f.depth;
-    if (depth.encoding != msgs::encodings::k16UC1) {
-      std::vector<float> m(f.true_depth.size());
-      const auto* src = reinterpret_cast<const float*>(f.depth.data.data());
-      for (std::size_t k = 0; k < m.size(); ++k) m[k] = std::isfinite(src[k]) ? src[k] : 0.0F;
-      depth = sim::depthImage(m, static_cast<int>(depth.width), static_cast<int>(depth.height),
-                              msgs::encodings::k16UC1, depth.header);
-    }
-    sim::writePng(dir.file("depth_" + s + ".png"), depth);
+    sim::writePng(dir.file("depth_" + s + ".png"), sim::depthInMillimetres(f.depth));
     sim::writePng(dir.file("labels_" + s + ".png"), f.labels);
     sim::writePng(dir.file("labels_color_" + s + ".png"), sim::colouriseLabels(f.labels));
     writeFileAtomic(dir.file("camera_info_" + s + ".json"), sim::toJson(f.info));

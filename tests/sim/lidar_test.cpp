@@ -21,17 +21,29 @@ Eigen::Isometry3d sensorAt(double x, double y, double z, double yaw = 0.0) {
   return t;
 }
 
+//! A world, its collision world and vegetation model, and an LMS111 (noise-free by default).
+struct Rig {
+  static LidarConfig noiseFree() {
+    LidarConfig lc;
+    lc.range_noise = 0;
+    return lc;
+  }
+  explicit Rig(const WorldConfig& w, const LidarConfig& lc = noiseFree())
+      : scene(Scene::build(w, 1)), world(scene), veg(scene), lidar(lc, world, veg) {}
+  Scene scene;
+  CollisionWorld world;
+  VegetationModel veg;
+  Lidar2d lidar;
+};
+
 std::size_t beamAt(const msgs::LaserScan& s, double angle) {
   return static_cast<std::size_t>(std::lround((angle - s.angle_min) / s.angle_increment));
 }
 
 TEST(Lidar2d, Lms111Geometry) {
-  const Scene scene = Scene::build(test::emptyWorld(), 1);
-  const CollisionWorld world(scene);
-  const VegetationModel veg(scene);
-  const Lidar2d lidar(LidarConfig{}, world, veg);
+  const Rig rig(test::emptyWorld(), LidarConfig{});
   Rng rng(1);
-  const msgs::LaserScan s = lidar.scan(sensorAt(10, 10, 0.4), msgs::Time::fromSeconds(2.0), rng);
+  const msgs::LaserScan s = rig.lidar.scan(sensorAt(10, 10, 0.4), msgs::Time::fromSeconds(2.0), rng);
   EXPECT_EQ(s.size(), 541U);
   EXPECT_NEAR(s.angle_min, -135.0 * M_PI / 180, 1e-6);
   EXPECT_NEAR(s.angle_max, 135.0 * M_PI / 180, 1e-6);
@@ -51,14 +63,9 @@ TEST(Lidar2d, ExactRangesToAWallAndAPost) {
   w.obstacles.push_back(test::crate(8.25, 10, 0.5, 12.0, 1.0));
   // A post at (5, 13): its mesh has a vertex pointing at -x, so a +x beam meets it at x = 5 - r.
   w.obstacles.push_back(test::post(5, 13, 0.1, 1.0));
-  const Scene scene = Scene::build(w, 1);
-  const CollisionWorld world(scene);
-  const VegetationModel veg(scene);
-  LidarConfig lc;
-  lc.range_noise = 0;
-  const Lidar2d lidar(lc, world, veg);
+  const Rig rig(w);
   Rng rng(1);
-  const msgs::LaserScan s = lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
+  const msgs::LaserScan s = rig.lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
   // Beams at angle a meet the wall plane at 6 / cos(a) while they stay on its 12 m face.
   for (double deg : {0.0, 10.0, -20.0, 30.0, -40.0}) {
     const double a = deg * M_PI / 180;
@@ -66,24 +73,19 @@ TEST(Lidar2d, ExactRangesToAWallAndAPost) {
     ASSERT_NEAR(s.angle(i), a, 1e-6);
     EXPECT_NEAR(s.ranges[i], 6.0 / std::cos(a), 1e-4) << deg << " deg";
   }
-  // Behind the sensor: nothing within 20 m on an empty field edge at x = 0... the ground edge.
+  // Behind the sensor there is nothing to hit: no return.
   EXPECT_TRUE(std::isinf(s.ranges[beamAt(s, 2.3)]));
   // The post, from a scanner on its row facing +x.
-  const msgs::LaserScan p = lidar.scan(sensorAt(2, 13, 0.4), {}, rng);
+  const msgs::LaserScan p = rig.lidar.scan(sensorAt(2, 13, 0.4), {}, rng);
   EXPECT_NEAR(p.ranges[beamAt(p, 0.0)], 3.0 - 0.1, 1e-4);
 }
 
 TEST(Lidar2d, RangesOutsideTheSensorsLimits) {
   WorldConfig w = test::emptyWorld(30, 30);
   w.obstacles.push_back(test::crate(2.5, 10, 0.2, 4.0, 1.0));  // face at x = 2.4, 0.4 m ahead
-  const Scene scene = Scene::build(w, 1);
-  const CollisionWorld world(scene);
-  const VegetationModel veg(scene);
-  LidarConfig lc;
-  lc.range_noise = 0;
-  const Lidar2d lidar(lc, world, veg);
+  const Rig rig(w);
   Rng rng(1);
-  const msgs::LaserScan s = lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
+  const msgs::LaserScan s = rig.lidar.scan(sensorAt(2, 10, 0.4), {}, rng);
   const float r = s.ranges[beamAt(s, 0.0)];
   EXPECT_TRUE(std::isinf(r) && r < 0) << "closer than range_min must be -inf (REP 117), got " << r;
 }
@@ -91,10 +93,8 @@ TEST(Lidar2d, RangesOutsideTheSensorsLimits) {
 TEST(Lidar2d, RangeNoiseHasTheConfiguredSpread) {
   WorldConfig w = test::emptyWorld(30, 30);
   w.obstacles.push_back(test::crate(8.25, 10, 0.5, 12.0, 1.0));
-  const Scene scene = Scene::build(w, 1);
-  const CollisionWorld world(scene);
-  const VegetationModel veg(scene);
-  const Lidar2d lidar(LidarConfig{}, world, veg);  // sigma 12 mm
+  const Rig rig(w, LidarConfig{});  // sigma 12 mm
+  const Lidar2d& lidar = rig.lidar;
   Rng rng(4);
   double sum = 0, sum2 = 0;
   int n = 0;
@@ -120,14 +120,11 @@ TEST(Lidar2d, PenetrationThroughGrassMatchesTheStemDensityModel) {
   g.blade_width = 0.01;
   g.extinction_k = 1.0;
   w.patches.push_back(g);
-  const Scene scene = Scene::build(w, 1);
-  const CollisionWorld world(scene);
-  const VegetationModel veg(scene);
-  LidarConfig lc;
-  lc.range_noise = 0.0;
+  LidarConfig lc = Rig::noiseFree();
   lc.beam_divergence = 0.0;
   lc.beam_exit_diameter = 0.008;
-  const Lidar2d lidar(lc, world, veg);
+  const Rig rig(w, lc);
+  const Lidar2d& lidar = rig.lidar;
   const double lambda = 1.0 * 40 * (0.01 + 0.008);  // 0.72 per metre
   const double x0 = 3.0;                            // sensor 2 m in front of the strip
   Rng rng(2024);
