@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "common/error.hpp"
 #include "sim/transforms.hpp"
 
 namespace ob::sim {
@@ -39,6 +40,14 @@ Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std
   truth_ = std::make_unique<GroundTruth>(*scene_);
   vegetation_ = std::make_unique<VegetationModel>(*scene_);
   robot_ = std::make_unique<Robot>(world.robot, *scene_, *world_, seed);
+  const std::vector<std::uint32_t> blocked = robot_->solidContactsAt(robot_->pose());
+  if (!blocked.empty()) {
+    const SceneObject* o = scene_->object(blocked.front());
+    throw UserError(world.file + ":" + std::to_string(world.robot.line) +
+                    ": world.robot.start: expected a pose clear of SOLID objects, got one inside " +
+                    toString(o->info.kind) + " " + std::to_string(o->info.id) + " (seed " +
+                    std::to_string(seed) + ")");
+  }
   lidar_ = std::make_unique<Lidar2d>(sensors.lidar, *world_, *vegetation_);
   lidar3d_ = std::make_unique<Lidar3d>(sensors.lidar3d, *world_, *vegetation_);
   if (sensors.camera.enabled)

@@ -276,6 +276,7 @@ RobotConfig parseRobot(const YamlParams& p, const GroundConfig& ground) {
     if (s.size() != 3) p.fail("start", "a list of 3 numbers [x, y, yaw]");
     r.start = {s[0], s[1]};
     r.start_yaw = s[2];
+    r.line = p.line("start");
     requireInsideGround(p, "start", r.start, ground);
   }
   r.length = readPositive(p, "length", r.length);

@@ -111,6 +111,7 @@ struct RobotConfig {
   double odom_angular_scale_std = 0.03;  // [-]
   double odom_linear_noise = 0.01;       // [m/s] std dev per step
   double odom_angular_noise = 0.02;      // [rad/s] std dev per step
+  int line = 0;                          // line of `start` in the scenario file (for messages)
 };
 
 struct WorldConfig {

@@ -6,8 +6,10 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/scene.hpp"
+#include "sim/simulator.hpp"
 #include "tests/sim/test_worlds.hpp"
 
 namespace ob::sim {
@@ -159,6 +161,24 @@ TEST(Robot, OdometryDriftIsSeededAndBounded) {
   const double dx = oa.pose.position.x, dy = oa.pose.position.y;
   EXPECT_GT(std::hypot(dx, dy), 1.0);
   EXPECT_LT(std::abs(std::hypot(dx, dy) - std::hypot(a.robot.pose().x - 5, a.robot.pose().y - 5)), 3.0);
+}
+
+TEST(Robot, AStartInsideASolidObjectIsAScenarioError) {
+  WorldConfig w = test::emptyWorld();
+  w.file = "w.yaml";
+  w.robot.line = 12;
+  w.robot.start = {5, 5};
+  w.obstacles.push_back(test::post(5.3, 5.1, 0.05, 1.0));
+  SensorsConfig s;
+  s.camera.enabled = false;
+  try {
+    Simulator sim(w, s, 3);
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "w.yaml:12: world.robot.start: expected a pose clear of SOLID objects, got one inside post 2 "
+              "(seed 3)");
+  }
 }
 
 TEST(Robot, FollowsTheGroundSlope) {
