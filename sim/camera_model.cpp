@@ -78,16 +78,18 @@ void applyDepthModel(const CameraConfig& c, double fx, int width, int height, co
 void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t seed) {
   if (std <= 0) return;
   const std::uint64_t key = deriveSeed(seed, "camera.pixel_noise");
-  // a + b − 1 for a, b uniform on [0, 1) has a standard deviation of 1/√6.
-  const double scale = std * std::sqrt(6.0) / 1024.0;
+  // a + b − 1 for a, b uniform on [0, 1) has a standard deviation of 1/√6. Fixed point: a and b
+  // are 10-bit, the scale has 16 fractional bits.
+  const auto scale = static_cast<std::int64_t>(std::lround(std * std::sqrt(6.0) / 1024.0 * 65536.0));
   const std::size_t n = rgb.size() / 3;
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t h = splitMix64(key + i * 0x9E3779B97F4A7C15ULL);
     for (int c = 0; c < 3; ++c) {
-      const auto a = static_cast<int>(h & 1023U), b = static_cast<int>((h >> 10) & 1023U);
+      const auto a = static_cast<std::int64_t>(h & 1023U), b = static_cast<std::int64_t>((h >> 10) & 1023U);
       h >>= 20;
-      const double v = rgb[3 * i + c] + (a + b - 1023) * scale;
-      rgb[3 * i + c] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+      // Round to nearest: add half an LSB before the arithmetic shift.
+      const std::int64_t v = rgb[3 * i + c] + (((a + b - 1023) * scale + 32768) >> 16);
+      rgb[3 * i + c] = static_cast<std::uint8_t>(std::clamp<std::int64_t>(v, 0, 255));
     }
   }
 }
@@ -101,7 +103,8 @@ msgs::Image depthImage(const std::vector<float>& metres, int width, int height, 
     auto* d = reinterpret_cast<std::uint16_t*>(im.data.data());
     for (std::size_t i = 0; i < n; ++i) {
       const float m = metres[i];
-      d[i] = m > 0 ? static_cast<std::uint16_t>(std::min(65535L, std::lround(m * 1000.0F))) : 0;
+      // +0.5 and truncation: round to nearest for the positive depths.
+      d[i] = m > 0 ? static_cast<std::uint16_t>(std::min(65535.0F, m * 1000.0F + 0.5F)) : 0;
     }
   } else {
     auto* d = reinterpret_cast<float*>(im.data.data());
