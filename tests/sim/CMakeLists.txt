@@ -13,6 +13,7 @@ if(OB_BUILD_TESTS)
       determinism_test.cpp
       dataset_test.cpp
       camera_model_test.cpp
+      lsan_suppressions.cpp
     LIBS ob_sim
     LABELS sim)
   # The CLI end to end: a small render and dataset, and a bad scenario that must exit 2 with one
@@ -26,5 +27,5 @@ if(OB_BUILD_TESTS)
   endforeach()
 endif()
 if(OB_BUILD_BENCHMARKS)
-  ob_add_benchmark(bench_sim SOURCES bench_sim.cpp LIBS ob_sim)
+  ob_add_benchmark(bench_sim SOURCES bench_sim.cpp lsan_suppressions.cpp LIBS ob_sim)
 endif()

@@ -1,6 +1,8 @@
 # cmake -DMODE=render|dataset|bad_scenario -DBIN=orchard-bench -DOUT=dir -P cli_check.cmake
 # Runs one orchard-bench subcommand of the simulator and checks its exit code and output files.
 file(REMOVE_RECURSE ${OUT})
+# Mesa's own leaks must not fail an ASan build's run (a no-op without ASan).
+set(ENV{LSAN_OPTIONS} "suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp")
 set(world scenarios/worlds/flat_field.yaml)
 if(MODE STREQUAL "render")
   execute_process(COMMAND ${BIN} render ${world} --frames 2 --out ${OUT} --speed 1.0
