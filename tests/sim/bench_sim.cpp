@@ -65,6 +65,7 @@ void BM_Render640x400(benchmark::State& state) {
   const Eigen::Isometry3d cam =
       Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(cc.mount) * opticalInLink();
   RenderOutput out;
+  renderer.render(cam, out);  // llvmpipe compiles its shader variants on the first draw
   for (auto _ : state) {
     renderer.render(cam, out);
     benchmark::DoNotOptimize(out.rgb.data());
@@ -83,6 +84,7 @@ void BM_CameraFrame640x400(benchmark::State& state) {
   const Eigen::Isometry3d cam =
       Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(camera.config().mount) * opticalInLink();
   std::uint64_t seed = 0;
+  camera.capture(cam, {}, {}, seed);  // llvmpipe compiles its shader variants on the first draw
   for (auto _ : state) {
     CameraFrame f = camera.capture(cam, {}, {}, ++seed);
     benchmark::DoNotOptimize(f.depth.data.data());
