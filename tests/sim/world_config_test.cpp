@@ -65,7 +65,7 @@ world:
       extinction: 5
       stem_radius: 0.04
   obstacles:
-    - {kind: rock, position: [2, 2], size: [0.5, 0.4, 0.3], yaw: 0.3}
+    - {kind: rock, position: [2, 2], size: [0.5, 0.4, 0.3], yaw: 0.3, colour: {min: [9, 9, 9], max: [19, 19, 19]}}
     - {kind: post, position: [3, 3], radius: 0.07, height: 1.5}
     - {kind: branch, position: [4, 4], radius: 0.05, length: 2.0}
     - {kind: crate, region: {min: [1, 1], max: [9, 9]}, count: 4, size: [0.5, 0.5, 0.5], size_jitter: 0.1}
@@ -123,6 +123,7 @@ sensors:
     beam_exit_diameter: 0.005
   lidar3d:
     enabled: true
+    mount: {z: 1.1}
     rings: 32
     vfov_min_deg: -30
     vfov_max_deg: 10
@@ -179,6 +180,7 @@ sensors:
   EXPECT_EQ(w.obstacles[0].kind, ObstacleKind::kRock);
   EXPECT_DOUBLE_EQ(w.obstacles[0].size[2], 0.3);
   EXPECT_DOUBLE_EQ(w.obstacles[0].yaw, 0.3);
+  EXPECT_DOUBLE_EQ(w.obstacles[0].colour.max[1], 19);
   EXPECT_EQ(w.obstacles[1].kind, ObstacleKind::kPost);
   EXPECT_DOUBLE_EQ(w.obstacles[1].radius, 0.07);
   EXPECT_DOUBLE_EQ(w.obstacles[1].length, 1.5);
@@ -245,6 +247,7 @@ sensors:
   const Lidar3dConfig& l3 = s.sensors.lidar3d;
   EXPECT_TRUE(l3.enabled);
   EXPECT_EQ(l3.rings, 32);
+  EXPECT_DOUBLE_EQ(l3.mount.z, 1.1);
   EXPECT_NEAR(l3.vfov_min, -M_PI / 6, 1e-12);
   EXPECT_NEAR(l3.resolution, 0.4 * M_PI / 180, 1e-12);
   EXPECT_DOUBLE_EQ(l3.range_max, 80);
