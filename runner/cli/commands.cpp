@@ -6,6 +6,8 @@ namespace ob::cli {
 // commands.hpp.
 void registerAllCommands(CommandRegistry& registry) {
   addCostmapCommand(registry);
+  addRenderCommand(registry);
+  addDatasetCommand(registry);
   addSuiteCommand(registry);
   addMergeCommand(registry);
   addReportCommand(registry);

@@ -12,6 +12,8 @@ namespace ob::cli {
 
 // Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
 void addCostmapCommand(CommandRegistry& registry);
+void addRenderCommand(CommandRegistry& registry);
+void addDatasetCommand(CommandRegistry& registry);
 void addSuiteCommand(CommandRegistry& registry);
 void addMergeCommand(CommandRegistry& registry);
 void addReportCommand(CommandRegistry& registry);
