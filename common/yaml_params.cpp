@@ -23,6 +23,22 @@ const char* typeName() {
   }
 }
 
+//! Plural form for list messages: "a list of numbers".
+template <class T>
+const char* typeNamePlural() {
+  if constexpr (std::is_same_v<T, bool>) {
+    return "booleans";
+  } else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+    return "non-negative integers";
+  } else if constexpr (std::is_integral_v<T>) {
+    return "integers";
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return "numbers";
+  } else {
+    return "strings";
+  }
+}
+
 std::string joinKey(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
@@ -262,11 +278,11 @@ template <class T>
 std::vector<T> YamlParams::getList(const std::string& key, const std::vector<T>& fallback) const {
   const YAML::Node n = valueNode(key);
   if (!n || n.IsNull()) return fallback;
-  if (!n.IsSequence()) fail(key, std::string("a list of ") + typeName<T>());
+  if (!n.IsSequence()) fail(key, std::string("a list of ") + typeNamePlural<T>());
   std::vector<T> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
-    if (!e.IsScalar()) fail(key, std::string("a list of ") + typeName<T>());
+    if (!e.IsScalar()) fail(key, std::string("a list of ") + typeNamePlural<T>());
     out.push_back(convert<T>(key, e));
   }
   return out;

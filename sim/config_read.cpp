@@ -14,8 +14,8 @@ std::string describe(const YAML::Node& n) {
 
 [[noreturn]] void failAt(const YamlParams& p, const YAML::Node& n, const std::string& key_path,
                          const std::string& expected) {
-  throw UserError(p.file() + ":" + std::to_string(n.Mark().line + 1) + ": " + key_path + ": expected " +
-                  expected + ", got " + describe(n));
+  throw UserError(p.fileOf(key_path) + ":" + std::to_string(n.Mark().line + 1) + ": " + key_path +
+                  ": expected " + expected + ", got " + describe(n));
 }
 
 bool asDouble(const YAML::Node& n, double& out) {
@@ -45,7 +45,7 @@ double readNonNegative(const YamlParams& p, const std::string& key, double fallb
 Vec2 readVec2(const YamlParams& p, const std::string& key, Vec2 fallback, bool required) {
   if (!p.has(key)) {
     if (required) {
-      throw UserError(p.file() + ":" + std::to_string(p.line()) + ": " + p.keyPath(key) +
+      throw UserError(p.fileOf(p.path()) + ":" + std::to_string(p.line()) + ": " + p.keyPath(key) +
                       ": missing key (expected a list of 2 numbers [x, y])");
     }
     p.markUsed(key);
@@ -72,7 +72,7 @@ std::vector<Vec2> readPolygon(const YamlParams& p, const std::string& key) {
     out.push_back({x, y});
   }
   if (out.size() < 3) {
-    throw UserError(p.file() + ":" + std::to_string(p.line(key)) + ": " + p.keyPath(key) +
+    throw UserError(p.fileOf(p.keyPath(key)) + ":" + std::to_string(p.line(key)) + ": " + p.keyPath(key) +
                     ": expected a polygon of at least 3 points, got " + std::to_string(out.size()));
   }
   return out;

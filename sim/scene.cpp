@@ -305,8 +305,9 @@ void Scene::addPatch(std::size_t index, const PatchConfig& p, Rng& rng) {
   }
 
   if (blade_count_ + count > kMaxBlades) {
-    throw UserError(config_.file + ":" + std::to_string(p.line) + ": world.patches[" + std::to_string(index) +
-                    "]: expected at most " + std::to_string(kMaxBlades) + " blades in the world, got " +
+    throw UserError((p.file.empty() ? config_.file : p.file) + ":" + std::to_string(p.line) +
+                    ": world.patches[" + std::to_string(index) + "]: expected at most " +
+                    std::to_string(kMaxBlades) + " blades in the world, got " +
                     std::to_string(blade_count_ + count) + " (lower density or area)");
   }
   Mesh mesh;

@@ -144,6 +144,7 @@ RowsConfig parseRows(const YamlParams& p, const GroundConfig& ground) {
 PatchConfig parsePatch(const YamlParams& p, const GroundConfig& ground) {
   PatchConfig c;
   c.line = p.line();
+  c.file = p.fileOf(p.path());
   const std::string kind =
       p.has("kind") ? p.getChoice("kind", "", {"grass", "weeds", "bush"}) : p.require<std::string>("kind");
   c.kind = kind == "grass" ? PatchKind::kGrass : kind == "weeds" ? PatchKind::kWeeds : PatchKind::kBush;

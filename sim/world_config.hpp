@@ -70,6 +70,7 @@ struct PatchConfig {
   double slowdown = 1.0;         // [-] speed factor for the robot inside (1 = none); set per kind
   ColourRange colour;            // default per kind, see defaultColour()
   int line = 0;                  // line of the patch in the scenario file (for messages)
+  std::string file;              // the file that set the patch (a scenario's include:), for messages
 };
 
 enum class ObstacleKind { kRock, kPost, kCrate, kBranch };
