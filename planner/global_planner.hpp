@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "pipeline/costmap/costmap_2d.hpp"
+#include "pipeline/msgs/geometry.hpp"
+#include "planner/path.hpp"
+
+namespace ob::planner {
+
+//! Outcome of one planning request. The failure names are nav2_core's planner exceptions
+//! (planner_exceptions.hpp); Approximate is OMPL's APPROXIMATE_SOLUTION and, for the grid planners,
+//! a path that ends within `tolerance` of an unreachable goal (Nav2 counts that as a success).
+enum class PlanStatus {
+  kSuccess,                //!< a path that ends at the goal cell (or, OMPL: inside the goal region)
+  kApproximate,            //!< a path that ends near, not at, the goal
+  kStartOccupied,          //!< start cell in collision (cost >= INSCRIBED, or unknown when not allowed)
+  kGoalOccupied,           //!< goal cell in collision and nothing valid within tolerance
+  kStartOutsideMapBounds,  //!< start off the costmap
+  kGoalOutsideMapBounds,   //!< goal off the costmap
+  kNoValidPath,            //!< the search space was exhausted without reaching the goal
+  kTimeout,                //!< iteration or wall-clock budget exhausted first
+};
+inline constexpr int kPlanStatusCount = 8;
+
+//! "Success", "StartOccupied", ... — stable names for reports and logs.
+const char* planStatusName(PlanStatus status);
+
+//! Limits of one request. Unset fields use the planner's configured parameters
+//! (max_iterations, max_planning_time). Iteration limits make results reproducible; the wall-clock
+//! limit depends on machine load and exists because Nav2 has it (max_planning_time).
+struct PlanBudget {
+  std::optional<long> max_iterations;       // A* expansions / OMPL planner iterations; <= 0: no limit
+  std::optional<double> max_planning_time;  // [s] wall clock; <= 0: no limit
+};
+
+//! What a planner returns: the path or a typed failure, and what it cost to find it.
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoValidPath;
+  Path path;                   // empty unless status is kSuccess or kApproximate
+  double planning_time = 0.0;  // [s] wall clock, search + smoothing
+  long iterations = 0;  // A*: expanded cells; OMPL: planner iterations (RRT*, BIT*) or milestones (PRM*)
+  double length = 0.0;  // [m] of `path`
+  double cost = 0.0;    // planner's own objective value of the path (0 when not defined)
+  std::string message;  // one line for logs; why it failed
+
+  //! True when there is a path to follow (exact or approximate).
+  bool hasPath() const { return status == PlanStatus::kSuccess || status == PlanStatus::kApproximate; }
+};
+
+//! One interface for every global planner (nav2_core::GlobalPlanner::createPlan without ROS).
+//! Start and goal are poses in the costmap's global frame [m, rad]. Planners keep no reference to
+//! the costmap between calls; a planner object is not thread-safe (one request at a time).
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  //! The name it was created with ("smac_2d", "navfn", "rrtstar", ...).
+  virtual std::string name() const = 0;
+  virtual PlanResult plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
+                          const msgs::Pose2D& goal, const PlanBudget& budget = {}) = 0;
+  //! Seed of a sampling-based planner's random numbers; deterministic planners ignore it.
+  virtual void setSeed(std::uint64_t seed) { (void)seed; }
+};
+
+}  // namespace ob::planner

@@ -1,0 +1,229 @@
+#include "planner/grid_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace ob::planner {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+// The wall clock is read every this many expansions (Smac reads it every 5000).
+constexpr long kTimingInterval = 1024;
+
+// Order of the open list: smallest f first; among equal f the larger g (the cell further along),
+// which keeps A* from fanning out over the many equal-f cells of open space. Fully ordered by
+// index last, so the result never depends on the heap's internals.
+struct WorseThan {
+  template <class E>
+  bool operator()(const E& a, const E& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.g != b.g) return a.g < b.g;
+    return a.index > b.index;
+  }
+};
+
+double navfnCellCost(std::uint8_t c) {
+  // navfn.cpp setCostmap: c < 253 -> 50 + 0.8 c (capped at 253); unknown, when allowed, -> 253.
+  if (c == costmap::NO_INFORMATION) return 253.0;
+  const double v = 50.0 + 0.8 * c;
+  return std::min(v, 253.0);
+}
+
+}  // namespace
+
+double GridSearch::octileDistance(int dx, int dy) {
+  const double ax = std::abs(dx), ay = std::abs(dy);
+  return std::max(ax, ay) + (kSqrt2 - 1.0) * std::min(ax, ay);
+}
+
+double GridSearch::stepCost(TravelCostModel model, double cost_travel_multiplier, std::uint8_t cell_cost,
+                            bool diagonal) {
+  const double length = diagonal ? kSqrt2 : 1.0;
+  if (model == TravelCostModel::kNavFn) return length * navfnCellCost(cell_cost);
+  return length * (1.0 + cost_travel_multiplier * static_cast<double>(cell_cost) / 252.0);
+}
+
+double GridSearch::minStepCost(TravelCostModel model) {
+  return model == TravelCostModel::kNavFn ? 50.0 : 1.0;
+}
+
+void GridSearch::prepare(std::size_t cells) {
+  if (stamp_.size() != cells) {
+    g_.assign(cells, 0.0);
+    parent_.assign(cells, -1);
+    stamp_.assign(cells, 0);
+    closed_.assign(cells, 0);
+    generation_ = 0;
+  }
+  if (++generation_ == 0) {  // wrapped: every stamp could look current
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    generation_ = 1;
+  }
+  heap_.clear();
+}
+
+GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap::MapLocation start,
+                                    costmap::MapLocation goal, const GridSearchParams& params) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  const costmap::Costmap2D& map = checker.costmap();
+  const int nx = static_cast<int>(map.getSizeInCellsX());
+  const int ny = static_cast<int>(map.getSizeInCellsY());
+  GridSearchResult result;
+  prepare(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+
+  const unsigned int start_i = map.getIndex(start.x, start.y);
+  const unsigned int goal_i = map.getIndex(goal.x, goal.y);
+  const bool goal_blocked = checker.inCollision(goal_i);
+  if (!params.treat_start_as_free && checker.inCollision(start_i)) {
+    result.status = GridSearchStatus::kStartInCollision;
+    return result;
+  }
+  if (goal_blocked && params.tolerance < 1e-3) {
+    result.status = GridSearchStatus::kGoalInCollision;
+    return result;
+  }
+
+  const double h_scale = params.use_heuristic ? minStepCost(params.cost_model) : 0.0;
+  auto heuristic = [&](int x, int y) {
+    return h_scale * octileDistance(static_cast<int>(goal.x) - x, static_cast<int>(goal.y) - y);
+  };
+  // Smac's "best heuristic" node: the queued cell nearest the goal (Euclidean, cells).
+  double best_distance = std::numeric_limits<double>::max();
+  int best_index = -1;
+  auto note_distance = [&](unsigned int index, int x, int y) {
+    const double d = std::hypot(static_cast<double>(static_cast<int>(goal.x) - x),
+                                static_cast<double>(static_cast<int>(goal.y) - y));
+    if (d < best_distance) {
+      best_distance = d;
+      best_index = static_cast<int>(index);
+    }
+  };
+
+  auto push = [&](unsigned int index, double g, int x, int y) {
+    heap_.push_back({g + heuristic(x, y), g, index});
+    std::push_heap(heap_.begin(), heap_.end(), WorseThan{});
+  };
+  stamp_[start_i] = generation_;
+  g_[start_i] = 0.0;
+  parent_[start_i] = -1;
+  closed_[start_i] = 0;
+  push(start_i, 0.0, static_cast<int>(start.x), static_cast<int>(start.y));
+  note_distance(start_i, static_cast<int>(start.x), static_cast<int>(start.y));
+
+  // Neighbour order as node_2d.cpp: the cardinal moves, then the diagonals.
+  static constexpr int kDx[8] = {-1, 1, 0, 0, -1, 1, -1, 1};
+  static constexpr int kDy[8] = {0, 0, -1, 1, -1, -1, 1, 1};
+
+  const long max_iterations =
+      params.max_iterations > 0 ? params.max_iterations : std::numeric_limits<long>::max();
+  const long max_approach = params.max_on_approach_iterations > 0 ? params.max_on_approach_iterations
+                                                                  : std::numeric_limits<long>::max();
+  const bool smac_tolerance =
+      params.tolerance_mode == ToleranceMode::kBestHeuristic && params.tolerance > 0.0;
+  long approach_iterations = 0;
+  int end_index = -1;
+  GridSearchStatus end_status = GridSearchStatus::kExhausted;
+
+  while (!heap_.empty()) {
+    if (result.expansions >= max_iterations) {
+      end_status = GridSearchStatus::kIterationLimit;
+      break;
+    }
+    if (params.max_planning_time > 0.0 && result.expansions % kTimingInterval == 0 &&
+        std::chrono::duration<double>(Clock::now() - t0).count() >= params.max_planning_time) {
+      end_status = GridSearchStatus::kTimeLimit;
+      break;
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), WorseThan{});
+    const QueueEntry top = heap_.back();
+    heap_.pop_back();
+    // A cell may be queued several times (when a cheaper way to it turns up); expand it once.
+    if (closed_[top.index] || top.g > g_[top.index]) continue;
+    closed_[top.index] = 1;
+    ++result.expansions;
+
+    if (top.index == goal_i) {
+      end_index = static_cast<int>(goal_i);
+      end_status = GridSearchStatus::kReachedGoal;
+      break;
+    }
+    if (smac_tolerance && best_distance < params.tolerance) {
+      if (++approach_iterations >= max_approach) {
+        end_index = best_index;
+        end_status = GridSearchStatus::kWithinTolerance;
+        break;
+      }
+    }
+
+    const int x = static_cast<int>(top.index % static_cast<unsigned int>(nx));
+    const int y = static_cast<int>(top.index / static_cast<unsigned int>(nx));
+    for (int k = 0; k < 8; ++k) {
+      const int cx = x + kDx[k], cy = y + kDy[k];
+      if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
+      const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
+      if (checker.inCollision(ci)) continue;
+      const bool fresh = !seen(ci);
+      if (!fresh && closed_[ci]) continue;
+      const double g =
+          top.g + stepCost(params.cost_model, params.cost_travel_multiplier, map.getCost(ci), k >= 4);
+      if (fresh || g < g_[ci]) {
+        stamp_[ci] = generation_;
+        closed_[ci] = 0;
+        g_[ci] = g;
+        parent_[ci] = static_cast<int>(top.index);
+        push(ci, g, cx, cy);
+        note_distance(ci, cx, cy);
+      }
+    }
+  }
+
+  if (end_index < 0) {
+    if (params.tolerance > 0.0 && params.tolerance_mode == ToleranceMode::kBestHeuristic &&
+        best_distance < params.tolerance && best_index >= 0) {
+      // Smac: out of options (or budget), return the queued cell nearest the goal.
+      end_index = best_index;
+      end_status = GridSearchStatus::kWithinTolerance;
+    } else if (params.tolerance > 0.0 && params.tolerance_mode == ToleranceMode::kNearestReached &&
+               end_status == GridSearchStatus::kExhausted) {
+      // NavFn: nearest reached cell inside the square goal +- tolerance.
+      const int r = static_cast<int>(std::floor(params.tolerance));
+      double best = std::numeric_limits<double>::max();
+      for (int cy = std::max(0, static_cast<int>(goal.y) - r);
+           cy <= std::min(ny - 1, static_cast<int>(goal.y) + r); ++cy) {
+        for (int cx = std::max(0, static_cast<int>(goal.x) - r);
+             cx <= std::min(nx - 1, static_cast<int>(goal.x) + r); ++cx) {
+          const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
+          if (!seen(ci) || !closed_[ci]) continue;
+          const double d2 =
+              std::pow(cx - static_cast<int>(goal.x), 2) + std::pow(cy - static_cast<int>(goal.y), 2);
+          if (d2 < best) {
+            best = d2;
+            end_index = static_cast<int>(ci);
+          }
+        }
+      }
+      if (end_index >= 0) end_status = GridSearchStatus::kWithinTolerance;
+    }
+  }
+
+  if (end_index < 0) {
+    result.status = (goal_blocked && end_status == GridSearchStatus::kExhausted)
+                        ? GridSearchStatus::kGoalInCollision
+                        : end_status;
+    return result;
+  }
+  result.status = end_status;
+  result.cost = g_[static_cast<unsigned int>(end_index)];
+  for (int i = end_index; i >= 0; i = parent_[static_cast<unsigned int>(i)]) {
+    costmap::MapLocation cell;
+    map.indexToCells(static_cast<unsigned int>(i), cell.x, cell.y);
+    result.cells.push_back(cell);
+  }
+  std::reverse(result.cells.begin(), result.cells.end());
+  return result;
+}
+
+}  // namespace ob::planner

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/costmap/costmap_2d.hpp"
+
+namespace ob::planner {
+
+//! Collision test of one cell for a circular robot on an inflated costmap, as Smac 2D's
+//! GridCollisionChecker with a radius footprint: a cell collides when its cost is INSCRIBED or
+//! LETHAL, or when it is NO_INFORMATION and unknown space may not be traversed.
+class GridCollisionChecker {
+ public:
+  GridCollisionChecker(const costmap::Costmap2D& costmap, bool allow_unknown)
+      : costmap_(costmap), allow_unknown_(allow_unknown) {}
+
+  bool inCollision(unsigned int index) const {
+    const std::uint8_t c = costmap_.getCost(index);
+    if (c == costmap::NO_INFORMATION) return !allow_unknown_;
+    return c >= costmap::INSCRIBED_INFLATED_OBSTACLE;
+  }
+  bool inCollision(unsigned int mx, unsigned int my) const { return inCollision(costmap_.getIndex(mx, my)); }
+  const costmap::Costmap2D& costmap() const { return costmap_; }
+  bool allowUnknown() const { return allow_unknown_; }
+
+ private:
+  const costmap::Costmap2D& costmap_;
+  bool allow_unknown_;
+};
+
+//! How a move into a cell is priced.
+enum class TravelCostModel {
+  //! Smac 2D (node_2d.cpp): (1 + cost_travel_multiplier * cost / 252), times sqrt(2) on diagonals.
+  kSmac,
+  //! NavFn (navfn.cpp setCostmap): COST_NEUTRAL + COST_FACTOR * cost = 50 + 0.8 * cost per cell
+  //! (unknown -> 253 when allowed), times sqrt(2) on diagonals.
+  kNavFn,
+};
+
+//! What to do when the goal itself cannot be reached.
+enum class ToleranceMode {
+  //! Smac: the queued cell closest to the goal (Euclidean, [cells]) if closer than `tolerance`;
+  //! once such a cell exists the search goes on for max_on_approach_iterations more expansions.
+  kBestHeuristic,
+  //! NavFn: after the search space is exhausted, the reached cell nearest to the goal inside the
+  //! square goal ± tolerance.
+  kNearestReached,
+};
+
+struct GridSearchParams {
+  TravelCostModel cost_model = TravelCostModel::kSmac;
+  bool use_heuristic = true;            // A* with the octile heuristic; false: Dijkstra
+  double cost_travel_multiplier = 1.0;  // Smac's cost penalty, >= 0
+  long max_iterations = 1000000;        // expansions; <= 0: no limit
+  double max_planning_time = 2.0;       // [s] wall clock; <= 0: no limit
+  double tolerance = 0.0;               // [cells]
+  ToleranceMode tolerance_mode = ToleranceMode::kBestHeuristic;
+  long max_on_approach_iterations = 1000;  // kBestHeuristic only; <= 0: no limit
+  bool treat_start_as_free = false;        // NavFn clears the robot's cell before planning
+};
+
+enum class GridSearchStatus {
+  kReachedGoal,
+  kWithinTolerance,  //!< ended at a cell near the goal (tolerance)
+  kStartInCollision,
+  kGoalInCollision,  //!< goal collides and no cell within tolerance was reached
+  kExhausted,        //!< every reachable cell expanded, goal not among them
+  kIterationLimit,
+  kTimeLimit,
+};
+
+struct GridSearchResult {
+  GridSearchStatus status = GridSearchStatus::kExhausted;
+  std::vector<costmap::MapLocation> cells;  // start first; empty unless a path was found
+  long expansions = 0;                      // cells taken off the open list and expanded
+  double cost = 0.0;                        // accumulated travel cost of `cells` (model units)
+};
+
+//! The search core: 8-connected A* / Dijkstra over the cells of a costmap, given a collision
+//! checker (nav2_smac_planner's AStarAlgorithm<Node2D> apart from its ROS wrapper). It knows
+//! nothing of parameters files or world coordinates; the wrappers (SmacPlanner2D, NavfnPlanner)
+//! do. Buffers are kept between calls, so one object should plan on maps of one size.
+class GridSearch {
+ public:
+  GridSearchResult search(const GridCollisionChecker& checker, costmap::MapLocation start,
+                          costmap::MapLocation goal, const GridSearchParams& params);
+
+  //! Cost of one move into a cell of cost `cell_cost` (diagonal or not) under `model`.
+  static double stepCost(TravelCostModel model, double cost_travel_multiplier, std::uint8_t cell_cost,
+                         bool diagonal);
+  //! Smallest cost of a straight move of one cell under `model` (the heuristic's scale).
+  static double minStepCost(TravelCostModel model);
+  //! Octile distance between two cells [cells]: the shortest 8-connected path in free space.
+  static double octileDistance(int dx, int dy);
+
+ private:
+  struct QueueEntry {
+    double f;
+    double g;
+    unsigned int index;
+  };
+  void prepare(std::size_t cells);
+  bool seen(unsigned int i) const { return stamp_[i] == generation_; }
+
+  std::vector<double> g_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> stamp_;  // == generation_: g_/parent_ valid for this search
+  std::vector<std::uint8_t> closed_;  // valid where stamp_ == generation_
+  std::vector<QueueEntry> heap_;
+  std::uint32_t generation_ = 0;
+};
+
+}  // namespace ob::planner

@@ -1,0 +1,5 @@
+if(OB_BUILD_TESTS)
+  ob_add_gtest(planner_test
+    SOURCES grid_search_test.cpp
+    LIBS ob_planner)
+endif()
