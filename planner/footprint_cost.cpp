@@ -5,21 +5,29 @@
 namespace ob::planner {
 
 double footprintCost(const costmap::Costmap2D& costmap, const costmap::Footprint& oriented) {
-  std::vector<costmap::MapLocation> vertices;
-  vertices.reserve(oriented.size());
-  for (const auto& p : oriented) {
-    costmap::MapLocation m;
-    if (!costmap.worldToMap(p.x, p.y, m.x, m.y)) return costmap::LETHAL_OBSTACLE;
-    vertices.push_back(m);
+  if (oriented.empty()) return 0.0;
+  // Vertices to cells first: one off the map makes the whole footprint lethal.
+  constexpr std::size_t kMaxInline = 32;
+  costmap::MapLocation inline_cells[kMaxInline];
+  std::vector<costmap::MapLocation> heap_cells;
+  costmap::MapLocation* cells = inline_cells;
+  if (oriented.size() > kMaxInline) {
+    heap_cells.resize(oriented.size());
+    cells = heap_cells.data();
   }
-  if (vertices.empty()) return 0.0;
-  if (vertices.size() == 1) return costmap.getCost(vertices[0].x, vertices[0].y);
-  std::vector<costmap::MapLocation> outline;
-  costmap.polygonOutlineCells(vertices, outline);
-  double cost = 0.0;
-  for (const auto& c : outline) {
-    cost = std::max(cost, static_cast<double>(costmap.getCost(c.x, c.y)));
-    if (cost == costmap::LETHAL_OBSTACLE) break;  // nothing can be worse (FootprintCollisionChecker)
+  for (std::size_t i = 0; i < oriented.size(); ++i) {
+    if (!costmap.worldToMap(oriented[i].x, oriented[i].y, cells[i].x, cells[i].y))
+      return costmap::LETHAL_OBSTACLE;
+  }
+  // Max cost along each edge (FootprintCollisionChecker::lineCost), without collecting cells.
+  std::uint8_t cost = 0;
+  const std::uint8_t* data = costmap.getCharMap();
+  auto visit = [&](unsigned int index) { cost = std::max(cost, data[index]); };
+  for (std::size_t i = 0; i < oriented.size(); ++i) {
+    const auto& a = cells[i];
+    const auto& b = cells[(i + 1) % oriented.size()];
+    costmap.raytraceLine(visit, a.x, a.y, b.x, b.y);
+    if (cost == costmap::LETHAL_OBSTACLE) break;
   }
   return cost;
 }

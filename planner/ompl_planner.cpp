@@ -89,11 +89,11 @@ class CostmapValidityChecker : public ob_::StateValidityChecker {
   bool se2_;
 };
 
-//! Path length plus the cost integral: the integral of 1 + k * cost / 252 along the motion,
-//! sampled at the validity-checking resolution. Since every state costs at least 1, the
-//! Euclidean distance is an admissible motion heuristic and the path-length informed set (the
-//! prolate hyperspheroid) contains every state of a cheaper path, so InformedRRT* and BIT* may
-//! use OMPL's direct path-length sampler.
+//! Path length plus the cost integral: the integral of 1 + k * cost / 252 over the distance
+//! travelled in the plane (rotation in place is free), sampled once per costmap cell with the
+//! trapezoid rule. Every state costs at least 1, so the Euclidean distance is an admissible
+//! motion heuristic, and the path-length informed set (the prolate hyperspheroid) contains every
+//! state of a cheaper path: InformedRRT* and BIT* may use OMPL's direct path-length sampler.
 class CostmapObjective : public ob_::StateCostIntegralObjective {
  public:
   CostmapObjective(const ob_::SpaceInformationPtr& si, const costmap::Costmap2D& costmap, double multiplier,
@@ -110,9 +110,21 @@ class CostmapObjective : public ob_::StateCostIntegralObjective {
   ob_::Cost stateCost(const ob_::State* s) const override {
     double x = 0, y = 0;
     positionOf(s, se2_, x, y);
-    unsigned int mx = 0, my = 0;
-    const double c = costmap_.worldToMap(x, y, mx, my) ? costmap_.getCost(mx, my) : costmap::LETHAL_OBSTACLE;
-    return ob_::Cost(1.0 + multiplier_ * c / 252.0);
+    return ob_::Cost(costAt(x, y));
+  }
+  ob_::Cost motionCost(const ob_::State* s1, const ob_::State* s2) const override {
+    double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+    positionOf(s1, se2_, x1, y1);
+    positionOf(s2, se2_, x2, y2);
+    const double length = std::hypot(x2 - x1, y2 - y1);
+    if (multiplier_ == 0.0 || length == 0.0) return ob_::Cost(length);
+    const int n = std::max(1, static_cast<int>(std::ceil(length / costmap_.getResolution())));
+    double sum = 0.5 * (costAt(x1, y1) + costAt(x2, y2));
+    for (int i = 1; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      sum += costAt(x1 + t * (x2 - x1), y1 + t * (y2 - y1));
+    }
+    return ob_::Cost(sum * length / n);
   }
   ob_::Cost motionCostHeuristic(const ob_::State* s1, const ob_::State* s2) const override {
     double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
@@ -126,6 +138,13 @@ class CostmapObjective : public ob_::StateCostIntegralObjective {
   }
 
  private:
+  //! 1 + k * cost / 252 at a point [per m]; off the map counts as lethal.
+  double costAt(double x, double y) const {
+    unsigned int mx = 0, my = 0;
+    const double c = costmap_.worldToMap(x, y, mx, my) ? costmap_.getCost(mx, my) : costmap::LETHAL_OBSTACLE;
+    return 1.0 + multiplier_ * c / 252.0;
+  }
+
   const costmap::Costmap2D& costmap_;
   double multiplier_;
   bool se2_;
@@ -319,12 +338,17 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   auto objective = std::make_shared<CostmapObjective>(si, costmap, config_.cost_travel_multiplier, se2,
                                                       goal.x, goal.y, config_.goal_tolerance);
   pdef->setOptimizationObjective(objective);
-  pdef->setIntermediateSolutionCallback(
-      [this, t0](const ob_::Planner*, const std::vector<const ob_::State*>&, const ob_::Cost&) {
-        if (time_to_first_solution_ < 0.0) {
-          time_to_first_solution_ = std::chrono::duration<double>(Clock::now() - t0).count();
-        }
-      });
+  // RRT* and BIT* report each better solution here, but add it to the problem definition only
+  // when solve() returns: this flag is what "stop on the first solution" can watch.
+  auto found_solution = std::make_shared<bool>(false);
+  pdef->setIntermediateSolutionCallback([this, t0, found_solution](const ob_::Planner*,
+                                                                   const std::vector<const ob_::State*>&,
+                                                                   const ob_::Cost&) {
+    *found_solution = true;
+    if (time_to_first_solution_ < 0.0) {
+      time_to_first_solution_ = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+  });
 
   ob_::PlannerPtr planner;
   std::function<long()> iterations = [] { return 0L; };
@@ -339,7 +363,7 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
     iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
     planner = p;
   } else if (config_.planner == "bitstar") {
-    auto p = std::make_shared<og::BITstar>(si);
+    auto p = std::make_shared<og::BITstar>(si, "kBITstar");  // 1.5.2 default: k-nearest BIT*
     iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
     planner = p;
   } else if (config_.planner == "lazyprmstar") {
@@ -377,10 +401,15 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
     ptc = ob_::plannerOrTerminationCondition(ptc, ob_::timedPlannerTerminationCondition(*max_time));
   }
   if (config_.stop_on_first_solution) {
-    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::exactSolnPlannerTerminationCondition(pdef));
+    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::PlannerTerminationCondition([pdef, found_solution] {
+                                               return *found_solution || pdef->hasExactSolution();
+                                             }));
   }
 
   const ob_::PlannerStatus status = planner->solve(ptc);
+  if (time_to_first_solution_ < 0.0 && status == ob_::PlannerStatus::EXACT_SOLUTION) {
+    time_to_first_solution_ = std::chrono::duration<double>(Clock::now() - t0).count();  // PRM*: no callback
+  }
   result.iterations = iterations();
   result.status = toPlanStatus(status);
   if (!pdef->hasSolution() ||

@@ -1,0 +1,231 @@
+// OMPL planners tested OMPL's way (tests/geometric/2d/2dmap_simple.cpp): success rate and a
+// length bound over N seeded runs, never an exact path.
+#include "planner/ompl_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "planner/grid_planners.hpp"
+#include "tests/planner/orchard_map.hpp"
+#include "tests/planner/planner_test_support.hpp"
+
+namespace ob::planner {
+namespace {
+
+using costmap::Costmap2D;
+
+//! Across two tree rows: the robot must find the gaps between trunks.
+struct OrchardProblem : ::testing::Test {
+  test::OrchardMapSpec spec;
+  Costmap2D map;
+  msgs::Pose2D start{1.0, 0.75, 0.0};
+  msgs::Pose2D goal{9.0, 5.25, 0.0};
+  double astar_length = 0.0;
+
+  void SetUp() override {
+    spec.size_x = 10.0;
+    spec.size_y = 6.0;
+    spec.margin_x = 2.5;
+    map = test::makeOrchardMap(spec);
+    const auto r = SmacPlanner2D().plan(map, start, goal);
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << test::drawPath(map, r.path.poses);
+    astar_length = r.length;
+  }
+
+  //! Every pose of the path valid for a circle robot (below INSCRIBED) and consecutive poses at
+  //! most a cell apart (interpolated at the costmap's resolution).
+  void expectValid(const PlanResult& r) const {
+    for (std::size_t i = 0; i < r.path.size(); ++i) {
+      const auto& p = r.path.poses[i];
+      unsigned mx, my;
+      ASSERT_TRUE(map.worldToMap(p.x, p.y, mx, my));
+      EXPECT_LT(map.getCost(mx, my), costmap::INSCRIBED_INFLATED_OBSTACLE) << i;
+      if (i > 0) {
+        EXPECT_LE(std::hypot(p.x - r.path.poses[i - 1].x, p.y - r.path.poses[i - 1].y),
+                  spec.resolution * 1.01);
+      }
+    }
+  }
+};
+
+struct Rate {
+  int solved = 0;
+  int within_bound = 0;
+};
+
+Rate runSeeds(const Costmap2D& map, OmplPlannerConfig config, const msgs::Pose2D& s, const msgs::Pose2D& g,
+              double max_length, int runs, const OrchardProblem* problem) {
+  Rate rate;
+  OmplPlanner planner(config);
+  for (int seed = 1; seed <= runs; ++seed) {
+    planner.setSeed(seed);
+    const PlanResult r = planner.plan(map, s, g);
+    if (r.status != PlanStatus::kSuccess) continue;
+    ++rate.solved;
+    if (r.length <= max_length) ++rate.within_bound;
+    if (problem) problem->expectValid(r);
+    EXPECT_NEAR(r.path.poses.front().x, s.x, 1e-9);
+    EXPECT_LE(std::hypot(r.path.poses.back().x - g.x, r.path.poses.back().y - g.y),
+              config.goal_tolerance + 1e-9);
+  }
+  return rate;
+}
+
+TEST_F(OrchardProblem, RrtStarSucceedsAndStaysWithin15PercentOfAStar) {
+  OmplPlannerConfig c;
+  c.planner = "rrtstar";
+  c.max_iterations = 1500;
+  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
+  EXPECT_GE(r.solved, 11) << "A* length " << astar_length;
+  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
+}
+
+TEST_F(OrchardProblem, InformedRrtStarSucceedsAndStaysWithin15PercentOfAStar) {
+  OmplPlannerConfig c;
+  c.planner = "informed_rrtstar";
+  c.max_iterations = 1500;
+  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
+  EXPECT_GE(r.solved, 11);
+  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
+}
+
+TEST_F(OrchardProblem, BitStarSucceedsAndStaysWithin15PercentOfAStar) {
+  OmplPlannerConfig c;
+  c.planner = "bitstar";
+  c.max_iterations = 1500;
+  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
+  EXPECT_GE(r.solved, 11);
+  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
+}
+
+TEST_F(OrchardProblem, LazyPrmStarSucceedsAndStaysWithin15PercentOfAStar) {
+  OmplPlannerConfig c;
+  c.planner = "lazyprmstar";
+  c.max_iterations = 1000;
+  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
+  EXPECT_GE(r.solved, 11);
+  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
+}
+
+TEST_F(OrchardProblem, PrmStarWithATimeBudgetSucceeds) {
+  OmplPlannerConfig c;
+  c.planner = "prmstar";
+  c.termination = OmplTermination::kTime;
+  c.max_planning_time = 0.2;
+  const Rate r = runSeeds(map, c, start, goal, 1.3 * astar_length, 10, this);
+  EXPECT_GE(r.solved, 9);
+  EXPECT_GE(r.within_bound, 8) << "A* length " << astar_length;
+}
+
+TEST_F(OrchardProblem, Se2WithAFootprintSucceeds) {
+  OmplPlannerConfig c;
+  c.planner = "rrtstar";
+  c.state_space = "se2";
+  c.collision_model = "footprint";
+  // A 0.6 x 0.4 m box: fits the rows' gaps only when it is not across them.
+  c.footprint = {{0.3, 0.2}, {0.3, -0.2}, {-0.3, -0.2}, {-0.3, 0.2}};
+  c.max_iterations = 1500;
+  const Rate r = runSeeds(map, c, start, goal, 1.3 * astar_length, 4, nullptr);
+  EXPECT_GE(r.solved, 3);
+}
+
+TEST_F(OrchardProblem, SameSeedSamePathWithTheIterationBudget) {
+  for (const std::string name : {"rrtstar", "informed_rrtstar", "bitstar", "lazyprmstar"}) {
+    OmplPlannerConfig c;
+    c.planner = name;
+    c.max_iterations = 600;
+    OmplPlanner a(c), b(c);
+    const auto r1 = a.plan(map, start, goal);
+    const auto r_other = a.plan(map, {1.0, 3.5, 0.0}, goal);  // draws from OMPL's RNG in between
+    const auto r2 = b.plan(map, start, goal);
+    ASSERT_EQ(r1.status, r2.status) << name;
+    ASSERT_EQ(r1.path.size(), r2.path.size()) << name;
+    for (std::size_t i = 0; i < r1.path.size(); ++i) {
+      ASSERT_EQ(r1.path.poses[i].x, r2.path.poses[i].x) << name << " pose " << i;
+      ASSERT_EQ(r1.path.poses[i].y, r2.path.poses[i].y) << name << " pose " << i;
+    }
+    EXPECT_EQ(r1.iterations, r2.iterations) << name;
+    (void)r_other;
+    b.setSeed(c.seed + 1);
+    const auto r3 = b.plan(map, start, goal);
+    if (r3.hasPath() && r1.hasPath()) {
+      EXPECT_NE(r1.length, r3.length) << name << ": the seed changes the samples";
+    }
+  }
+}
+
+TEST_F(OrchardProblem, IterationBudgetIsHonoured) {
+  OmplPlannerConfig c;
+  c.planner = "rrtstar";
+  c.max_iterations = 5000;
+  OmplPlanner p(c);
+  PlanBudget budget;
+  budget.max_iterations = 250;
+  const auto r = p.plan(map, start, goal, budget);
+  EXPECT_EQ(r.iterations, 250);
+}
+
+TEST_F(OrchardProblem, StopOnFirstSolutionStopsEarly) {
+  OmplPlannerConfig c;
+  c.planner = "rrtstar";
+  c.max_iterations = 20000;
+  c.stop_on_first_solution = true;
+  OmplPlanner p(c);
+  const auto r = p.plan(map, start, goal);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess);
+  EXPECT_LT(r.iterations, 20000);
+  EXPECT_GE(p.lastTimeToFirstSolution(), 0.0);
+}
+
+TEST_F(OrchardProblem, TypedFailures) {
+  OmplPlannerConfig c;
+  OmplPlanner p(c);
+  EXPECT_EQ(p.plan(map, {-1.0, 0.5, 0.0}, goal).status, PlanStatus::kStartOutsideMapBounds);
+  EXPECT_EQ(p.plan(map, start, {50.0, 0.5, 0.0}).status, PlanStatus::kGoalOutsideMapBounds);
+  const msgs::Pose2D trunk{spec.margin_x, spec.first_row_y, 0.0};
+  EXPECT_EQ(p.plan(map, trunk, goal).status, PlanStatus::kStartOccupied);
+  EXPECT_EQ(p.plan(map, start, trunk).status, PlanStatus::kGoalOccupied);
+  // A goal walled in: no exact solution within the budget.
+  Costmap2D walled = map;
+  unsigned gx, gy;
+  ASSERT_TRUE(walled.worldToMap(goal.x, goal.y, gx, gy));
+  for (int dy = -6; dy <= 6; ++dy) {
+    for (int dx = -6; dx <= 6; ++dx) {
+      if (std::max(std::abs(dx), std::abs(dy)) == 6)
+        walled.setCost(gx + dx, gy + dy, costmap::LETHAL_OBSTACLE);
+    }
+  }
+  c.max_iterations = 300;
+  const auto r = OmplPlanner(c).plan(walled, start, goal);
+  EXPECT_TRUE(r.status == PlanStatus::kApproximate || r.status == PlanStatus::kTimeout)
+      << planStatusName(r.status);
+  EXPECT_NE(r.status, PlanStatus::kSuccess);
+}
+
+TEST(OmplPlannerConfig, BadValuesAreUserErrors) {
+  OmplPlannerConfig c;
+  c.planner = "rrt_star";
+  EXPECT_THROW(c.validate(), UserError);
+  c = {};
+  c.collision_model = "footprint";  // r2 + footprint
+  EXPECT_THROW(c.validate(), UserError);
+  c = {};
+  c.planner = "prmstar";  // iterations by default in the struct
+  EXPECT_THROW(c.validate(), UserError);
+  const auto yaml = YamlParams::fromString("state_space: se3\n", "p.yaml");
+  try {
+    OmplPlannerConfig::fromParams(yaml, "rrtstar");
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:1: state_space"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(OmplPlannerConfig::fromParams(YamlParams::fromString("termination: iterations\n"), "prmstar"),
+               UserError);
+  EXPECT_NO_THROW(
+      OmplPlannerConfig::fromParams(YamlParams::fromString("max_planning_time: 0.5\n"), "prmstar"));
+}
+
+}  // namespace
+}  // namespace ob::planner
