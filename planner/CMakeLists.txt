@@ -11,6 +11,12 @@ ob_add_library(ob_planner
     footprint_cost.cpp
     ompl_planner.cpp
     planner_factory.cpp
+    nav_interfaces.cpp
+    regulated_pure_pursuit.cpp
+    nav_checkers.cpp
+    behaviors.cpp
+    nav_events.cpp
+    navigator.cpp
   PUBLIC_LIBS ob_pipeline ob_common
-  PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog)
+  PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(ob_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,17 @@
+#include "planner/nav_interfaces.hpp"
+
+namespace ob::planner {
+
+double CostmapInterface::inscribedRadius() const {
+  double inscribed = 0.0, circumscribed = 0.0;
+  costmap::calculateMinAndMaxDistances(footprint(), inscribed, circumscribed);
+  return inscribed;
+}
+
+double CostmapInterface::circumscribedRadius() const {
+  double inscribed = 0.0, circumscribed = 0.0;
+  costmap::calculateMinAndMaxDistances(footprint(), inscribed, circumscribed);
+  return circumscribed;
+}
+
+}  // namespace ob::planner

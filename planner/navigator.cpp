@@ -1,0 +1,331 @@
+#include "planner/navigator.hpp"
+
+#include "common/error.hpp"
+
+namespace ob::planner {
+namespace {
+
+constexpr int kRoundRobinChildren = 4;  // clearing, spin, wait, backup
+
+msgs::Duration period(double hz) { return msgs::Duration::fromSeconds(1.0 / hz); }
+
+}  // namespace
+
+const char* navStateName(NavState state) {
+  switch (state) {
+    case NavState::kIdle:
+      return "idle";
+    case NavState::kNavigating:
+      return "navigating";
+    case NavState::kSucceeded:
+      return "succeeded";
+    case NavState::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+NavigatorConfig NavigatorConfig::fromNav2Params(const YamlParams& root) {
+  NavigatorConfig c;
+  const YamlParams controller = root.child("controller_server").child("ros__parameters");
+  c.controller_frequency = controller.getInRange("controller_frequency", c.controller_frequency, 1.0, 1000.0);
+  const YamlParams progress = controller.child("progress_checker");
+  c.progress_checker.required_movement_radius = progress.getInRange(
+      "required_movement_radius", c.progress_checker.required_movement_radius, 0.0, 100.0);
+  c.progress_checker.movement_time_allowance =
+      progress.getInRange("movement_time_allowance", c.progress_checker.movement_time_allowance, 0.0, 1e6);
+  const YamlParams goal = controller.child("general_goal_checker");
+  c.goal_checker.xy_goal_tolerance =
+      goal.getInRange("xy_goal_tolerance", c.goal_checker.xy_goal_tolerance, 0.0, 100.0);
+  c.goal_checker.yaw_goal_tolerance =
+      goal.getInRange("yaw_goal_tolerance", c.goal_checker.yaw_goal_tolerance, 0.0, 7.0);
+  c.goal_checker.stateful = goal.get("stateful", c.goal_checker.stateful);
+  if (controller.has("FollowPath")) {
+    const YamlParams follow = controller.child("FollowPath");
+    const std::string plugin = follow.get<std::string>(
+        "plugin", "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController");
+    if (plugin.find("RegulatedPurePursuit") == std::string::npos) {
+      follow.fail("plugin", "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController");
+    }
+    c.controller = RegulatedPurePursuitConfig::fromParams(follow);
+  }
+  const YamlParams behavior = root.child("behavior_server").child("ros__parameters");
+  c.behavior_cycle_frequency =
+      behavior.getInRange("cycle_frequency", c.behavior_cycle_frequency, 1.0, 1000.0);
+  c.validate();
+  return c;
+}
+
+void NavigatorConfig::validate() const {
+  if (!(replan_frequency > 0.0)) throw UserError("navigator: replan_frequency: expected > 0");
+  if (!(controller_frequency > 0.0)) throw UserError("navigator: controller_frequency: expected > 0");
+  if (!(behavior_cycle_frequency > 0.0)) throw UserError("navigator: behavior_cycle_frequency: expected > 0");
+  if (number_of_retries < 0 || compute_path_retries < 0 || follow_path_retries < 0) {
+    throw UserError("navigator: retries: expected >= 0");
+  }
+}
+
+Navigator::Navigator(NavigatorConfig config, GlobalPlanner& planner, RobotInterface& robot,
+                     CostmapInterface& global_costmap, CostmapInterface& local_costmap)
+    : config_(config),
+      planner_(planner),
+      robot_(robot),
+      global_(global_costmap),
+      local_(local_costmap),
+      controller_(config.controller, config.controller_frequency),
+      progress_checker_(config.progress_checker),
+      goal_checker_(config.goal_checker) {
+  config_.validate();
+  behaviors_.push_back(std::make_unique<Spin>(config_.spin, config_.behavior_cycle_frequency));
+  behaviors_.push_back(std::make_unique<Wait>(config_.wait));
+  behaviors_.push_back(std::make_unique<BackUp>(config_.backup, config_.behavior_cycle_frequency));
+  tick_period_ = period(config_.controller_frequency);
+  behavior_period_ = period(config_.behavior_cycle_frequency);
+  replan_period_ = period(config_.replan_frequency);
+}
+
+void Navigator::setGoal(const msgs::Pose2D& goal, msgs::Time now) {
+  goal_ = goal;
+  state_ = NavState::kNavigating;
+  phase_ = Phase::kPipeline;
+  start_time_ = now;
+  next_tick_ = now;
+  rate_running_ = false;
+  plan_retries_ = 0;
+  plan_retry_pending_ = false;
+  follow_active_ = false;
+  follow_restart_pending_ = false;
+  follow_retries_ = 0;
+  path_ = {};
+  recovery_count_ = 0;
+  round_robin_index_ = 0;
+  round_robin_failures_ = 0;
+  active_behavior_ = nullptr;
+  last_failure_ = AbortReason::kNone;
+  abort_reason_ = AbortReason::kNone;
+  last_plan_status_ = PlanStatus::kSuccess;
+  events_.clear();
+  stats_ = {};
+  log(NavEventType::kGoalAccepted, now);
+}
+
+NavState Navigator::step(msgs::Time now) {
+  if (state_ != NavState::kNavigating || now < next_tick_) return state_;
+  next_tick_ = next_tick_ + tick_period_;
+  if (next_tick_ <= now) next_tick_ = now + tick_period_;  // the caller skipped ticks: do not catch up
+  tick(now);
+  return state_;
+}
+
+void Navigator::log(NavEventType type, msgs::Time now, std::string detail) {
+  NavEvent e;
+  e.stamp = now;
+  e.type = type;
+  e.detail = std::move(detail);
+  e.retry = recovery_count_;
+  e.pose = robot_.pose();
+  events_.push_back(std::move(e));
+}
+
+void Navigator::stopRobot() { robot_.command(msgs::Twist{}); }
+
+void Navigator::tick(msgs::Time now) {
+  if (config_.max_navigation_time > 0.0 &&
+      now - start_time_ >= msgs::Duration::fromSeconds(config_.max_navigation_time)) {
+    abort(AbortReason::kTimeout, now);
+    return;
+  }
+  if (phase_ == Phase::kRecovering) {
+    stepRecovery(now);
+    return;
+  }
+  // PipelineSequence, child 0: RateController > RecoveryNode(ComputePathToPose | ClearGlobalCostmap).
+  // The RateController ticks its child on entry, while a retry is running, and once per period
+  // after the last success.
+  if (!rate_running_ || plan_retry_pending_ || now - rate_start_ >= replan_period_) {
+    if (!rate_running_) {
+      rate_running_ = true;
+      rate_start_ = now;
+    }
+    computePath(now);
+    if (state_ != NavState::kNavigating || phase_ != Phase::kPipeline) return;
+  }
+  // Child 1: RecoveryNode(FollowPath | ClearLocalCostmap), ticked once FollowPath has begun.
+  if (follow_restart_pending_) {
+    startFollowPath(now);
+    return;  // the controller server's first cycle comes with the next tick
+  }
+  if (follow_active_) followPath(now);
+}
+
+void Navigator::computePath(msgs::Time now) {
+  plan_retry_pending_ = false;
+  const PlanResult r = planner_.plan(global_.costmap(), robot_.pose(), goal_);
+  ++stats_.plans;
+  last_plan_status_ = r.status;
+  if (r.hasPath()) {
+    log(NavEventType::kPlanSucceeded, now);
+    events_.back().plan_status = r.status;
+    events_.back().value = r.length;
+    plan_retries_ = 0;  // RecoveryNode halts itself on success
+    rate_start_ = now;
+    path_ = r.path;
+    if (follow_active_) {
+      controller_.setPlan(path_);  // preempt: new path, goal checker reset
+      goal_checker_.reset();
+    } else if (!follow_restart_pending_) {
+      follow_restart_pending_ = true;  // FollowPath's first tick
+    }
+    return;
+  }
+  ++stats_.plan_failures;
+  log(NavEventType::kPlanFailed, now, r.message);
+  events_.back().plan_status = r.status;
+  if (plan_retries_ < config_.compute_path_retries) {
+    ++plan_retries_;
+    global_.clearEntirely();
+    ++stats_.global_clears;
+    log(NavEventType::kClearGlobalCostmap, now, "ComputePathToPose");
+    plan_retry_pending_ = true;  // replan on the next tick, on the refilled costmap
+    return;
+  }
+  pipelineFailed(AbortReason::kPlannerFailed, now);
+}
+
+void Navigator::startFollowPath(msgs::Time now) {
+  follow_restart_pending_ = false;
+  follow_active_ = true;
+  controller_.setPlan(path_);
+  goal_checker_.reset();
+  progress_checker_.reset();
+  log(NavEventType::kFollowPathStarted, now);
+}
+
+void Navigator::followPath(msgs::Time now) {
+  const msgs::Pose2D pose = robot_.pose();
+  if (!progress_checker_.check(pose, now)) {
+    controllerFailed(AbortReason::kNoProgress, "Failed to make progress", now);
+    return;
+  }
+  const ControlResult r = controller_.computeVelocityCommands(pose, robot_.velocity(), local_,
+                                                              goal_checker_.config().xy_goal_tolerance);
+  if (r.status == ControlResult::Status::kCollisionAhead) {
+    controllerFailed(AbortReason::kCollisionAhead, r.message, now);
+    return;
+  }
+  if (r.status == ControlResult::Status::kFailed) {
+    controllerFailed(AbortReason::kControllerFailed, r.message, now);
+    return;
+  }
+  robot_.command(r.cmd);
+  if (!path_.empty() && goal_checker_.isGoalReached(pose, path_.poses.back())) {
+    stopRobot();
+    state_ = NavState::kSucceeded;
+    log(NavEventType::kGoalReached, now);
+  }
+}
+
+void Navigator::controllerFailed(AbortReason reason, const std::string& message, msgs::Time now) {
+  stopRobot();
+  follow_active_ = false;
+  ++stats_.controller_failures;
+  log(NavEventType::kControllerFailed, now, message);
+  events_.back().reason = reason;
+  if (follow_retries_ < config_.follow_path_retries) {
+    ++follow_retries_;
+    local_.clearEntirely();
+    ++stats_.local_clears;
+    log(NavEventType::kClearLocalCostmap, now, "FollowPath");
+    follow_restart_pending_ = true;
+    return;
+  }
+  pipelineFailed(reason, now);
+}
+
+void Navigator::pipelineFailed(AbortReason reason, msgs::Time now) {
+  // PipelineSequence halts its children: the controller stops, both RecoveryNodes reset, the
+  // RateController starts over (plans at once when the pipeline runs again).
+  stopRobot();
+  rate_running_ = false;
+  plan_retries_ = 0;
+  plan_retry_pending_ = false;
+  follow_active_ = false;
+  follow_restart_pending_ = false;
+  follow_retries_ = 0;
+  last_failure_ = reason;
+  if (recovery_count_ < config_.number_of_retries) {
+    round_robin_failures_ = 0;
+    startRecovery(now);
+  } else {
+    abort(reason, now);
+  }
+}
+
+void Navigator::startRecovery(msgs::Time now) {
+  static const char* const kNames[kRoundRobinChildren] = {"clear_costmaps", "spin", "wait", "backup"};
+  log(NavEventType::kRecoveryStarted, now, kNames[round_robin_index_]);
+  if (round_robin_index_ == 0) {
+    // Sequence[ClearLocalCostmap-Subtree, ClearGlobalCostmap-Subtree]: done within the tick.
+    ++stats_.clearing_recoveries;
+    local_.clearEntirely();
+    ++stats_.local_clears;
+    log(NavEventType::kClearLocalCostmap, now, "RecoveryActions");
+    global_.clearEntirely();
+    ++stats_.global_clears;
+    log(NavEventType::kClearGlobalCostmap, now, "RecoveryActions");
+    recoveryDone(true, "", now);
+    return;
+  }
+  active_behavior_ = behaviors_[round_robin_index_ - 1].get();
+  if (round_robin_index_ == 1) ++stats_.spins;
+  if (round_robin_index_ == 2) ++stats_.waits;
+  if (round_robin_index_ == 3) ++stats_.backups;
+  active_behavior_->start(robot_, now);
+  phase_ = Phase::kRecovering;
+  next_behavior_cycle_ = now;
+  stepRecovery(now);
+}
+
+void Navigator::stepRecovery(msgs::Time now) {
+  if (active_behavior_ == nullptr || now < next_behavior_cycle_) return;
+  next_behavior_cycle_ = next_behavior_cycle_ + behavior_period_;
+  const BehaviorStatus status = active_behavior_->update(robot_, local_, now);
+  if (status == BehaviorStatus::kRunning) return;
+  recoveryDone(status == BehaviorStatus::kSucceeded, active_behavior_->message(), now);
+}
+
+void Navigator::recoveryDone(bool succeeded, const std::string& message, msgs::Time now) {
+  const std::string name = round_robin_index_ == 0 ? "clear_costmaps" : active_behavior_->name();
+  active_behavior_ = nullptr;
+  phase_ = Phase::kPipeline;
+  round_robin_index_ = (round_robin_index_ + 1) % kRoundRobinChildren;
+  if (succeeded) {
+    ++recovery_count_;  // RecoveryNode: retry_count_++, then the pipeline again
+    ++stats_.recoveries;
+    round_robin_failures_ = 0;
+    log(NavEventType::kRecoverySucceeded, now, name);
+    return;
+  }
+  ++stats_.recovery_failures;
+  log(NavEventType::kRecoveryFailed, now, name + ": " + message);
+  // RoundRobin: a failed child passes the turn to the next one within the same tick; when all
+  // have failed in a row the RoundRobin fails, and with it NavigateToPose.
+  if (++round_robin_failures_ >= kRoundRobinChildren) {
+    abort(AbortReason::kRecoveriesFailed, now);
+    return;
+  }
+  startRecovery(now);
+}
+
+void Navigator::abort(AbortReason reason, msgs::Time now) {
+  stopRobot();
+  active_behavior_ = nullptr;
+  state_ = NavState::kAborted;
+  abort_reason_ = reason;
+  log(NavEventType::kAborted, now,
+      reason == AbortReason::kRecoveriesFailed ? abortReasonName(last_failure_) : "");
+  events_.back().reason = reason;
+  events_.back().plan_status = last_plan_status_;
+}
+
+}  // namespace ob::planner

@@ -1,0 +1,278 @@
+#include "planner/regulated_pure_pursuit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "planner/footprint_cost.hpp"
+
+namespace ob::planner {
+namespace {
+
+double distance(const msgs::Pose2D& a, const msgs::Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+//! `p` (global frame) in the frame of `robot`.
+msgs::Pose2D toRobotFrame(const msgs::Pose2D& p, const msgs::Pose2D& robot) {
+  const double c = std::cos(robot.theta), s = std::sin(robot.theta);
+  const double dx = p.x - robot.x, dy = p.y - robot.y;
+  return {c * dx + s * dy, -s * dx + c * dy, normalizeAngle(p.theta - robot.theta)};
+}
+
+//! Intersection of the segment p1-p2 with the circle of radius r about the origin, p1 inside and
+//! p2 outside (RegulatedPurePursuitController::circleSegmentIntersection).
+msgs::Pose2D circleSegmentIntersection(const msgs::Pose2D& p1, const msgs::Pose2D& p2, double r) {
+  const double dx = p2.x - p1.x, dy = p2.y - p1.y;
+  const double dr2 = dx * dx + dy * dy;
+  const double d = p1.x * p2.y - p2.x * p1.y;
+  const double dd = (p2.x * p2.x + p2.y * p2.y) - (p1.x * p1.x + p1.y * p1.y);
+  const double sqrt_term = std::sqrt(std::max(0.0, r * r * dr2 - d * d));
+  msgs::Pose2D p;
+  p.x = (d * dy + std::copysign(1.0, dd) * dx * sqrt_term) / dr2;
+  p.y = (-d * dx + std::copysign(1.0, dd) * dy * sqrt_term) / dr2;
+  p.theta = p2.theta;
+  return p;
+}
+
+ControlResult failure(ControlResult::Status status, std::string message) {
+  ControlResult r;
+  r.status = status;
+  r.message = std::move(message);
+  return r;
+}
+
+}  // namespace
+
+RegulatedPurePursuitConfig RegulatedPurePursuitConfig::fromParams(const YamlParams& p) {
+  RegulatedPurePursuitConfig c;
+  p.markUsed("plugin");
+  c.desired_linear_vel = p.getInRange("desired_linear_vel", c.desired_linear_vel, 0.0, 100.0);
+  c.lookahead_dist = p.getInRange("lookahead_dist", c.lookahead_dist, 0.0, 100.0);
+  c.min_lookahead_dist = p.getInRange("min_lookahead_dist", c.min_lookahead_dist, 0.0, 100.0);
+  c.max_lookahead_dist = p.getInRange("max_lookahead_dist", c.max_lookahead_dist, 0.0, 100.0);
+  c.lookahead_time = p.getInRange("lookahead_time", c.lookahead_time, 0.0, 100.0);
+  c.use_velocity_scaled_lookahead_dist =
+      p.get("use_velocity_scaled_lookahead_dist", c.use_velocity_scaled_lookahead_dist);
+  c.rotate_to_heading_angular_vel =
+      p.getInRange("rotate_to_heading_angular_vel", c.rotate_to_heading_angular_vel, 0.0, 100.0);
+  c.min_approach_linear_velocity =
+      p.getInRange("min_approach_linear_velocity", c.min_approach_linear_velocity, 0.0, 100.0);
+  c.approach_velocity_scaling_dist =
+      p.getInRange("approach_velocity_scaling_dist", c.approach_velocity_scaling_dist, 0.0, 1000.0);
+  c.max_allowed_time_to_collision_up_to_carrot = p.getInRange(
+      "max_allowed_time_to_collision_up_to_carrot", c.max_allowed_time_to_collision_up_to_carrot, 0.0, 100.0);
+  c.use_collision_detection = p.get("use_collision_detection", c.use_collision_detection);
+  c.use_regulated_linear_velocity_scaling =
+      p.get("use_regulated_linear_velocity_scaling", c.use_regulated_linear_velocity_scaling);
+  c.use_cost_regulated_linear_velocity_scaling =
+      p.get("use_cost_regulated_linear_velocity_scaling", c.use_cost_regulated_linear_velocity_scaling);
+  c.cost_scaling_dist = p.getInRange("cost_scaling_dist", c.cost_scaling_dist, 0.0, 100.0);
+  c.cost_scaling_gain = p.getInRange("cost_scaling_gain", c.cost_scaling_gain, 0.0, 100.0);
+  c.inflation_cost_scaling_factor =
+      p.getInRange("inflation_cost_scaling_factor", c.inflation_cost_scaling_factor, 0.0, 1000.0);
+  c.regulated_linear_scaling_min_radius =
+      p.getInRange("regulated_linear_scaling_min_radius", c.regulated_linear_scaling_min_radius, 0.0, 100.0);
+  c.regulated_linear_scaling_min_speed =
+      p.getInRange("regulated_linear_scaling_min_speed", c.regulated_linear_scaling_min_speed, 0.0, 100.0);
+  c.use_rotate_to_heading = p.get("use_rotate_to_heading", c.use_rotate_to_heading);
+  c.rotate_to_heading_min_angle =
+      p.getInRange("rotate_to_heading_min_angle", c.rotate_to_heading_min_angle, 0.0, 4.0);
+  c.max_angular_accel = p.getInRange("max_angular_accel", c.max_angular_accel, 1e-6, 1000.0);
+  c.max_robot_pose_search_dist = p.get("max_robot_pose_search_dist", c.max_robot_pose_search_dist);
+  c.use_interpolation = p.get("use_interpolation", c.use_interpolation);
+  if (p.get("allow_reversing", false)) p.fail("allow_reversing", "false (reversing is not implemented)");
+  p.markUsed("transform_tolerance");  // no tf here
+  p.rejectUnknownKeys();
+  c.validate();
+  return c;
+}
+
+void RegulatedPurePursuitConfig::validate() const {
+  if (min_lookahead_dist > max_lookahead_dist) {
+    throw UserError("controller: min_lookahead_dist: expected <= max_lookahead_dist");
+  }
+  if (!(desired_linear_vel > 0.0)) throw UserError("controller: desired_linear_vel: expected > 0");
+}
+
+RegulatedPurePursuit::RegulatedPurePursuit(RegulatedPurePursuitConfig config, double controller_frequency)
+    : config_(config), control_duration_(1.0 / controller_frequency) {
+  config_.validate();
+  if (config_.inflation_cost_scaling_factor <= 0.0)
+    config_.use_cost_regulated_linear_velocity_scaling = false;
+}
+
+void RegulatedPurePursuit::setPlan(const Path& path) { global_plan_ = path; }
+
+ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& pose,
+                                                            const msgs::Twist& speed,
+                                                            const CostmapInterface& local_costmap,
+                                                            double goal_xy_tolerance) {
+  const costmap::Costmap2D& costmap = local_costmap.costmap();
+  if (global_plan_.poses.empty())
+    return failure(ControlResult::Status::kFailed, "Received plan with zero length");
+
+  // transformGlobalPlan: the part of the plan from the pose closest to the robot to the local
+  // costmap's edge, in the robot frame; the part already passed is pruned.
+  const double max_extent = std::max(costmap.getSizeInMetersX(), costmap.getSizeInMetersY()) / 2.0;
+  const double search_dist =
+      config_.max_robot_pose_search_dist < 0.0 ? max_extent : config_.max_robot_pose_search_dist;
+  auto& poses = global_plan_.poses;
+  std::size_t upper = poses.size();
+  {
+    double d = 0.0;
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+      d += distance(poses[i], poses[i + 1]);
+      if (d > search_dist) {
+        upper = i + 1;
+        break;
+      }
+    }
+  }
+  std::size_t closest = 0;
+  double closest_d = distance(poses[0], pose);
+  for (std::size_t i = 1; i < upper; ++i) {
+    const double d = distance(poses[i], pose);
+    if (d < closest_d) {
+      closest_d = d;
+      closest = i;
+    }
+  }
+  std::vector<msgs::Pose2D> plan;
+  for (std::size_t i = closest; i < poses.size() && distance(poses[i], pose) <= max_extent; ++i) {
+    plan.push_back(toRobotFrame(poses[i], pose));
+  }
+  poses.erase(poses.begin(), poses.begin() + static_cast<std::ptrdiff_t>(closest));
+  if (plan.empty()) return failure(ControlResult::Status::kFailed, "Resulting plan has 0 poses in it.");
+
+  // Lookahead point (carrot).
+  double lookahead = config_.lookahead_dist;
+  if (config_.use_velocity_scaled_lookahead_dist) {
+    lookahead = std::clamp(std::abs(speed.linear.x) * config_.lookahead_time, config_.min_lookahead_dist,
+                           config_.max_lookahead_dist);
+  }
+  auto it = std::find_if(plan.begin(), plan.end(),
+                         [&](const msgs::Pose2D& p) { return std::hypot(p.x, p.y) >= lookahead; });
+  msgs::Pose2D carrot;
+  if (it == plan.end()) {
+    carrot = plan.back();
+  } else if (config_.use_interpolation && it != plan.begin()) {
+    carrot = circleSegmentIntersection(*(it - 1), *it, lookahead);
+  } else {
+    carrot = *it;
+  }
+
+  const double carrot_dist2 = carrot.x * carrot.x + carrot.y * carrot.y;
+  const double curvature = carrot_dist2 > 0.001 ? 2.0 * carrot.y / carrot_dist2 : 0.0;
+  double linear_vel = config_.desired_linear_vel;
+  double angular_vel = 0.0;
+
+  auto rotateToHeading = [&](double angle) {
+    linear_vel = 0.0;
+    const double sign = angle > 0.0 ? 1.0 : -1.0;
+    angular_vel = sign * config_.rotate_to_heading_angular_vel;
+    const double lo = speed.angular.z - config_.max_angular_accel * control_duration_;
+    const double hi = speed.angular.z + config_.max_angular_accel * control_duration_;
+    angular_vel = std::clamp(angular_vel, lo, hi);
+    const double max_vel_to_stop = std::sqrt(2.0 * config_.max_angular_accel * std::abs(angle));
+    if (std::abs(angular_vel) > max_vel_to_stop) angular_vel = sign * max_vel_to_stop;
+  };
+
+  const double angle_to_path = std::atan2(carrot.y, carrot.x);
+  if (config_.use_rotate_to_heading && std::hypot(carrot.x, carrot.y) < goal_xy_tolerance) {
+    rotateToHeading(plan.back().theta);  // at the goal: turn to its heading
+  } else if (config_.use_rotate_to_heading && std::abs(angle_to_path) > config_.rotate_to_heading_min_angle) {
+    rotateToHeading(angle_to_path);
+  } else {
+    // applyConstraints: curvature and proximity regulation, minimum speed, approach scaling.
+    double curvature_vel = linear_vel, cost_vel = linear_vel;
+    const double radius = std::abs(1.0 / curvature);
+    const double min_rad = config_.regulated_linear_scaling_min_radius;
+    if (config_.use_regulated_linear_velocity_scaling && radius < min_rad) {
+      curvature_vel *= 1.0 - (std::abs(radius - min_rad) / min_rad);
+    }
+    unsigned int mx = 0, my = 0;
+    if (!costmap.worldToMap(pose.x, pose.y, mx, my)) {
+      return failure(ControlResult::Status::kFailed,
+                     "Dimensions of the costmap are too small to encapsulate the robot footprint");
+    }
+    const double pose_cost = costmap.getCost(mx, my);
+    if (config_.use_cost_regulated_linear_velocity_scaling && pose_cost != costmap::NO_INFORMATION &&
+        pose_cost != costmap::FREE_SPACE) {
+      const double min_distance_to_obstacle =
+          (-1.0 / config_.inflation_cost_scaling_factor) *
+              std::log(pose_cost / (costmap::INSCRIBED_INFLATED_OBSTACLE - 1)) +
+          local_costmap.inscribedRadius();
+      if (min_distance_to_obstacle < config_.cost_scaling_dist) {
+        cost_vel *= config_.cost_scaling_gain * min_distance_to_obstacle / config_.cost_scaling_dist;
+      }
+    }
+    linear_vel = std::min(cost_vel, curvature_vel);
+    linear_vel = std::max(linear_vel, config_.regulated_linear_scaling_min_speed);
+    // Approach: scale by the remaining distance over the last approach_velocity_scaling_dist.
+    if (pathLength(plan) < config_.approach_velocity_scaling_dist) {
+      const double scaling =
+          std::hypot(plan.back().x, plan.back().y) / config_.approach_velocity_scaling_dist;
+      double approach_vel = linear_vel;
+      if (approach_vel * scaling < config_.min_approach_linear_velocity) {
+        approach_vel = config_.min_approach_linear_velocity;
+      } else {
+        approach_vel *= scaling;
+      }
+      linear_vel = std::min(linear_vel, approach_vel);
+    }
+    linear_vel = std::clamp(std::abs(linear_vel), 0.0, config_.desired_linear_vel);
+    angular_vel = linear_vel * curvature;
+  }
+
+  const double carrot_dist = std::hypot(carrot.x, carrot.y);
+  if (config_.use_collision_detection &&
+      isCollisionImminent(pose, linear_vel, angular_vel, carrot_dist, local_costmap)) {
+    ControlResult r = failure(ControlResult::Status::kCollisionAhead,
+                              "RegulatedPurePursuitController detected collision ahead!");
+    r.carrot = carrot;
+    return r;
+  }
+  ControlResult r;
+  r.cmd.linear.x = linear_vel;
+  r.cmd.angular.z = angular_vel;
+  r.carrot = carrot;
+  return r;
+}
+
+bool RegulatedPurePursuit::isCollisionImminent(const msgs::Pose2D& pose, double linear_vel,
+                                               double angular_vel, double carrot_dist,
+                                               const CostmapInterface& local) const {
+  if (inCollision(pose.x, pose.y, pose.theta, local)) return true;
+  const double res = local.costmap().getResolution();
+  double projection_time = 0.0;
+  if (std::abs(linear_vel) < 0.01 && std::abs(angular_vel) > 0.01) {
+    // Rotating in place: the time for the footprint's farthest point to move one cell.
+    projection_time = 2.0 * std::sin((res / 2.0) / local.circumscribedRadius()) / std::abs(angular_vel);
+  } else if (std::abs(linear_vel) > 0.0) {
+    projection_time = res / std::abs(linear_vel);
+  } else {
+    return false;  // standing still
+  }
+  msgs::Pose2D sim = pose;
+  int i = 1;
+  while (i * projection_time < config_.max_allowed_time_to_collision_up_to_carrot) {
+    ++i;
+    sim.x += projection_time * linear_vel * std::cos(sim.theta);
+    sim.y += projection_time * linear_vel * std::sin(sim.theta);
+    sim.theta += projection_time * angular_vel;
+    if (std::hypot(sim.x - pose.x, sim.y - pose.y) > carrot_dist) break;
+    if (inCollision(sim.x, sim.y, sim.theta, local)) return true;
+  }
+  return false;
+}
+
+bool RegulatedPurePursuit::inCollision(double x, double y, double theta,
+                                       const CostmapInterface& local) const {
+  const costmap::Costmap2D& costmap = local.costmap();
+  unsigned int mx = 0, my = 0;
+  if (!costmap.worldToMap(x, y, mx, my)) return false;  // beyond the local costmap: unknown, proceed
+  const double cost = footprintCostAtPose(costmap, x, y, theta, local.footprint());
+  if (cost == costmap::NO_INFORMATION && local.isTrackingUnknown()) return false;
+  return cost >= costmap::LETHAL_OBSTACLE;
+}
+
+}  // namespace ob::planner
