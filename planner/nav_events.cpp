@@ -56,7 +56,7 @@ const char* abortReasonName(AbortReason reason) {
 
 std::string navEventToJson(const NavEvent& e) {
   nlohmann::ordered_json j;
-  j["t"] = e.stamp.seconds();
+  j["t"] = static_cast<double>(e.stamp.ns) / 1e9;  // [s], sim clock
   j["event"] = navEventTypeName(e.type);
   if (!e.detail.empty()) j["detail"] = e.detail;
   if (e.type == NavEventType::kPlanSucceeded || e.type == NavEventType::kPlanFailed ||
