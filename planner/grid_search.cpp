@@ -50,18 +50,59 @@ double GridSearch::minStepCost(TravelCostModel model) {
 }
 
 void GridSearch::prepare(std::size_t cells) {
-  if (stamp_.size() != cells) {
-    g_.assign(cells, 0.0);
-    parent_.assign(cells, -1);
-    stamp_.assign(cells, 0);
-    closed_.assign(cells, 0);
+  if (cells_.size() != cells) {
+    cells_.assign(cells, CellState{0.0, -1, 0, -1, 0});
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped: every stamp could look current
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (auto& c : cells_) c.stamp = 0;
     generation_ = 1;
   }
   heap_.clear();
+}
+
+void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
+  const WorseThan worse;
+  int pos = cells_[e.index].heap_pos;
+  std::size_t i = 0;
+  if (pos < 0) {
+    i = heap_.size();
+    heap_.push_back(e);
+  } else {
+    i = static_cast<std::size_t>(pos);  // a cheaper way to a queued cell: its key only decreases
+  }
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!worse(heap_[parent], e)) break;
+    heapPlace(i, heap_[parent]);
+    i = parent;
+  }
+  heapPlace(i, e);
+}
+
+GridSearch::QueueEntry GridSearch::heapPop() {
+  const WorseThan worse;
+  const QueueEntry top = heap_.front();
+  cells_[top.index].heap_pos = -1;
+  const QueueEntry last = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    const std::size_t end = std::min(first + 4, n);
+    for (std::size_t c = first + 1; c < end; ++c) {
+      if (worse(heap_[best], heap_[c])) best = c;
+    }
+    if (!worse(last, heap_[best])) break;
+    heapPlace(i, heap_[best]);
+    i = best;
+  }
+  heapPlace(i, last);
+  return top;
 }
 
 GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap::MapLocation start,
@@ -90,26 +131,34 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   auto heuristic = [&](int x, int y) {
     return h_scale * octileDistance(static_cast<int>(goal.x) - x, static_cast<int>(goal.y) - y);
   };
-  // Smac's "best heuristic" node: the queued cell nearest the goal (Euclidean, cells).
-  double best_distance = std::numeric_limits<double>::max();
+  // Smac's "best heuristic" node: the queued cell nearest the goal (Euclidean, cells). Squared
+  // distances in integer cells: same order, no square root in the loop.
+  long best_distance2 = std::numeric_limits<long>::max();
   int best_index = -1;
   auto note_distance = [&](unsigned int index, int x, int y) {
-    const double d = std::hypot(static_cast<double>(static_cast<int>(goal.x) - x),
-                                static_cast<double>(static_cast<int>(goal.y) - y));
-    if (d < best_distance) {
-      best_distance = d;
+    const long dx = static_cast<long>(goal.x) - x, dy = static_cast<long>(goal.y) - y;
+    const long d2 = dx * dx + dy * dy;
+    if (d2 < best_distance2) {
+      best_distance2 = d2;
       best_index = static_cast<int>(index);
     }
   };
+  const double tolerance2 = params.tolerance * params.tolerance;
+  auto within_tolerance = [&] { return static_cast<double>(best_distance2) < tolerance2; };
+
+  // Step costs by cell cost, straight and diagonal: the cost model is fixed for the search.
+  double step_cost[2][256];
+  for (int c = 0; c < 256; ++c) {
+    step_cost[0][c] =
+        stepCost(params.cost_model, params.cost_travel_multiplier, static_cast<std::uint8_t>(c), false);
+    step_cost[1][c] =
+        stepCost(params.cost_model, params.cost_travel_multiplier, static_cast<std::uint8_t>(c), true);
+  }
 
   auto push = [&](unsigned int index, double g, int x, int y) {
-    heap_.push_back({g + heuristic(x, y), g, index});
-    std::push_heap(heap_.begin(), heap_.end(), WorseThan{});
+    heapPushOrDecrease({static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index});
   };
-  stamp_[start_i] = generation_;
-  g_[start_i] = 0.0;
-  parent_[start_i] = -1;
-  closed_[start_i] = 0;
+  cells_[start_i] = CellState{0.0, -1, generation_, -1, 0};
   push(start_i, 0.0, static_cast<int>(start.x), static_cast<int>(start.y));
   note_distance(start_i, static_cast<int>(start.x), static_cast<int>(start.y));
 
@@ -137,12 +186,9 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       end_status = GridSearchStatus::kTimeLimit;
       break;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), WorseThan{});
-    const QueueEntry top = heap_.back();
-    heap_.pop_back();
-    // A cell may be queued several times (when a cheaper way to it turns up); expand it once.
-    if (closed_[top.index] || top.g > g_[top.index]) continue;
-    closed_[top.index] = 1;
+    const QueueEntry top = heapPop();
+    CellState& current = cells_[top.index];
+    current.closed = 1;
     ++result.expansions;
 
     if (top.index == goal_i) {
@@ -150,7 +196,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       end_status = GridSearchStatus::kReachedGoal;
       break;
     }
-    if (smac_tolerance && best_distance < params.tolerance) {
+    if (smac_tolerance && within_tolerance()) {
       if (++approach_iterations >= max_approach) {
         end_index = best_index;
         end_status = GridSearchStatus::kWithinTolerance;
@@ -165,15 +211,18 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
       const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
       if (checker.inCollision(ci)) continue;
-      const bool fresh = !seen(ci);
-      if (!fresh && closed_[ci]) continue;
-      const double g =
-          top.g + stepCost(params.cost_model, params.cost_travel_multiplier, map.getCost(ci), k >= 4);
-      if (fresh || g < g_[ci]) {
-        stamp_[ci] = generation_;
-        closed_[ci] = 0;
-        g_[ci] = g;
-        parent_[ci] = static_cast<int>(top.index);
+      CellState& next = cells_[ci];
+      const bool fresh = next.stamp != generation_;
+      if (!fresh && next.closed) continue;
+      const double g = current.g + step_cost[k >= 4][map.getCost(ci)];
+      if (fresh || g < next.g) {
+        next.g = g;
+        next.parent = static_cast<int>(top.index);
+        next.closed = 0;
+        if (fresh) {
+          next.stamp = generation_;
+          next.heap_pos = -1;
+        }
         push(ci, g, cx, cy);
         note_distance(ci, cx, cy);
       }
@@ -182,7 +231,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
 
   if (end_index < 0) {
     if (params.tolerance > 0.0 && params.tolerance_mode == ToleranceMode::kBestHeuristic &&
-        best_distance < params.tolerance && best_index >= 0) {
+        within_tolerance() && best_index >= 0) {
       // Smac: out of options (or budget), return the queued cell nearest the goal.
       end_index = best_index;
       end_status = GridSearchStatus::kWithinTolerance;
@@ -196,7 +245,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
         for (int cx = std::max(0, static_cast<int>(goal.x) - r);
              cx <= std::min(nx - 1, static_cast<int>(goal.x) + r); ++cx) {
           const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
-          if (!seen(ci) || !closed_[ci]) continue;
+          if (!seen(ci) || !cells_[ci].closed) continue;
           const double d2 =
               std::pow(cx - static_cast<int>(goal.x), 2) + std::pow(cy - static_cast<int>(goal.y), 2);
           if (d2 < best) {
@@ -216,8 +265,8 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
     return result;
   }
   result.status = end_status;
-  result.cost = g_[static_cast<unsigned int>(end_index)];
-  for (int i = end_index; i >= 0; i = parent_[static_cast<unsigned int>(i)]) {
+  result.cost = cells_[static_cast<unsigned int>(end_index)].g;
+  for (int i = end_index; i >= 0; i = cells_[static_cast<unsigned int>(i)].parent) {
     costmap::MapLocation cell;
     map.indexToCells(static_cast<unsigned int>(i), cell.x, cell.y);
     result.cells.push_back(cell);

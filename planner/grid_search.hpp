@@ -95,18 +95,33 @@ class GridSearch {
   static double octileDistance(int dx, int dy);
 
  private:
+  // 12 bytes: the open list is the hot loop's memory traffic. Keys in float (as Smac's nodes);
+  // the accumulated costs themselves are kept in double in g_.
   struct QueueEntry {
-    double f;
-    double g;
+    float f;
+    float g;
     unsigned int index;
   };
+  //! Search state of one cell, together so that a neighbour costs one cache line.
+  struct CellState {
+    double g;              // accumulated cost from the start
+    int parent;            // cell index, -1 at the start
+    std::uint32_t stamp;   // == generation_: the fields are valid for this search
+    int heap_pos;          // position in heap_; -1: not queued (expanded, or never reached)
+    std::uint32_t closed;  // expanded
+  };
   void prepare(std::size_t cells);
-  bool seen(unsigned int i) const { return stamp_[i] == generation_; }
+  bool seen(unsigned int i) const { return cells_[i].stamp == generation_; }
+  //! The open list: an indexed 4-ary min-heap with decrease-key, so a cell is queued at most
+  //! once (a lazy queue holds every improvement, several times the open set on costly maps).
+  void heapPushOrDecrease(const QueueEntry& e);
+  QueueEntry heapPop();
+  void heapPlace(std::size_t i, const QueueEntry& e) {
+    heap_[i] = e;
+    cells_[e.index].heap_pos = static_cast<int>(i);
+  }
 
-  std::vector<double> g_;
-  std::vector<int> parent_;
-  std::vector<std::uint32_t> stamp_;  // == generation_: g_/parent_ valid for this search
-  std::vector<std::uint8_t> closed_;  // valid where stamp_ == generation_
+  std::vector<CellState> cells_;
   std::vector<QueueEntry> heap_;
   std::uint32_t generation_ = 0;
 };

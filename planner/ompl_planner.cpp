@@ -337,6 +337,11 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   pdef->setStartAndGoalStates(s_start, s_goal, config_.goal_tolerance);
   auto objective = std::make_shared<CostmapObjective>(si, costmap, config_.cost_travel_multiplier, se2,
                                                       goal.x, goal.y, config_.goal_tolerance);
+  if (config_.stop_on_first_solution) {
+    // Any solution satisfies the objective: every planner (RRT*, BIT*, PRM*, LazyPRM*) then stops
+    // at its first one, the OMPL way of asking for a feasible rather than an optimised path.
+    objective->setCostThreshold(objective->infiniteCost());
+  }
   pdef->setOptimizationObjective(objective);
   // RRT* and BIT* report each better solution here, but add it to the problem definition only
   // when solve() returns: this flag is what "stop on the first solution" can watch.
