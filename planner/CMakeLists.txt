@@ -17,6 +17,7 @@ ob_add_library(ob_planner
     behaviors.cpp
     nav_events.cpp
     navigator.cpp
+    planner_benchmark.cpp
   PUBLIC_LIBS ob_pipeline ob_common
   PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(ob_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,120 @@
+// The Nav2 planner-benchmark protocol and its OMPL benchmark log, read back by OMPL's own
+// ompl_benchmark_statistics when it is installed (Debian ompl-demos).
+#include "planner/planner_benchmark.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "planner/grid_planners.hpp"
+#include "planner/ompl_planner.hpp"
+#include "tests/planner/orchard_map.hpp"
+
+namespace ob::planner {
+namespace {
+
+struct BenchFixture : ::testing::Test {
+  costmap::Costmap2D map;
+  void SetUp() override {
+    test::OrchardMapSpec spec;
+    spec.size_x = 10.0;
+    spec.size_y = 6.0;
+    spec.margin_x = 2.5;
+    map = test::makeOrchardMap(spec);
+  }
+};
+
+TEST_F(BenchFixture, PairsFollowTheProtocolAndTheSeed) {
+  PlannerBenchmarkConfig c;
+  c.pairs = 50;
+  const auto pairs = samplePlannerBenchmarkPairs(map, c);
+  ASSERT_EQ(pairs.size(), 50u);
+  for (const auto& [s, g] : pairs) {
+    unsigned sx, sy, gx, gy;
+    ASSERT_TRUE(map.worldToMap(s.x, s.y, sx, sy));
+    ASSERT_TRUE(map.worldToMap(g.x, g.y, gx, gy));
+    EXPECT_LT(map.getCost(sx, sy), 210);
+    EXPECT_LT(map.getCost(gx, gy), 210);
+    EXPECT_GT(std::hypot(g.x - s.x, g.y - s.y), 3.0);
+  }
+  const auto again = samplePlannerBenchmarkPairs(map, c);
+  EXPECT_EQ(again.front().first.x, pairs.front().first.x);
+  c.seed = 2;
+  EXPECT_NE(samplePlannerBenchmarkPairs(map, c).front().first.x, pairs.front().first.x);
+}
+
+TEST_F(BenchFixture, TooSmallAMapIsAUserError) {
+  const costmap::Costmap2D tiny(20, 20, 0.05, 0.0, 0.0);  // 1 m across: no pair 3 m apart
+  PlannerBenchmarkConfig c;
+  c.pairs = 1;
+  EXPECT_THROW(samplePlannerBenchmarkPairs(tiny, c), UserError);
+}
+
+std::string runLog(const costmap::Costmap2D& map, PlannerBenchmarkResult* out = nullptr) {
+  SmacPlanner2D smac;
+  NavfnPlanner navfn;
+  OmplPlannerConfig oc;
+  oc.planner = "rrtstar";
+  oc.max_iterations = 300;
+  OmplPlanner rrt(oc);
+  PlannerBenchmarkConfig c;
+  c.pairs = 6;
+  c.trials = 2;
+  const auto result = runPlannerBenchmark(map, {&smac, &navfn, &rrt}, c);
+  if (out) *out = result;
+  BenchmarkLogInfo info;
+  info.version = "0.1.0";
+  info.host = "test";
+  info.date = "2026-01-01T00:00:00";
+  info.setup = "synthetic orchard";
+  info.experiment_properties = {{"map STRING", "synthetic"}};
+  return toOmplBenchmarkLog(result, info);
+}
+
+TEST_F(BenchFixture, EveryPlannerRunsEveryPairAndTrial) {
+  PlannerBenchmarkResult r;
+  const std::string log = runLog(map, &r);
+  ASSERT_EQ(r.runs.size(), 3u * 6 * 2);
+  EXPECT_EQ(r.planners, (std::vector<std::string>{"smac_2d", "navfn", "rrtstar"}));
+  for (const auto& run : r.runs) {
+    if (run.planner == "smac_2d") {
+      EXPECT_EQ(run.status, PlanStatus::kSuccess) << "pair " << run.pair;
+    }
+  }
+  EXPECT_NE(log.find("3 planners\n"), std::string::npos);
+  EXPECT_NE(log.find("status|Success|Approximate|StartOccupied"), std::string::npos);
+  const std::string csv = toPlannerBenchmarkCsv(r);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 36);
+}
+
+TEST_F(BenchFixture, OmplBenchmarkStatisticsReadsTheLog) {
+  const char* tool = "/usr/bin/ompl_benchmark_statistics";
+  if (!std::filesystem::exists(tool) || std::system("python3 -c 'import sqlite3' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "ompl_benchmark_statistics (Debian ompl-demos) or python3 not installed";
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("ob_plan_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto log = dir / "bench.log", db = dir / "bench.db";
+  std::ofstream(log) << runLog(map);
+  const std::string cmd = std::string(tool) + " " + log.string() + " -d " + db.string() + " > " +
+                          (dir / "out.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (dir / "out.txt");
+  // Query the database it wrote: 12 runs per planner, statuses from our enum.
+  const std::string query =
+      "python3 -c \"import sqlite3,sys; c=sqlite3.connect('" + db.string() +
+      "'); r=c.execute('select p.name, count(*), sum(solved) from runs join plannerConfigs p "
+      "on runs.plannerid=p.id group by p.name order by p.name').fetchall(); "
+      "e=c.execute('select description from enums where name=\\\"status\\\" and value=0').fetchone(); "
+      "print(r, e); sys.exit(0 if [x[1] for x in r]==[12,12,12] and e[0]=='Success' else 1)\" > " +
+      (dir / "query.txt").string();
+  EXPECT_EQ(std::system(query.c_str()), 0) << "see " << (dir / "query.txt");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ob::planner
