@@ -55,6 +55,23 @@ void BM_SmacPlanner2D(benchmark::State& state) {
 }
 BENCHMARK(BM_SmacPlanner2D)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 
+//! The same requests with cost_travel_multiplier 0 (distance only): how much of the work above
+//! is the cost penalty, which the octile heuristic does not see.
+void BM_SmacPlanner2DNoCostPenalty(benchmark::State& state) {
+  const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
+  ob::planner::SmacPlanner2DConfig c;
+  c.max_planning_time = -1.0;
+  c.cost_travel_multiplier = 0.0;
+  ob::planner::SmacPlanner2D planner(c);
+  ob::planner::PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(map, startOf(map), goalOf(map));
+    benchmark::DoNotOptimize(r.path.poses.data());
+  }
+  reportPlan(state, r);
+}
+BENCHMARK(BM_SmacPlanner2DNoCostPenalty)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
+
 //! The search core alone (A*, octile heuristic).
 void BM_GridSearchAStar(benchmark::State& state) {
   const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
