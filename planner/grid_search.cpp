@@ -63,32 +63,33 @@ void GridSearch::prepare(std::size_t cells) {
 
 void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   const WorseThan worse;
-  int pos = cells_[e.index].heap_pos;
+  const int pos = cells_[e.index].heap_pos;
   std::size_t i = 0;
   if (pos < 0) {
     i = heap_.size();
     heap_.push_back(e);
   } else {
-    i = static_cast<std::size_t>(pos);  // a cheaper way to a queued cell: its key only decreases
+    i = static_cast<std::size_t>(pos);  // a cheaper way to a queued cell
   }
+  const std::size_t from = i;
   while (i > 0) {
     const std::size_t parent = (i - 1) / 4;
     if (!worse(heap_[parent], e)) break;
     heapPlace(i, heap_[parent]);
     i = parent;
   }
+  if (i == from && pos >= 0) {
+    // Its f did not drop below its parent's; with float keys an equal f and a smaller g can
+    // even rank it lower than before: restore the order below it too.
+    heapSiftDown(i, e);
+    return;
+  }
   heapPlace(i, e);
 }
 
-GridSearch::QueueEntry GridSearch::heapPop() {
+void GridSearch::heapSiftDown(std::size_t i, const QueueEntry& e) {
   const WorseThan worse;
-  const QueueEntry top = heap_.front();
-  cells_[top.index].heap_pos = -1;
-  const QueueEntry last = heap_.back();
-  heap_.pop_back();
   const std::size_t n = heap_.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
   while (true) {
     const std::size_t first = 4 * i + 1;
     if (first >= n) break;
@@ -97,11 +98,19 @@ GridSearch::QueueEntry GridSearch::heapPop() {
     for (std::size_t c = first + 1; c < end; ++c) {
       if (worse(heap_[best], heap_[c])) best = c;
     }
-    if (!worse(last, heap_[best])) break;
+    if (!worse(e, heap_[best])) break;
     heapPlace(i, heap_[best]);
     i = best;
   }
-  heapPlace(i, last);
+  heapPlace(i, e);
+}
+
+GridSearch::QueueEntry GridSearch::heapPop() {
+  const QueueEntry top = heap_.front();
+  cells_[top.index].heap_pos = -1;
+  const QueueEntry last = heap_.back();
+  heap_.pop_back();
+  if (!heap_.empty()) heapSiftDown(0, last);
   return top;
 }
 

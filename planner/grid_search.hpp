@@ -116,6 +116,7 @@ class GridSearch {
   //! once (a lazy queue holds every improvement, several times the open set on costly maps).
   void heapPushOrDecrease(const QueueEntry& e);
   QueueEntry heapPop();
+  void heapSiftDown(std::size_t i, const QueueEntry& e);
   void heapPlace(std::size_t i, const QueueEntry& e) {
     heap_[i] = e;
     cells_[e.index].heap_pos = static_cast<int>(i);

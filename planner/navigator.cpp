@@ -90,12 +90,7 @@ void Navigator::setGoal(const msgs::Pose2D& goal, msgs::Time now) {
   phase_ = Phase::kPipeline;
   start_time_ = now;
   next_tick_ = now;
-  rate_running_ = false;
-  plan_retries_ = 0;
-  plan_retry_pending_ = false;
-  follow_active_ = false;
-  follow_restart_pending_ = false;
-  follow_retries_ = 0;
+  haltPipeline();
   path_ = {};
   recovery_count_ = 0;
   round_robin_index_ = 0;
@@ -242,16 +237,20 @@ void Navigator::controllerFailed(AbortReason reason, const std::string& message,
   pipelineFailed(reason, now);
 }
 
-void Navigator::pipelineFailed(AbortReason reason, msgs::Time now) {
-  // PipelineSequence halts its children: the controller stops, both RecoveryNodes reset, the
-  // RateController starts over (plans at once when the pipeline runs again).
-  stopRobot();
+void Navigator::haltPipeline() {
   rate_running_ = false;
   plan_retries_ = 0;
   plan_retry_pending_ = false;
   follow_active_ = false;
   follow_restart_pending_ = false;
   follow_retries_ = 0;
+}
+
+void Navigator::pipelineFailed(AbortReason reason, msgs::Time now) {
+  // PipelineSequence halts its children: the controller stops, both RecoveryNodes reset, the
+  // RateController starts over (plans at once when the pipeline runs again).
+  stopRobot();
+  haltPipeline();
   last_failure_ = reason;
   if (recovery_count_ < config_.number_of_retries) {
     round_robin_failures_ = 0;

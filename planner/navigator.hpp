@@ -101,6 +101,8 @@ class Navigator {
   void startFollowPath(msgs::Time now);
   void followPath(msgs::Time now);
   void controllerFailed(AbortReason reason, const std::string& message, msgs::Time now);
+  //! The PipelineSequence's halt: both branches back to their initial state.
+  void haltPipeline();
   void pipelineFailed(AbortReason reason, msgs::Time now);
   void startRecovery(msgs::Time now);
   void stepRecovery(msgs::Time now);

@@ -40,12 +40,9 @@ void reportPlan(benchmark::State& state, const ob::planner::PlanResult& r) {
   state.counters["solved"] = r.status == PlanStatus::kSuccess ? 1.0 : 0.0;
 }
 
-//! SmacPlanner2D::plan: search + smoothing + conversion, as the navigator calls it.
-void BM_SmacPlanner2D(benchmark::State& state) {
+//! Times planner.plan() corner to corner on the orchard of state.range(0) cells.
+void timePlans(benchmark::State& state, ob::planner::GlobalPlanner& planner) {
   const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
-  ob::planner::SmacPlanner2DConfig c;
-  c.max_planning_time = -1.0;  // iteration-limited only
-  ob::planner::SmacPlanner2D planner(c);
   ob::planner::PlanResult r;
   for (auto _ : state) {
     r = planner.plan(map, startOf(map), goalOf(map));
@@ -53,22 +50,24 @@ void BM_SmacPlanner2D(benchmark::State& state) {
   }
   reportPlan(state, r);
 }
+
+//! SmacPlanner2D::plan: search + smoothing + conversion, as the navigator calls it.
+void BM_SmacPlanner2D(benchmark::State& state) {
+  ob::planner::SmacPlanner2DConfig c;
+  c.max_planning_time = -1.0;  // iteration-limited only
+  ob::planner::SmacPlanner2D planner(c);
+  timePlans(state, planner);
+}
 BENCHMARK(BM_SmacPlanner2D)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 //! The same requests with cost_travel_multiplier 0 (distance only): how much of the work above
 //! is the cost penalty, which the octile heuristic does not see.
 void BM_SmacPlanner2DNoCostPenalty(benchmark::State& state) {
-  const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
   ob::planner::SmacPlanner2DConfig c;
   c.max_planning_time = -1.0;
   c.cost_travel_multiplier = 0.0;
   ob::planner::SmacPlanner2D planner(c);
-  ob::planner::PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(map, startOf(map), goalOf(map));
-    benchmark::DoNotOptimize(r.path.poses.data());
-  }
-  reportPlan(state, r);
+  timePlans(state, planner);
 }
 BENCHMARK(BM_SmacPlanner2DNoCostPenalty)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 
@@ -93,14 +92,8 @@ BENCHMARK(BM_GridSearchAStar)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond
 
 //! NavFn's default: Dijkstra with NavFn's cost function.
 void BM_NavfnDijkstra(benchmark::State& state) {
-  const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
   ob::planner::NavfnPlanner planner;
-  ob::planner::PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(map, startOf(map), goalOf(map));
-    benchmark::DoNotOptimize(r.path.poses.data());
-  }
-  reportPlan(state, r);
+  timePlans(state, planner);
 }
 BENCHMARK(BM_NavfnDijkstra)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 

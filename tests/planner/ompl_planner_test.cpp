@@ -18,16 +18,13 @@ using costmap::Costmap2D;
 
 //! Across two tree rows: the robot must find the gaps between trunks.
 struct OrchardProblem : ::testing::Test {
-  test::OrchardMapSpec spec;
+  test::OrchardMapSpec spec = test::smallOrchardSpec();
   Costmap2D map;
   msgs::Pose2D start{1.0, 0.75, 0.0};
   msgs::Pose2D goal{9.0, 5.25, 0.0};
   double astar_length = 0.0;
 
   void SetUp() override {
-    spec.size_x = 10.0;
-    spec.size_y = 6.0;
-    spec.margin_x = 2.5;
     map = test::makeOrchardMap(spec);
     const auto r = SmacPlanner2D().plan(map, start, goal);
     ASSERT_EQ(r.status, PlanStatus::kSuccess) << test::drawPath(map, r.path.poses);
@@ -73,41 +70,29 @@ Rate runSeeds(const Costmap2D& map, OmplPlannerConfig config, const msgs::Pose2D
   return rate;
 }
 
-TEST_F(OrchardProblem, RrtStarSucceedsAndStaysWithin15PercentOfAStar) {
+//! Planner name and iteration budget; each planner must solve >= 11 of 12 seeded runs and keep
+//! >= 10 of them within 1.15 x the A* path.
+struct SuccessCase {
+  const char* planner;
+  long max_iterations;
+};
+
+class OmplSuccessRate : public OrchardProblem, public ::testing::WithParamInterface<SuccessCase> {};
+
+TEST_P(OmplSuccessRate, SucceedsAndStaysWithin15PercentOfAStar) {
   OmplPlannerConfig c;
-  c.planner = "rrtstar";
-  c.max_iterations = 1500;
+  c.planner = GetParam().planner;
+  c.max_iterations = GetParam().max_iterations;
   const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
-  EXPECT_GE(r.solved, 11) << "A* length " << astar_length;
-  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
+  EXPECT_GE(r.solved, 11) << c.planner << ", A* length " << astar_length;
+  EXPECT_GE(r.within_bound, 10) << c.planner << ", A* length " << astar_length;
 }
 
-TEST_F(OrchardProblem, InformedRrtStarSucceedsAndStaysWithin15PercentOfAStar) {
-  OmplPlannerConfig c;
-  c.planner = "informed_rrtstar";
-  c.max_iterations = 1500;
-  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
-  EXPECT_GE(r.solved, 11);
-  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
-}
-
-TEST_F(OrchardProblem, BitStarSucceedsAndStaysWithin15PercentOfAStar) {
-  OmplPlannerConfig c;
-  c.planner = "bitstar";
-  c.max_iterations = 1500;
-  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
-  EXPECT_GE(r.solved, 11);
-  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
-}
-
-TEST_F(OrchardProblem, LazyPrmStarSucceedsAndStaysWithin15PercentOfAStar) {
-  OmplPlannerConfig c;
-  c.planner = "lazyprmstar";
-  c.max_iterations = 1000;
-  const Rate r = runSeeds(map, c, start, goal, 1.15 * astar_length, 12, this);
-  EXPECT_GE(r.solved, 11);
-  EXPECT_GE(r.within_bound, 10) << "A* length " << astar_length;
-}
+INSTANTIATE_TEST_SUITE_P(Planners, OmplSuccessRate,
+                         ::testing::Values(SuccessCase{"rrtstar", 1500},
+                                           SuccessCase{"informed_rrtstar", 1500},
+                                           SuccessCase{"bitstar", 1500}, SuccessCase{"lazyprmstar", 1000}),
+                         [](const auto& info) { return std::string(info.param.planner); });
 
 TEST_F(OrchardProblem, PrmStarWithATimeBudgetSucceeds) {
   OmplPlannerConfig c;

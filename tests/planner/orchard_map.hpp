@@ -32,6 +32,15 @@ inline std::uint8_t inflatedCost(double d, const OrchardMapSpec& s) {
   return static_cast<std::uint8_t>((costmap::INSCRIBED_INFLATED_OBSTACLE - 1) * f);
 }
 
+//! 10 x 6 m with two tree rows and 2.5 m headlands: the small map of the planner tests.
+inline OrchardMapSpec smallOrchardSpec() {
+  OrchardMapSpec spec;
+  spec.size_x = 10.0;
+  spec.size_y = 6.0;
+  spec.margin_x = 2.5;
+  return spec;
+}
+
 inline costmap::Costmap2D makeOrchardMap(const OrchardMapSpec& s = {}) {
   const auto nx = static_cast<unsigned>(std::lround(s.size_x / s.resolution));
   const auto ny = static_cast<unsigned>(std::lround(s.size_y / s.resolution));

@@ -20,13 +20,7 @@ namespace {
 
 struct BenchFixture : ::testing::Test {
   costmap::Costmap2D map;
-  void SetUp() override {
-    test::OrchardMapSpec spec;
-    spec.size_x = 10.0;
-    spec.size_y = 6.0;
-    spec.margin_x = 2.5;
-    map = test::makeOrchardMap(spec);
-  }
+  void SetUp() override { map = test::makeOrchardMap(test::smallOrchardSpec()); }
 };
 
 TEST_F(BenchFixture, PairsFollowTheProtocolAndTheSeed) {
