@@ -412,6 +412,12 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   }
 
   const ob_::PlannerStatus status = planner->solve(ptc);
+  // OMPL 1.5.2's LazyPRM frees its roadmap's states in clear(), not in its destructor: clear every
+  // planner on the way out (the solution below is a deep copy).
+  struct ClearOnExit {
+    ob_::Planner& planner;
+    ~ClearOnExit() { planner.clear(); }
+  } clear_on_exit{*planner};
   if (time_to_first_solution_ < 0.0 && status == ob_::PlannerStatus::EXACT_SOLUTION) {
     time_to_first_solution_ = std::chrono::duration<double>(Clock::now() - t0).count();  // PRM*: no callback
   }
