@@ -155,14 +155,18 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   const double tolerance2 = params.tolerance * params.tolerance;
   auto within_tolerance = [&] { return static_cast<double>(best_distance2) < tolerance2; };
 
-  // Step costs by cell cost, straight and diagonal: the cost model is fixed for the search.
+  // Step costs by cell cost, straight and diagonal, infinite where the checker says collision:
+  // the model and the checker are fixed for the search, so one look-up per neighbour does both.
+  const double inf = std::numeric_limits<double>::infinity();
   double step_cost[2][256];
   for (int c = 0; c < 256; ++c) {
-    step_cost[0][c] =
-        stepCost(params.cost_model, params.cost_travel_multiplier, static_cast<std::uint8_t>(c), false);
-    step_cost[1][c] =
-        stepCost(params.cost_model, params.cost_travel_multiplier, static_cast<std::uint8_t>(c), true);
+    const auto cost = static_cast<std::uint8_t>(c);
+    const bool blocked = cost == costmap::NO_INFORMATION ? !checker.allowUnknown()
+                                                         : cost >= costmap::INSCRIBED_INFLATED_OBSTACLE;
+    step_cost[0][c] = blocked ? inf : stepCost(params.cost_model, params.cost_travel_multiplier, cost, false);
+    step_cost[1][c] = blocked ? inf : stepCost(params.cost_model, params.cost_travel_multiplier, cost, true);
   }
+  const std::uint8_t* cost_of = map.getCharMap();
 
   auto push = [&](unsigned int index, double g, int x, int y) {
     heapPushOrDecrease({static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index});
@@ -219,11 +223,12 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       const int cx = x + kDx[k], cy = y + kDy[k];
       if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
       const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
-      if (checker.inCollision(ci)) continue;
+      const double step = step_cost[k >= 4][cost_of[ci]];
+      if (step == inf) continue;  // GridCollisionChecker::inCollision
       CellState& next = cells_[ci];
       const bool fresh = next.stamp != generation_;
       if (!fresh && next.closed) continue;
-      const double g = current.g + step_cost[k >= 4][map.getCost(ci)];
+      const double g = current.g + step;
       if (fresh || g < next.g) {
         next.g = g;
         next.parent = static_cast<int>(top.index);
