@@ -51,7 +51,8 @@ double GridSearch::minStepCost(TravelCostModel model) {
 
 void GridSearch::prepare(std::size_t cells) {
   if (cells_.size() != cells) {
-    cells_.assign(cells, CellState{0.0, -1, 0, -1, 0});
+    cells_.assign(cells, CellState{0.0, -1, 0});
+    heap_pos_.assign(cells, kNotQueued);
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped: every stamp could look current
@@ -63,7 +64,7 @@ void GridSearch::prepare(std::size_t cells) {
 
 void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   const WorseThan worse;
-  const int pos = cells_[e.index].heap_pos;
+  const int pos = heap_pos_[e.index];
   std::size_t i = 0;
   if (pos < 0) {
     i = heap_.size();
@@ -107,7 +108,7 @@ void GridSearch::heapSiftDown(std::size_t i, const QueueEntry& e) {
 
 GridSearch::QueueEntry GridSearch::heapPop() {
   const QueueEntry top = heap_.front();
-  cells_[top.index].heap_pos = -1;
+  heap_pos_[top.index] = kClosed;
   const QueueEntry last = heap_.back();
   heap_.pop_back();
   if (!heap_.empty()) heapSiftDown(0, last);
@@ -171,7 +172,8 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   auto push = [&](unsigned int index, double g, int x, int y) {
     heapPushOrDecrease({static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index});
   };
-  cells_[start_i] = CellState{0.0, -1, generation_, -1, 0};
+  cells_[start_i] = CellState{0.0, -1, generation_};
+  heap_pos_[start_i] = kNotQueued;
   push(start_i, 0.0, static_cast<int>(start.x), static_cast<int>(start.y));
   note_distance(start_i, static_cast<int>(start.x), static_cast<int>(start.y));
 
@@ -200,8 +202,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       break;
     }
     const QueueEntry top = heapPop();
-    CellState& current = cells_[top.index];
-    current.closed = 1;
+    const CellState& current = cells_[top.index];  // heapPop() marked it closed
     ++result.expansions;
 
     if (top.index == goal_i) {
@@ -227,15 +228,14 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       if (step == inf) continue;  // GridCollisionChecker::inCollision
       CellState& next = cells_[ci];
       const bool fresh = next.stamp != generation_;
-      if (!fresh && next.closed) continue;
+      if (!fresh && heap_pos_[ci] == kClosed) continue;
       const double g = current.g + step;
       if (fresh || g < next.g) {
         next.g = g;
         next.parent = static_cast<int>(top.index);
-        next.closed = 0;
         if (fresh) {
           next.stamp = generation_;
-          next.heap_pos = -1;
+          heap_pos_[ci] = kNotQueued;
         }
         push(ci, g, cx, cy);
         note_distance(ci, cx, cy);
@@ -259,7 +259,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
         for (int cx = std::max(0, static_cast<int>(goal.x) - r);
              cx <= std::min(nx - 1, static_cast<int>(goal.x) + r); ++cx) {
           const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
-          if (!seen(ci) || !cells_[ci].closed) continue;
+          if (!seen(ci) || heap_pos_[ci] != kClosed) continue;
           const double d2 =
               std::pow(cx - static_cast<int>(goal.x), 2) + std::pow(cy - static_cast<int>(goal.y), 2);
           if (d2 < best) {

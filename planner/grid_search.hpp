@@ -104,11 +104,9 @@ class GridSearch {
   };
   //! Search state of one cell, together so that a neighbour costs one cache line.
   struct CellState {
-    double g;              // accumulated cost from the start
-    int parent;            // cell index, -1 at the start
-    std::uint32_t stamp;   // == generation_: the fields are valid for this search
-    int heap_pos;          // position in heap_; -1: not queued (expanded, or never reached)
-    std::uint32_t closed;  // expanded
+    double g;             // accumulated cost from the start
+    int parent;           // cell index, -1 at the start
+    std::uint32_t stamp;  // == generation_: the fields are valid for this search
   };
   void prepare(std::size_t cells);
   bool seen(unsigned int i) const { return cells_[i].stamp == generation_; }
@@ -119,10 +117,16 @@ class GridSearch {
   void heapSiftDown(std::size_t i, const QueueEntry& e);
   void heapPlace(std::size_t i, const QueueEntry& e) {
     heap_[i] = e;
-    cells_[e.index].heap_pos = static_cast<int>(i);
+    heap_pos_[e.index] = static_cast<int>(i);
   }
 
   std::vector<CellState> cells_;
+  //! Per cell, valid where the stamp is current: position in heap_, kNotQueued (never reached in
+  //! this search), or kClosed (expanded). Apart from cells_ because the heap updates it on every
+  //! move: a small array stays in cache.
+  std::vector<int> heap_pos_;
+  static constexpr int kNotQueued = -1;
+  static constexpr int kClosed = -2;
   std::vector<QueueEntry> heap_;
   std::uint32_t generation_ = 0;
 };
