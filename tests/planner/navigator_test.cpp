@@ -238,3 +238,27 @@ behavior_server:
 
 }  // namespace
 }  // namespace ob::planner
+
+namespace ob::planner {
+namespace {
+
+TEST(NavEvent, JsonLineCarriesOnlyTheFieldsThatApply) {
+  NavEvent plan;
+  plan.stamp = msgs::Time::fromSeconds(1.25);
+  plan.type = NavEventType::kPlanSucceeded;
+  plan.value = 7.5;
+  plan.pose = {1.0, 2.0, 0.5};
+  EXPECT_EQ(
+      navEventToJson(plan),
+      R"({"t":1.25,"event":"plan_succeeded","plan_status":"Success","path_length":7.5,"retry":0,"x":1.0,"y":2.0,"yaw":0.5})");
+  NavEvent abort;
+  abort.stamp = msgs::Time::fromSeconds(30.0);
+  abort.type = NavEventType::kAborted;
+  abort.reason = AbortReason::kNoProgress;
+  abort.retry = 6;
+  EXPECT_EQ(navEventToJson(abort),
+            R"({"t":30.0,"event":"aborted","reason":"no_progress","retry":6,"x":0.0,"y":0.0,"yaw":0.0})");
+}
+
+}  // namespace
+}  // namespace ob::planner
