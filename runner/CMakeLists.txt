@@ -6,14 +6,16 @@ ob_add_library(ob_runner
   SOURCES
     cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp cli/cmd_costmap.cpp
     cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
+    cli/cmd_plan.cpp cli/cmd_plan_bench.cpp cli/plan_support.cpp
     report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
     report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp
     report/plot.cpp report/figures.cpp
     results.cpp scenario.cpp suite.cpp
-  PUBLIC_LIBS ob_pipeline ob_common spdlog::spdlog
+  PUBLIC_LIBS ob_planner ob_pipeline ob_common spdlog::spdlog
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-# OpenCV's headers are only included by the two figure translation units.
-set_source_files_properties(report/plot.cpp report/figures.cpp PROPERTIES
+# OpenCV's headers are only included by the two figure translation units and by cmd_plan.cpp
+# (the path drawn over the costmap PNG).
+set_source_files_properties(report/plot.cpp report/figures.cpp cli/cmd_plan.cpp PROPERTIES
   INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
 if(TARGET CLI11::CLI11)
   target_link_libraries(ob_runner PUBLIC CLI11::CLI11)

@@ -11,6 +11,8 @@ void registerAllCommands(CommandRegistry& registry) {
   addReportCommand(registry);
   addCompareCommand(registry);
   addCheckCommand(registry);
+  addPlanCommand(registry);
+  addPlanBenchCommand(registry);
 }
 
 }  // namespace ob::cli

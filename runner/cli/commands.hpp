@@ -17,6 +17,8 @@ void addMergeCommand(CommandRegistry& registry);
 void addReportCommand(CommandRegistry& registry);
 void addCompareCommand(CommandRegistry& registry);
 void addCheckCommand(CommandRegistry& registry);
+void addPlanCommand(CommandRegistry& registry);
+void addPlanBenchCommand(CommandRegistry& registry);
 
 //! The command line as parsed (subcommand and its options), recorded in result manifests.
 std::string commandLine(const CLI::App& app);
