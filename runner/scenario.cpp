@@ -15,7 +15,7 @@ namespace {
 // (sim for world/sensors, pipeline, costmap, planner, navigator) when the run is set up.
 const std::vector<std::string> kTopLevelKeys = {"include",   "name",    "description", "mode",    "seeds",
                                                 "world",     "sensors", "pipeline",    "costmap", "planner",
-                                                "navigator", "goals",   "variants",    "static",  "limits"};
+                                                "navigator", "goals",   "variants",    "static",  "limits",  "map"};
 
 constexpr int kMaxIncludeDepth = 16;
 

@@ -63,6 +63,8 @@ class Scenario {
 
   //! Replaces the seed list (`suite --seeds K` → 0..K-1).
   void setSeedCount(int count);
+  //! Replaces the seed list (`run --seed S`).
+  void setSeeds(std::vector<std::uint64_t> seeds) { seeds_ = std::move(seeds); }
 
  private:
   std::string path_;

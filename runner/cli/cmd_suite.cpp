@@ -10,10 +10,10 @@
 #include "common/error.hpp"
 #include "runner/cli/commands.hpp"
 #include "runner/report/check.hpp"
+#include "runner/engine.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {
-namespace {
 
 std::string selfExe() {
   char buf[PATH_MAX];
@@ -21,8 +21,6 @@ std::string selfExe() {
   if (n <= 0) throw std::runtime_error("cannot find the orchard-bench binary (/proc/self/exe)");
   return std::string(buf, static_cast<std::size_t>(n));
 }
-
-}  // namespace
 
 std::string commandLine(const CLI::App& app) {
   // CLI11 keeps no copy of argv; commands record the parsed form, which reproduces the run.
@@ -67,6 +65,8 @@ void addSuiteCommand(CommandRegistry& registry) {
                        if (o->seeds > 0) {
                          for (auto& s : suite) s.setSeedCount(o->seeds);
                        }
+                       // Every scenario's every section, before the first run writes anything.
+                       for (const auto& s : suite) runner::validateScenario(s);
                        const auto runs = runner::enumerateRuns(suite, opts.shard);
                        const auto res = runner::runSuite(suite, runs, opts);
                        std::printf("%d runs in %s: %d done earlier, %d ran now (%d errors)%s\n", res.total,

@@ -8,6 +8,7 @@ void registerAllCommands(CommandRegistry& registry) {
   addCostmapCommand(registry);
   addRenderCommand(registry);
   addDatasetCommand(registry);
+  addRunCommand(registry);
   addSuiteCommand(registry);
   addMergeCommand(registry);
   addReportCommand(registry);

@@ -22,6 +22,11 @@ void addCheckCommand(CommandRegistry& registry);
 void addPlanCommand(CommandRegistry& registry);
 void addPlanBenchCommand(CommandRegistry& registry);
 
+void addRunCommand(CommandRegistry& registry);
+
+//! Path of the running orchard-bench binary (/proc/self/exe), for child processes.
+std::string selfExe();
+
 //! The command line as parsed (subcommand and its options), recorded in result manifests.
 std::string commandLine(const CLI::App& app);
 

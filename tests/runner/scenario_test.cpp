@@ -101,7 +101,7 @@ TEST(Scenario, BadFilesGiveOneLineNamingFileLineAndKey) {
        kDir + "bad/unknown_section.yaml:2: wrold: unknown scenario section (expected one of: include, name, "
               "description, mode, seeds, world, sensors, pipeline, costmap, planner, navigator, goals, "
               "variants, "
-              "static, limits)"},
+              "static, limits, map)"},
       {"bad_in_base.yaml",
        kDir + "bad/_bad_base.yaml:2: seeds: expected an integer in [1, 100000], got \"-3\""},
       {"dup_variant.yaml",

@@ -1,0 +1,240 @@
+#include "runner/run_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/error.hpp"
+
+namespace ob::runner {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kTraversabilityType = "orchard_bench::TraversabilityLayer";
+const char* const kCostmapNodes[] = {"local_costmap", "global_costmap"};
+
+YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
+  if (!fs::exists(path)) throw UserError(where + ": costmap: no such Nav2 params file " + path);
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  } catch (const YAML::BadFile&) {
+    throw UserError(path + ": cannot open file");
+  }
+}
+
+//! {a: {b: {c: value}}} for a path a.b.c.
+YAML::Node nested(const std::vector<std::string>& path, const YAML::Node& value) {
+  YAML::Node out = value;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    YAML::Node m(YAML::NodeType::Map);
+    m[*it] = out;
+    out = m;
+  }
+  return out;
+}
+
+msgs::Pose2D readGoal(const YamlParams& g) {
+  msgs::Pose2D p;
+  p.x = g.require<double>("x");
+  p.y = g.require<double>("y");
+  p.theta = g.get<double>("yaw", std::nan(""));
+  if (std::isfinite(p.theta) && std::fabs(p.theta) > 2 * M_PI) g.fail("yaw", "an angle in [-2pi, 2pi] [rad]");
+  g.rejectUnknownKeys();
+  return p;
+}
+
+//! Goals of `goals: {traverse_rows: {...}}`: the lanes between the orchard rows, driven as a
+//! serpentine — into a lane at one end, out at the other, around the headland into the next.
+std::vector<msgs::Pose2D> traverseRows(const YamlParams& t, const sim::WorldConfig& world) {
+  const auto& rows = world.rows;
+  if (rows.count < 2) t.failHere("traverse_rows needs world.rows.count >= 2 (lanes lie between rows)");
+  const double margin = t.getInRange("margin", 2.0, 0.0, 50.0);  // [m] beyond the row ends
+  std::vector<int> lanes;
+  if (t.has("lanes")) {
+    for (const auto l : t.getList<int>("lanes", {})) {
+      if (l < 0 || l > rows.count - 2) t.fail("lanes", "lane indices in [0, " + std::to_string(rows.count - 2) + "]");
+      lanes.push_back(l);
+    }
+  } else {
+    for (int l = 0; l + 1 < rows.count; ++l) lanes.push_back(l);
+  }
+  t.rejectUnknownKeys();
+  if (lanes.empty()) t.fail("lanes", "at least one lane");
+  const double c = std::cos(rows.heading), s = std::sin(rows.heading);
+  const double length = (rows.trees_per_row - 1) * rows.tree_spacing;
+  auto at = [&](double along, double across) {
+    msgs::Pose2D p;
+    p.x = rows.origin.x + along * c - across * s;
+    p.y = rows.origin.y + along * s + across * c;
+    return p;
+  };
+  std::vector<msgs::Pose2D> goals;
+  bool forward = true;
+  for (const int lane : lanes) {
+    const double across = (lane + 0.5) * rows.row_spacing;
+    msgs::Pose2D entry = at(forward ? -margin : length + margin, across);
+    msgs::Pose2D exit = at(forward ? length + margin : -margin, across);
+    entry.theta = exit.theta = rows.heading + (forward ? 0.0 : M_PI);
+    entry.theta = std::atan2(std::sin(entry.theta), std::cos(entry.theta));
+    exit.theta = entry.theta;
+    goals.push_back(entry);
+    goals.push_back(exit);
+    forward = !forward;
+  }
+  return goals;
+}
+
+//! Goal yaw left out: face along the leg that leads to the goal.
+void fillYaws(std::vector<msgs::Pose2D>& goals, const sim::WorldConfig& world) {
+  msgs::Pose2D prev{world.robot.start.x, world.robot.start.y, world.robot.start_yaw};
+  for (auto& g : goals) {
+    if (!std::isfinite(g.theta)) g.theta = std::atan2(g.y - prev.y, g.x - prev.x);
+    prev = g;
+  }
+}
+
+}  // namespace
+
+YamlParams RunConfig::params() const { return YamlParams(params_doc, params_file, "", params_sources); }
+
+RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Variant& variant) {
+  RunConfig rc;
+  rc.scenario_name = scenario.name();
+  rc.scenario_hash = scenario.hash();
+  rc.seed = seed;
+  rc.variant = variant;
+  rc.mode = scenario.mode();
+  rc.resolved = scenario.resolve(seed, variant);
+  const YamlParams root = scenario.paramsOf(rc.resolved);
+  for (const char* k : {"include", "name", "description", "mode", "seed", "variant"}) root.markUsed(k);
+
+  rc.sim = sim::readSimScenario(root);
+
+  // --- The Nav2 params document -------------------------------------------------------------
+  if (!root.has("costmap")) {
+    throw UserError(root.fileOf("") + ":1: costmap: missing key (expected the path of a Nav2 params file, "
+                    "e.g. assets/params/orchard_nav2_params.yaml, or its content as a mapping)");
+  }
+  const YAML::Node costmap = rc.resolved["costmap"];
+  root.markUsed("costmap");
+  if (costmap.IsScalar()) {
+    rc.params_file = scenario.resolvePath("costmap", costmap.Scalar());
+    rc.params_doc = loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap")));
+  } else if (costmap.IsMap()) {
+    rc.params_file = root.fileOf("costmap");
+    rc.params_doc = costmap;
+  } else {
+    root.fail("costmap", "the path of a Nav2 params file or a mapping of its content");
+  }
+  rc.params_dir = fs::path(rc.params_file).parent_path().string();
+  if (!rc.params_doc.IsMap()) throw UserError(rc.params_file + ":1: expected a Nav2 params mapping at the top level");
+  rc.params_sources = std::make_shared<YamlParams::SourceMap>();
+  (*rc.params_sources)[""] = rc.params_file;
+
+  // Scenario overrides into the params document; their keys keep pointing at the scenario file.
+  auto overlay = [&](const char* scenario_key, const std::vector<std::string>& target) {
+    if (!root.has(scenario_key)) return;
+    const YamlParams section = root.child(scenario_key);  // a mapping, or an error naming the key
+    std::string prefix;
+    for (const auto& t : target) prefix += (prefix.empty() ? "" : ".") + t;
+    for (const auto& k : section.keys()) (*rc.params_sources)[prefix + "." + k] = root.fileOf(section.keyPath(k));
+    rc.params_doc = mergeYaml(rc.params_doc, nested(target, section.node()));
+  };
+  overlay("pipeline", {"perception", "ros__parameters"});
+  {
+    std::string planner_id = "GridBased";
+    const YAML::Node ids = rc.params_doc["planner_server"]["ros__parameters"]["planner_plugins"];
+    if (ids && ids.IsSequence() && ids.size() > 0 && ids[0].IsScalar()) planner_id = ids[0].Scalar();
+    overlay("planner", {"planner_server", "ros__parameters", planner_id});
+  }
+  if (root.has("navigator")) {
+    const YamlParams nav = root.child("navigator");
+    for (const auto& k : nav.keys()) {
+      if (k != "controller_server" && k != "behavior_server") {
+        nav.fail(k, "one of: controller_server, behavior_server (mappings of their ros__parameters)");
+      }
+      const YamlParams sub = nav.child(k);
+      for (const auto& kk : sub.keys()) {
+        (*rc.params_sources)[k + ".ros__parameters." + kk] = root.fileOf(sub.keyPath(kk));
+      }
+      rc.params_doc = mergeYaml(rc.params_doc, nested({k, "ros__parameters"}, sub.node()));
+    }
+  }
+
+  // The variant's switch: every TraversabilityLayer of both costmaps.
+  int traversability_layers = 0;
+  for (const char* node : kCostmapNodes) {
+    const YAML::Node ros = rc.params_doc[node][node]["ros__parameters"];
+    if (!ros || !ros["plugins"] || !ros["plugins"].IsSequence()) continue;
+    for (const auto& name : ros["plugins"]) {
+      if (!name.IsScalar()) continue;
+      const YAML::Node layer = ros[name.Scalar()];
+      if (!layer || !layer["plugin"] || layer["plugin"].Scalar() != kTraversabilityType) continue;
+      ++traversability_layers;
+      YAML::Node patch(YAML::NodeType::Map);
+      patch["enabled"] = variant.layer;
+      if (variant.clearing_policy) patch["clearing_policy"] = *variant.clearing_policy;
+      rc.params_doc = mergeYaml(rc.params_doc, nested({node, node, "ros__parameters", name.Scalar()}, patch));
+    }
+  }
+  if (traversability_layers == 0) {
+    throw UserError(rc.params_file + ":1: no " + std::string(kTraversabilityType) +
+                    " in the plugins of local_costmap or global_costmap: the variants' layer switch would "
+                    "compare nothing");
+  }
+
+  // --- Goals, limits, static mode, the known map ------------------------------------------------
+  if (root.has("goals")) {
+    const YAML::Node g = rc.resolved["goals"];
+    if (g.IsSequence()) {
+      for (const auto& gp : root.childList("goals")) rc.goals.push_back(readGoal(gp));
+    } else if (g.IsMap()) {
+      const YamlParams gm = root.child("goals");
+      rc.goals = traverseRows(gm.requireChild("traverse_rows"), rc.sim.world);
+      gm.rejectUnknownKeys();
+    } else {
+      root.fail("goals", "a list of {x, y, yaw} goals or {traverse_rows: {...}}");
+    }
+  }
+  if (rc.goals.empty()) root.fail("goals", "at least one goal");
+  fillYaws(rc.goals, rc.sim.world);
+  const auto& b = rc.sim.world.ground;
+  for (std::size_t i = 0; i < rc.goals.size(); ++i) {
+    const auto& g = rc.goals[i];
+    if (g.x < b.origin.x || g.y < b.origin.y || g.x > b.origin.x + b.size.x || g.y > b.origin.y + b.size.y) {
+      throw UserError(root.fileOf("goals") + ":" + std::to_string(root.line("goals")) + ": goals[" +
+                      std::to_string(i) + "]: expected a goal on the ground rectangle, got (" + std::to_string(g.x) +
+                      ", " + std::to_string(g.y) + ")");
+    }
+  }
+
+  const YamlParams limits = root.child("limits");
+  rc.limits.goal_timeout = limits.getInRange("goal_timeout", rc.limits.goal_timeout, 1.0, 1e5);
+  rc.limits.control_period = limits.getInRange("control_period", rc.limits.control_period, 0.01, 0.5);
+  limits.rejectUnknownKeys();
+  const double step = rc.sim.world.robot.step;
+  const double steps = rc.limits.control_period / step;
+  if (std::fabs(steps - std::round(steps)) > 1e-9) {
+    limits.fail("control_period", "a whole number of robot steps (world.robot.step = " + std::to_string(step) + " s)");
+  }
+
+  const YamlParams st = root.child("static");
+  rc.static_settings.duration = st.getInRange("duration", rc.static_settings.duration, 0.1, 600.0);
+  st.rejectUnknownKeys();
+
+  const YamlParams map = root.child("map");
+  rc.known_map.kinds = map.getList<std::string>("kinds", rc.known_map.kinds);
+  for (const auto& k : rc.known_map.kinds) {
+    static const std::vector<std::string> kKinds = {"trunk", "post", "rock", "crate", "branch", "bush_stem"};
+    if (std::find(kKinds.begin(), kKinds.end(), k) == kKinds.end()) {
+      map.fail("kinds", "a list of: trunk, post, rock, crate, branch, bush_stem");
+    }
+  }
+  rc.known_map.resolution = map.getInRange("resolution", rc.known_map.resolution, 0.01, 1.0);
+  map.rejectUnknownKeys();
+  return rc;
+}
+
+}  // namespace ob::runner
