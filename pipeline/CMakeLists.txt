@@ -4,3 +4,4 @@
 ob_add_library(ob_pipeline
   SOURCES costmap/costmap_2d.cpp costmap/footprint.cpp
   PUBLIC_LIBS ob_common)
+add_subdirectory(perception)

@@ -1,1 +1,2 @@
 add_subdirectory(costmap)
+add_subdirectory(perception)

@@ -1,0 +1,11 @@
+# Perception: sync (message_filters semantics), pose buffer, segmenters (oracle, forest, YOLOv8-seg
+# ONNX), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and the
+# PerceptionPipeline that feeds the costmap. OpenCV stays PRIVATE: no public header includes it
+# (adapters are named *_cv.hpp).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
+
+target_sources(ob_pipeline PRIVATE
+  approximate_time.cpp
+  exact_time.cpp)
+target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)
+target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
