@@ -6,6 +6,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 
 target_sources(ob_pipeline PRIVATE
   approximate_time.cpp
-  exact_time.cpp)
+  depth_cloud.cpp
+  exact_time.cpp
+  pcd_io.cpp
+  pose_buffer.cpp)
 target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)
 target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
