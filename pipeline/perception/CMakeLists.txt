@@ -1,14 +1,24 @@
 # Perception: sync (message_filters semantics), pose buffer, segmenters (oracle, forest, YOLOv8-seg
 # ONNX), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and the
 # PerceptionPipeline that feeds the costmap. OpenCV stays PRIVATE: no public header includes it
-# (adapters are named *_cv.hpp).
+# (adapters are named *_cv.hpp and only .cpp files include them).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 
 target_sources(ob_pipeline PRIVATE
   approximate_time.cpp
   depth_cloud.cpp
   exact_time.cpp
+  forest_features.cpp
+  forest_model.cpp
+  forest_segmenter.cpp
+  image_cv.cpp
+  image_io.cpp
+  masked_depth.cpp
+  oracle_segmenter.cpp
   pcd_io.cpp
-  pose_buffer.cpp)
+  pose_buffer.cpp
+  segmentation.cpp
+  segmentation_dataset.cpp
+  segmentation_metrics.cpp)
 target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)
 target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,70 @@
+#include "pipeline/perception/image_io.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "pipeline/perception/image_cv.hpp"
+
+namespace ob::perception {
+
+msgs::Image readImage(const std::string& path, ImageKind kind) {
+  const std::string bytes = readFile(path);
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+  cv::Mat mat;
+  try {
+    mat = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    mat.release();
+  }
+  if (mat.empty()) throw UserError(path + ": expected an image file (PNG), cannot decode it");
+  switch (kind) {
+    case ImageKind::kColour: {
+      if (mat.depth() != CV_8U)
+        throw UserError(path + ": expected an 8-bit colour image, got " +
+                        std::to_string(mat.elemSize1() * 8) + "-bit");
+      cv::Mat rgb;
+      if (mat.channels() == 1) {
+        cv::cvtColor(mat, rgb, cv::COLOR_GRAY2RGB);
+      } else if (mat.channels() == 3) {
+        cv::cvtColor(mat, rgb, cv::COLOR_BGR2RGB);
+      } else if (mat.channels() == 4) {
+        cv::cvtColor(mat, rgb, cv::COLOR_BGRA2RGB);
+      } else {
+        throw UserError(path + ": expected a colour image, got " + std::to_string(mat.channels()) +
+                        " channels");
+      }
+      return fromCvMat(rgb, msgs::encodings::kRgb8);
+    }
+    case ImageKind::kLabels:
+      if (mat.depth() != CV_8U || mat.channels() != 1)
+        throw UserError(path + ": expected an 8-bit single-channel label image, got " +
+                        std::to_string(mat.channels()) + " channel(s) of " +
+                        std::to_string(mat.elemSize1() * 8) + " bits");
+      return fromCvMat(mat, msgs::encodings::k8UC1);
+    case ImageKind::kDepth:
+      if (mat.depth() != CV_16U || mat.channels() != 1)
+        throw UserError(path + ": expected a 16-bit single-channel depth image [mm], got " +
+                        std::to_string(mat.channels()) + " channel(s) of " +
+                        std::to_string(mat.elemSize1() * 8) + " bits");
+      return fromCvMat(mat, msgs::encodings::k16UC1);
+  }
+  return {};
+}
+
+void writePng(const std::string& path, const msgs::Image& image) {
+  cv::Mat mat = toCvMat(image);
+  if (image.encoding == msgs::encodings::kRgb8) {
+    cv::Mat bgr;
+    cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
+    mat = bgr;
+  } else if (image.encoding == msgs::encodings::k32FC1) {
+    throw std::invalid_argument("writePng: 32FC1 images have no PNG form");
+  }
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", mat, png)) throw std::runtime_error("writePng: cannot encode " + path);
+  writeFileAtomic(path, std::string(png.begin(), png.end()));
+}
+
+}  // namespace ob::perception

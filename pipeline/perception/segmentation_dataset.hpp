@@ -1,0 +1,38 @@
+#pragma once
+// Reading an Ultralytics YOLO-seg dataset, as `orchard-bench dataset` writes it:
+//   data.yaml                      names {0: obstacle, 1: traversable} (a list works too)
+//   images/<split>/<stem>.png      RGB
+//   labels/<split>/<stem>.txt      one instance per row: <class> x1 y1 ... xn yn, normalised [0, 1]
+//   masks/<split>/<stem>.png       8-bit msgs::Label ids (optional; exact, preferred over polygons)
+//   depth/<split>/<stem>.png       16-bit depth [mm] (optional)
+// The truth of a frame is the masks when present, otherwise the polygons rasterised (traversable
+// first, obstacles over them, since polygons have no holes and an obstacle usually stands in
+// front of the vegetation around it).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pipeline/msgs/labels.hpp"
+#include "pipeline/perception/forest_model.hpp"
+
+namespace ob::perception {
+
+struct DatasetInfo {
+  std::string root;
+  std::map<int, msgs::SegClass> classes;  // YOLO class id -> the paper's class
+};
+
+//! Reads root/data.yaml. Throws UserError when it is missing or names neither an obstacle nor a
+//! traversable class.
+DatasetInfo readDatasetInfo(const std::string& root);
+//! Stems of images/<split>/*.png (and .jpg), sorted; empty when the split does not exist.
+std::vector<std::string> datasetStems(const DatasetInfo& info, const std::string& split);
+//! One frame with its truth (8UC1 SegClass) and, when present, depth.
+LabelledFrame loadDatasetFrame(const DatasetInfo& info, const std::string& split, const std::string& stem);
+//! Rasterises YOLO-seg polygon rows (the text of a labels/*.txt file) into an 8UC1 SegClass
+//! image; `file` names the source in errors (FILE:LINE: ...).
+msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
+                              std::uint32_t height, const std::map<int, msgs::SegClass>& classes);
+
+}  // namespace ob::perception

@@ -1,0 +1,222 @@
+// The oracle's degradations hit their configured rates (within a tolerance set by the number of
+// tiles and instances drawn), its boundary operations move edges by exactly the set pixels, and it
+// is deterministic per (seed, stamp).
+#include "pipeline/perception/oracle_segmenter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "tests/pipeline/perception/synthetic_scene.hpp"
+
+namespace ob::perception {
+namespace {
+
+using msgs::Label;
+using msgs::SegClass;
+
+std::uint8_t at(const msgs::Image& im, int u, int v) {
+  return im.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u];
+}
+
+//! An image of `w` x `h` label ids from ASCII rows: 'g' grass, 't' trunk, '.' ground.
+msgs::Image labelArt(const std::vector<std::string>& rows) {
+  auto im = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
+                              static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
+  for (std::size_t v = 0; v < rows.size(); ++v)
+    for (std::size_t u = 0; u < rows[v].size(); ++u) {
+      const char c = rows[v][u];
+      im.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] =
+          static_cast<std::uint8_t>(c == 'g'   ? Label::kGrass
+                                    : c == 't' ? Label::kTrunk
+                                               : Label::kGround);
+    }
+  return im;
+}
+
+std::string classArt(const msgs::Image& classes) {
+  std::string s;
+  for (std::uint32_t v = 0; v < classes.height; ++v) {
+    for (std::uint32_t u = 0; u < classes.width; ++u) {
+      const auto c = static_cast<SegClass>(classes.row<std::uint8_t>(v)[u]);
+      s += c == SegClass::kTraversable ? 'g' : c == SegClass::kObstacle ? 't' : '.';
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+struct Counts {
+  double trav_truth = 0, trav_kept = 0, obst_truth = 0, obst_flipped = 0;
+};
+
+Counts countAgainstTruth(const msgs::Image& classes, const msgs::Image& labels) {
+  Counts c;
+  for (std::uint32_t v = 0; v < labels.height; ++v)
+    for (std::uint32_t u = 0; u < labels.width; ++u) {
+      const SegClass truth = msgs::segClassOf(labels.row<std::uint8_t>(v)[u]);
+      const auto pred = static_cast<SegClass>(classes.row<std::uint8_t>(v)[u]);
+      if (truth == SegClass::kTraversable) {
+        ++c.trav_truth;
+        c.trav_kept += pred == SegClass::kTraversable;
+      }
+      if (truth == SegClass::kObstacle) {
+        ++c.obst_truth;
+        c.obst_flipped += pred == SegClass::kTraversable;
+      }
+    }
+  return c;
+}
+
+TEST(OracleSegmenter, DefaultsReproduceTheTruth) {
+  OracleSegmenter oracle({});
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto f = test::makeSyntheticFrame({}, seed);
+    const Segmentation seg = oracle.segment({&f.rgb, &f.depth, &f.labels});
+    EXPECT_EQ(seg.classes.data, segClassesOfLabels(f.labels).data);
+    EXPECT_EQ(seg.header.stamp, f.rgb.header.stamp);
+    EXPECT_EQ(seg.latency, msgs::Duration{0});
+    for (const auto& inst : seg.instances) EXPECT_FLOAT_EQ(inst.confidence, 1.0F);
+  }
+}
+
+TEST(OracleSegmenter, MissAndFalseTraversableRatesHitTheirTargets) {
+  OracleParams p;
+  p.miss_rate = 0.3;
+  p.false_traversable_rate = 0.2;
+  p.tile_px = 8;
+  p.seed = 42;
+  OracleSegmenter oracle(p);
+  Counts total;
+  test::SyntheticSceneParams scene;
+  scene.width = 320;
+  scene.height = 200;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const auto f = test::makeSyntheticFrame(scene, seed);
+    const Counts c = countAgainstTruth(oracle.segment({&f.rgb, nullptr, &f.labels}).classes, f.labels);
+    total.trav_truth += c.trav_truth;
+    total.trav_kept += c.trav_kept;
+    total.obst_truth += c.obst_truth;
+    total.obst_flipped += c.obst_flipped;
+  }
+  // ~30 frames x ~1000 tiles: the rates are averages over tens of thousands of tile draws, but
+  // pixels come in whole tiles of uneven class content, so allow a few percent.
+  const double miss = 1.0 - total.trav_kept / total.trav_truth;
+  const double false_trav = total.obst_flipped / total.obst_truth;
+  EXPECT_NEAR(miss, 0.3, 0.03) << "traversable pixels " << total.trav_truth;
+  EXPECT_NEAR(false_trav, 0.2, 0.03) << "obstacle pixels " << total.obst_truth;
+}
+
+TEST(OracleSegmenter, InstanceDropRateHitsItsTarget) {
+  // 200 separate grass squares per frame, 20 frames: 4000 Bernoulli(0.25) draws.
+  std::vector<std::string> rows(60, std::string(200, '.'));
+  for (int by = 0; by < 10; ++by)
+    for (int bx = 0; bx < 20; ++bx)
+      for (int v = 0; v < 3; ++v)
+        for (int u = 0; u < 3; ++u) rows[by * 6 + v][bx * 10 + u] = 'g';
+  const msgs::Image labels = labelArt(rows);
+  OracleParams p;
+  p.instance_drop_rate = 0.25;
+  p.seed = 3;
+  OracleSegmenter oracle(p);
+  int kept = 0, total = 0;
+  for (int frame = 0; frame < 20; ++frame) {
+    auto rgb = msgs::Image::make(200, 60, msgs::encodings::kRgb8);
+    rgb.header.stamp = msgs::Time::fromSeconds(frame);
+    const Segmentation seg = oracle.segment({&rgb, nullptr, &labels});
+    total += 200;
+    for (const auto& inst : seg.instances) kept += inst.seg_class == SegClass::kTraversable;
+  }
+  // Binomial(4000, 0.25): sd = 27 instances, i.e. 0.7 %; 3 % is > 4 sd.
+  EXPECT_NEAR(1.0 - static_cast<double>(kept) / total, 0.25, 0.03);
+}
+
+TEST(OracleSegmenter, BoundaryDilationAndErosionMoveEdgesByThoseManyPixels) {
+  const msgs::Image labels = labelArt({
+      "..............",
+      "..............",
+      "....gggggg....",
+      "....gggggg..t.",
+      "....gggggg..t.",
+      "....gggggg....",
+      "..............",
+      "..............",
+  });
+  auto rgb = msgs::Image::make(labels.width, labels.height, msgs::encodings::kRgb8);
+  OracleParams grow;
+  grow.boundary_px = 1;
+  // A disk of radius 1 is the 4-neighbourhood: the rectangle grows by one pixel on each side,
+  // not at the corners.
+  const std::string grown =
+      "..............\n"
+      "....gggggg....\n"
+      "...gggggggg...\n"
+      "...gggggggg.t.\n"
+      "...gggggggg.t.\n"
+      "...gggggggg...\n"
+      "....gggggg....\n"
+      "..............\n";
+  EXPECT_EQ(classArt(OracleSegmenter(grow).segment({&rgb, nullptr, &labels}).classes), grown);
+  OracleParams shrink;
+  shrink.boundary_px = -1;
+  const std::string shrunk =
+      "..............\n"
+      "..............\n"
+      "..............\n"
+      ".....gggg...t.\n"
+      ".....gggg...t.\n"
+      "..............\n"
+      "..............\n"
+      "..............\n";
+  EXPECT_EQ(classArt(OracleSegmenter(shrink).segment({&rgb, nullptr, &labels}).classes), shrunk);
+  // The trunk is 3 px from the grass: radius 2 stops short of it, radius 3 paints it
+  // traversable (the false clears at obstacle edges that dilation stands for).
+  for (const int r : {2, 3}) {
+    OracleParams p;
+    p.boundary_px = r;
+    const auto classes = OracleSegmenter(p).segment({&rgb, nullptr, &labels}).classes;
+    const auto want = static_cast<std::uint8_t>(r == 3 ? SegClass::kTraversable : SegClass::kObstacle);
+    EXPECT_EQ(at(classes, 11, 3), static_cast<std::uint8_t>(SegClass::kTraversable)) << classArt(classes);
+    EXPECT_EQ(at(classes, 12, 3), want) << "radius " << r << "\n" << classArt(classes);
+    EXPECT_EQ(at(classes, 12, 4), want) << "radius " << r << "\n" << classArt(classes);
+  }
+}
+
+TEST(OracleSegmenter, DeterministicPerSeedAndStampAndReportsLatency) {
+  OracleParams p;
+  p.miss_rate = 0.5;
+  p.latency = 0.25;
+  p.seed = 9;
+  const auto f = test::makeSyntheticFrame({}, 5);
+  const auto a = OracleSegmenter(p).segment({&f.rgb, nullptr, &f.labels});
+  const auto b = OracleSegmenter(p).segment({&f.rgb, nullptr, &f.labels});
+  EXPECT_EQ(a.classes.data, b.classes.data);
+  EXPECT_EQ(a.latency, msgs::Duration::fromSeconds(0.25));
+  p.seed = 10;
+  const auto c = OracleSegmenter(p).segment({&f.rgb, nullptr, &f.labels});
+  EXPECT_NE(a.classes.data, c.classes.data);
+}
+
+TEST(OracleSegmenter, ClearErrors) {
+  OracleSegmenter oracle({});
+  const auto f = test::makeSyntheticFrame({}, 1);
+  EXPECT_THROW(oracle.segment({&f.rgb, nullptr, nullptr}), UserError);  // no labels
+  const auto small = msgs::Image::make(10, 10, msgs::encodings::k8UC1);
+  try {
+    oracle.segment({&f.rgb, nullptr, &small});
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a label image of the RGB image's size 160x100, got 10x10"),
+              std::string::npos)
+        << e.what();
+  }
+  OracleParams bad;
+  bad.miss_rate = 1.5;
+  EXPECT_THROW(OracleSegmenter{bad}, UserError);
+  const auto params = YamlParams::fromString("miss_rate: 2.0\n", "params.yaml");
+  EXPECT_THROW(OracleParams::fromYaml(params), UserError);
+}
+
+}  // namespace
+}  // namespace ob::perception

@@ -1,0 +1,155 @@
+// Instance merging (the paper's OR), the mask AND depth rule, and the segmentation metrics.
+#include "pipeline/perception/segmentation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "pipeline/perception/masked_depth.hpp"
+#include "pipeline/perception/segmentation_metrics.hpp"
+
+namespace ob::perception {
+namespace {
+
+using msgs::SegClass;
+
+//! A full-image instance of `cls` from ASCII art ('#' inside).
+Instance instanceFromArt(SegClass cls, const std::vector<std::string>& rows) {
+  Instance inst;
+  inst.seg_class = cls;
+  inst.confidence = 0.9F;
+  inst.mask_roi = {0, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size())};
+  inst.mask = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
+                                static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
+  for (std::size_t v = 0; v < rows.size(); ++v)
+    for (std::size_t u = 0; u < rows[v].size(); ++u)
+      inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] = rows[v][u] == '#' ? 255 : 0;
+  return inst;
+}
+
+std::string maskArt(const msgs::Image& m) {
+  std::string s;
+  for (std::uint32_t v = 0; v < m.height; ++v) {
+    for (std::uint32_t u = 0; u < m.width; ++u) s += m.row<std::uint8_t>(v)[u] ? '#' : '.';
+    s += '\n';
+  }
+  return s;
+}
+
+TEST(Segmentation, TraversableInstancesAreOrMergedAndOnlyThose) {
+  const std::vector<Instance> instances = {
+      instanceFromArt(SegClass::kTraversable, {"##....", "##....", "......"}),
+      instanceFromArt(SegClass::kTraversable, {".###..", "......", "......"}),
+      instanceFromArt(SegClass::kObstacle, {"......", "...###", "...###"}),
+  };
+  const msgs::Image merged = mergeInstanceMasks(6, 3, instances, SegClass::kTraversable);
+  EXPECT_EQ(maskArt(merged), "####..\n##....\n......\n");
+  // The class image: traversable wins where it overlaps an obstacle instance (it is what the
+  // pipeline hands to the costmap), obstacle elsewhere, background in the rest.
+  auto overlap = instances;
+  overlap.push_back(instanceFromArt(SegClass::kTraversable, {"......", "....#.", "......"}));
+  const msgs::Image classes = composeClassImage(6, 3, overlap);
+  std::string art;
+  for (std::uint32_t v = 0; v < 3; ++v) {
+    for (std::uint32_t u = 0; u < 6; ++u) art += "ot."[classes.row<std::uint8_t>(v)[u]];
+    art += '\n';
+  }
+  EXPECT_EQ(art, "tttt..\ntt.oto\n...ooo\n");
+}
+
+TEST(Segmentation, InstancesWithRoiMasksLandAtTheirOffset) {
+  Instance inst;
+  inst.seg_class = SegClass::kTraversable;
+  inst.mask_roi = {4, 1, 2, 2};
+  inst.mask = msgs::Image::make(2, 2, msgs::encodings::k8UC1);
+  std::fill(inst.mask.data.begin(), inst.mask.data.end(), 255);
+  // The ROI runs off the right edge of a 5-wide image: clipped, not an error.
+  EXPECT_EQ(maskArt(mergeInstanceMasks(5, 4, {inst}, SegClass::kTraversable)),
+            ".....\n....#\n....#\n.....\n");
+}
+
+TEST(Segmentation, ComponentsBecomeInstances) {
+  auto classes = msgs::Image::make(8, 3, msgs::encodings::k8UC1);
+  std::fill(classes.data.begin(), classes.data.end(), static_cast<std::uint8_t>(SegClass::kBackground));
+  for (int u : {0, 1, 5, 6, 7})
+    classes.row<std::uint8_t>(1)[u] = static_cast<std::uint8_t>(SegClass::kTraversable);
+  classes.row<std::uint8_t>(0)[3] = static_cast<std::uint8_t>(SegClass::kObstacle);
+  const auto inst = instancesFromClassImage(classes, {SegClass::kTraversable, SegClass::kObstacle}, 2);
+  ASSERT_EQ(inst.size(), 2U);  // the 1-px obstacle is below min_area
+  EXPECT_FLOAT_EQ(inst[0].box.x1, 0.0F);
+  EXPECT_FLOAT_EQ(inst[0].box.x2, 2.0F);
+  EXPECT_FLOAT_EQ(inst[1].box.x1, 5.0F);
+  EXPECT_EQ(inst[1].mask_roi.width, 3);
+  EXPECT_FLOAT_EQ(iou(inst[0].box, inst[0].box), 1.0F);
+  EXPECT_FLOAT_EQ(iou(inst[0].box, inst[1].box), 0.0F);
+  EXPECT_FLOAT_EQ(iou({0, 0, 2, 2}, {1, 0, 3, 2}), 2.0F / 6.0F);
+}
+
+TEST(MaskedDepth, MaskAndValidDepthAreKeptEverythingElseIsInvalid) {
+  // Depth row: valid, valid, 0 (no return), valid; mask: keep, drop, keep, keep.
+  auto depth = msgs::Image::make(4, 1, msgs::encodings::k16UC1);
+  const std::uint16_t d[4] = {1200, 1300, 0, 1500};
+  std::copy(d, d + 4, depth.row<std::uint16_t>(0));
+  depth.header.stamp = msgs::Time::fromSeconds(3.0);
+  auto mask = msgs::Image::make(4, 1, msgs::encodings::k8UC1);
+  const std::uint8_t m[4] = {255, 0, 255, 1};
+  std::copy(m, m + 4, mask.row<std::uint8_t>(0));
+  const msgs::Image out = maskDepth(depth, mask);
+  EXPECT_EQ(out.header.stamp, depth.header.stamp);
+  const std::uint16_t* o = out.row<std::uint16_t>(0);
+  EXPECT_EQ(o[0], 1200);
+  EXPECT_EQ(o[1], 0);     // masked
+  EXPECT_EQ(o[2], 0);     // traversable, but no depth: stays invalid
+  EXPECT_EQ(o[3], 1500);  // any non-zero mask value keeps
+  EXPECT_EQ(countMaskedValid(depth, mask), 2U);
+
+  auto metres = msgs::Image::make(3, 1, msgs::encodings::k32FC1);
+  const float f[3] = {1.5F, NAN, 2.5F};
+  std::copy(f, f + 3, metres.row<float>(0));
+  auto mask3 = msgs::Image::make(3, 1, msgs::encodings::k8UC1);
+  mask3.row<std::uint8_t>(0)[1] = 255;
+  mask3.row<std::uint8_t>(0)[2] = 255;
+  const msgs::Image out3 = maskDepth(metres, mask3);
+  EXPECT_TRUE(std::isnan(out3.row<float>(0)[0]));
+  EXPECT_TRUE(std::isnan(out3.row<float>(0)[1]));
+  EXPECT_FLOAT_EQ(out3.row<float>(0)[2], 2.5F);
+  EXPECT_THROW(maskDepth(metres, mask), UserError);  // size mismatch
+}
+
+TEST(SegmentationMetrics, ConfusionMatrixPrecisionRecallIou) {
+  // Truth labels: grass grass trunk sky ; predicted: trav obstacle trav trav.
+  auto truth = msgs::Image::make(4, 1, msgs::encodings::k8UC1);
+  const std::uint8_t t[4] = {
+      static_cast<std::uint8_t>(msgs::Label::kGrass), static_cast<std::uint8_t>(msgs::Label::kGrass),
+      static_cast<std::uint8_t>(msgs::Label::kTrunk), static_cast<std::uint8_t>(msgs::Label::kSky)};
+  std::copy(t, t + 4, truth.row<std::uint8_t>(0));
+  auto pred = msgs::Image::make(4, 1, msgs::encodings::k8UC1);
+  const std::uint8_t p[4] = {1, 0, 1, 1};
+  std::copy(p, p + 4, pred.row<std::uint8_t>(0));
+  ConfusionMatrix cm;
+  cm.addFrame(pred, truth);
+  EXPECT_EQ(cm.count(SegClass::kTraversable, SegClass::kTraversable), 1U);
+  EXPECT_EQ(cm.count(SegClass::kTraversable, SegClass::kObstacle), 1U);
+  EXPECT_EQ(cm.count(SegClass::kObstacle, SegClass::kTraversable), 1U);
+  EXPECT_EQ(cm.count(SegClass::kBackground, SegClass::kTraversable), 1U);
+  const ClassMetrics trav = cm.metrics(SegClass::kTraversable);
+  EXPECT_DOUBLE_EQ(trav.precision, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(trav.recall, 0.5);
+  EXPECT_DOUBLE_EQ(trav.iou, 0.25);
+  const ClassMetrics obst = cm.metrics(SegClass::kObstacle);
+  EXPECT_DOUBLE_EQ(obst.precision, 0.0);
+  EXPECT_DOUBLE_EQ(obst.recall, 0.0);
+  EXPECT_TRUE(std::isnan(cm.metrics(SegClass::kBackground).precision));  // nothing predicted background
+  // Accumulating sums the matrices (pixel-weighted), not the per-frame ratios.
+  ConfusionMatrix second;
+  second.addFrame(pred, truth);
+  second.addFrame(pred, truth);
+  cm += second;
+  EXPECT_EQ(cm.total(), 12U);
+  EXPECT_DOUBLE_EQ(cm.metrics(SegClass::kTraversable).iou, 0.25);
+  EXPECT_DOUBLE_EQ(cm.pixelAccuracy(), 0.25);
+}
+
+}  // namespace
+}  // namespace ob::perception
