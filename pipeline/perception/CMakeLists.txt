@@ -14,11 +14,14 @@ target_sources(ob_pipeline PRIVATE
   image_cv.cpp
   image_io.cpp
   masked_depth.cpp
+  onnx_model_info.cpp
   oracle_segmenter.cpp
   pcd_io.cpp
   pose_buffer.cpp
   segmentation.cpp
   segmentation_dataset.cpp
-  segmentation_metrics.cpp)
+  segmentation_metrics.cpp
+  yolo_decode.cpp
+  yolo_segmenter.cpp)
 target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)
 target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
