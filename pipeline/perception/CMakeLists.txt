@@ -17,10 +17,12 @@ target_sources(ob_pipeline PRIVATE
   onnx_model_info.cpp
   oracle_segmenter.cpp
   pcd_io.cpp
+  perception_pipeline.cpp
   pose_buffer.cpp
   segmentation.cpp
   segmentation_dataset.cpp
   segmentation_metrics.cpp
+  segmenter_factory.cpp
   yolo_decode.cpp
   yolo_segmenter.cpp)
 target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)

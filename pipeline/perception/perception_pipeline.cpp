@@ -1,0 +1,321 @@
+#include "pipeline/perception/perception_pipeline.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "common/error.hpp"
+#include "pipeline/perception/depth_cloud.hpp"
+#include "pipeline/perception/masked_depth.hpp"
+#include "pipeline/perception/rigid_transform.hpp"
+
+namespace ob::perception {
+namespace {
+
+SensorMount readMount(const YamlParams& p, const std::string& key, const SensorMount& fallback) {
+  if (!p.has(key)) return fallback;
+  const std::vector<double> v = p.getList<double>(key, {});
+  if (v.size() != 6) p.fail(key, "[x, y, z, roll, pitch, yaw] ([m], [rad]), six numbers");
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+std::string normaliseTopic(std::string topic) {
+  while (!topic.empty() && topic.front() == '/') topic.erase(topic.begin());
+  return topic;
+}
+
+}  // namespace
+
+msgs::Pose SensorMount::pose() const {
+  msgs::Pose p;
+  p.position = {x, y, z};
+  p.orientation = msgs::Quaternion::fromRPY(roll, pitch, yaw);
+  return p;
+}
+
+msgs::Pose PerceptionConfig::cameraOpticalInBase() const {
+  msgs::Pose optical_in_link;
+  optical_in_link.orientation = opticalFromCameraLink();
+  return compose(camera_mount.pose(), optical_in_link);
+}
+
+PerceptionConfig PerceptionConfig::fromParams(const YamlParams& root, const std::string& base_dir) {
+  const YamlParams p = root.child("perception").child("ros__parameters");
+  PerceptionConfig c;
+  c.global_frame = p.get<std::string>("global_frame", c.global_frame);
+  c.robot_base_frame = p.get<std::string>("robot_base_frame", c.robot_base_frame);
+  c.sync_queue_size = p.getInRange<unsigned>("sync_queue_size", c.sync_queue_size, 1U, 10000U);
+  c.sync_slop = p.getInRange("sync_slop", c.sync_slop, 0.0, 3600.0);
+  c.sync_age_penalty = p.getInRange("sync_age_penalty", c.sync_age_penalty, 0.0, 100.0);
+  c.segmentation_rate = p.getInRange("segmentation_rate", c.segmentation_rate, 0.0, 1000.0);
+  c.segmenter = SegmenterConfig::fromParams(p, base_dir);
+  const YamlParams cloud = p.child("cloud");
+  c.min_range = cloud.getInRange("min_range", c.min_range, 0.0, 1000.0);
+  c.max_range = cloud.getInRange("max_range", c.max_range, 0.0, 1000.0);
+  c.voxel_size = cloud.getInRange("voxel_size", c.voxel_size, 0.0, 10.0);
+  c.traversable_topic = p.get<std::string>("traversable_topic", c.traversable_topic);
+  c.obstacle_topic = p.get<std::string>("obstacle_topic", c.obstacle_topic);
+  c.scan_topic = p.get<std::string>("scan_topic", c.scan_topic);
+  c.camera_mount = readMount(p, "camera_pose", c.camera_mount);
+  c.laser_mount = readMount(p, "laser_pose", c.laser_mount);
+  c.pose_buffer_length = p.getInRange("pose_buffer_length", c.pose_buffer_length, 0.01, 3600.0);
+  c.transform_queue_size = p.getInRange<unsigned>("transform_queue_size", c.transform_queue_size, 1U, 1000U);
+  if (c.max_range > 0.0 && c.max_range < c.min_range) p.fail("cloud", "max_range >= min_range");
+  if (c.traversable_topic.empty()) p.fail("traversable_topic", "a topic name");
+  for (const auto& key : p.unusedKeys())
+    spdlog::warn("{}:{}: {}: unknown perception parameter, ignored", p.file(), p.line(key), p.keyPath(key));
+  c.validate();
+  return c;
+}
+
+void PerceptionConfig::validate() const {
+  auto bad = [](const std::string& field, const std::string& expected) {
+    throw UserError("perception: " + field + ": expected " + expected);
+  };
+  if (sync_queue_size == 0) bad("sync_queue_size", ">= 1");
+  if (!(sync_slop >= 0.0)) bad("sync_slop", ">= 0 [s]");
+  if (!(sync_age_penalty >= 0.0)) bad("sync_age_penalty", ">= 0");
+  if (!(segmentation_rate >= 0.0)) bad("segmentation_rate", ">= 0 [Hz]");
+  if (!(min_range >= 0.0) || !(max_range >= 0.0)) bad("cloud.min_range/max_range", ">= 0 [m]");
+  if (!(voxel_size >= 0.0)) bad("cloud.voxel_size", ">= 0 [m]");
+  if (!(pose_buffer_length > 0.0)) bad("pose_buffer_length", "> 0 [s]");
+  if (traversable_topic.empty()) bad("traversable_topic", "a topic name");
+  if (transform_queue_size == 0) bad("transform_queue_size", ">= 1");
+}
+
+PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& config, std::unique_ptr<Segmenter> segmenter,
+                                       CostmapSink* sink)
+    : config_(config),
+      segmenter_(std::move(segmenter)),
+      sink_(sink),
+      poses_(config.pose_buffer_length, config.global_frame, config.robot_base_frame) {
+  config_.validate();
+  if (!segmenter_) throw std::invalid_argument("PerceptionPipeline: no segmenter");
+  config_.traversable_topic = normaliseTopic(config_.traversable_topic);
+  config_.obstacle_topic = normaliseTopic(config_.obstacle_topic);
+  config_.scan_topic = normaliseTopic(config_.scan_topic);
+  ApproximateTimeParams sync;
+  sync.queue_size = config_.sync_queue_size;
+  sync.age_penalty = config_.sync_age_penalty;
+  sync.max_interval =
+      config_.sync_slop > 0.0 ? msgs::Duration::fromSeconds(config_.sync_slop) : msgs::Duration::max();
+  if (segmenter_->needsLabels()) {
+    sync3_ = std::make_unique<ApproximateTimeSynchronizer<msgs::Image, msgs::Image, msgs::Image>>(sync);
+    sync3_->registerCallback([this](const ImageConstPtr& rgb, const ImageConstPtr& depth,
+                                    const ImageConstPtr& labels) { onSynced(rgb, depth, labels); });
+  } else {
+    sync2_ = std::make_unique<ApproximateTimeSynchronizer<msgs::Image, msgs::Image>>(sync);
+    sync2_->registerCallback(
+        [this](const ImageConstPtr& rgb, const ImageConstPtr& depth) { onSynced(rgb, depth, nullptr); });
+  }
+}
+
+std::unique_ptr<PerceptionPipeline> PerceptionPipeline::fromParams(const YamlParams& root,
+                                                                   const std::string& base_dir,
+                                                                   CostmapSink* sink, std::uint64_t seed) {
+  PerceptionConfig config = PerceptionConfig::fromParams(root, base_dir);
+  config.segmenter.oracle.seed = seed;
+  auto segmenter = makeSegmenter(config.segmenter);
+  return std::make_unique<PerceptionPipeline>(config, std::move(segmenter), sink);
+}
+
+PerceptionPipeline::~PerceptionPipeline() = default;
+
+void PerceptionPipeline::setCameraInfo(const msgs::CameraInfo& info) {
+  pinholeFromCameraInfo(info);  // a camera info without focal length is an error now, not later
+  camera_info_ = info;
+}
+
+void PerceptionPipeline::addOdometry(const msgs::Odometry& odom) { addPose(odom.header.stamp, odom.pose); }
+
+void PerceptionPipeline::addPose(msgs::Time stamp, const msgs::Pose& base_in_global) {
+  poses_.insert(stamp, base_in_global);
+  retryWaiting();
+}
+
+void PerceptionPipeline::addImage(ImageConstPtr rgb) {
+  if (sync3_) {
+    sync3_->add<0>(std::move(rgb));
+  } else {
+    sync2_->add<0>(std::move(rgb));
+  }
+}
+
+void PerceptionPipeline::addDepth(ImageConstPtr depth) {
+  if (sync3_) {
+    sync3_->add<1>(std::move(depth));
+  } else {
+    sync2_->add<1>(std::move(depth));
+  }
+}
+
+void PerceptionPipeline::addLabels(ImageConstPtr labels) {
+  if (sync3_) sync3_->add<2>(std::move(labels));
+}
+
+void PerceptionPipeline::addLaserScan(const msgs::LaserScan& scan) {
+  if (config_.scan_topic.empty() || sink_ == nullptr) return;
+  if (!forwardScan(scan)) {
+    scans_waiting_.push_back(scan);
+    if (scans_waiting_.size() > 4 * config_.transform_queue_size) {
+      scans_waiting_.pop_front();
+      ++stats_.dropped_transform_queue;
+    }
+  }
+}
+
+bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
+  const msgs::Time t = scan.header.stamp;
+  if (!poses_.canLookup(t)) {
+    if (!poses_.empty() && t < poses_.oldest()) {
+      ++stats_.dropped_no_pose;
+      return true;  // handled: dropped
+    }
+    return false;  // wait for odometry at this stamp
+  }
+  const msgs::Pose laser_in_global = compose(poses_.lookup(t), config_.laser_mount.pose());
+  msgs::TransformStamped tf;
+  tf.header.stamp = t;
+  tf.header.frame_id = config_.global_frame;
+  tf.child_frame_id = scan.header.frame_id;
+  tf.translation = laser_in_global.position;
+  tf.rotation = laser_in_global.orientation;
+  sink_->addLaserScan(config_.scan_topic, scan, tf);
+  ++stats_.scans;
+  return true;
+}
+
+void PerceptionPipeline::onSynced(const ImageConstPtr& rgb, const ImageConstPtr& depth,
+                                  const ImageConstPtr& labels) {
+  ++stats_.synced_sets;
+  const msgs::Time stamp = rgb->header.stamp;
+  if (config_.segmentation_rate > 0.0 && last_segmented_ &&
+      stamp - *last_segmented_ < msgs::Duration::fromSeconds(1.0 / config_.segmentation_rate)) {
+    ++stats_.skipped_by_rate;
+    return;
+  }
+  last_segmented_ = stamp;
+  placeAndQueue(processFrame(*rgb, *depth, labels.get(), false));
+}
+
+PerceptionFrame PerceptionPipeline::processFrame(const msgs::Image& rgb, const msgs::Image& depth,
+                                                 const msgs::Image* labels, bool place_in_global) {
+  if (!camera_info_)
+    throw UserError("perception: no camera info yet; expected setCameraInfo() before the first depth image");
+  PerceptionFrame frame;
+  frame.header = depth.header;
+  SegmenterInput input;
+  input.rgb = &rgb;
+  input.depth = segmenter_->usesDepth() ? &depth : nullptr;
+  input.labels = labels;
+  if (depth.width != rgb.width || depth.height != rgb.height)
+    throw UserError("perception: expected a depth image aligned with the " + std::to_string(rgb.width) + "x" +
+                    std::to_string(rgb.height) + " RGB image, got " + std::to_string(depth.width) + "x" +
+                    std::to_string(depth.height));
+  frame.segmentation = segmenter_->segment(input);
+  ++stats_.segmented;
+  frame.ready_time = depth.header.stamp + frame.segmentation.latency;
+  // The paper's rule: OR of the traversable instances, AND valid depth, the rest invalid.
+  frame.traversable_mask =
+      mergeInstanceMasks(rgb.width, rgb.height, frame.segmentation.instances, msgs::SegClass::kTraversable);
+  frame.masked_depth = maskDepth(depth, frame.traversable_mask);
+  frame.traversable_cloud =
+      cropRange(depthToPointCloud(frame.masked_depth, *camera_info_), config_.min_range, config_.max_range);
+  if (!config_.obstacle_topic.empty()) {
+    const msgs::Image obstacle_mask =
+        mergeInstanceMasks(rgb.width, rgb.height, frame.segmentation.instances, msgs::SegClass::kObstacle);
+    frame.obstacle_cloud = cropRange(depthToPointCloud(maskDepth(depth, obstacle_mask), *camera_info_),
+                                     config_.min_range, config_.max_range);
+  }
+  if (place_in_global && !place(frame))
+    throw ExtrapolationError("perception: no " + config_.global_frame + " pose at the frame's stamp " +
+                             std::to_string(frame.header.stamp.seconds()) + " s");
+  last_frame_ = frame;
+  return frame;
+}
+
+bool PerceptionPipeline::place(PerceptionFrame& frame) {
+  if (!poses_.canLookup(frame.header.stamp)) return false;
+  const msgs::Pose camera_in_global =
+      compose(poses_.lookup(frame.header.stamp), config_.cameraOpticalInBase());
+  frame.camera_origin = camera_in_global.position;
+  auto toGlobal = [&](const msgs::PointCloud& cloud) {
+    return voxelDownsample(transformCloud(cloud, camera_in_global, config_.global_frame), config_.voxel_size);
+  };
+  frame.traversable_cloud = toGlobal(frame.traversable_cloud);
+  frame.traversable_cloud.header.frame_id = config_.global_frame;
+  if (!config_.obstacle_topic.empty()) {
+    frame.obstacle_cloud = toGlobal(frame.obstacle_cloud);
+    frame.obstacle_cloud.header.frame_id = config_.global_frame;
+  }
+  frame.has_pose = true;
+  return true;
+}
+
+void PerceptionPipeline::placeAndQueue(PerceptionFrame frame) {
+  if (place(frame)) {
+    last_frame_ = frame;
+    ready_queue_.push_back(std::move(frame));
+    deliverReady();
+    return;
+  }
+  if (!poses_.empty() && frame.header.stamp < poses_.oldest()) {
+    ++stats_.dropped_no_pose;  // older than the buffer: it can never be placed
+    return;
+  }
+  // Wait for odometry at this stamp (as tf2_ros::MessageFilter does), in a bounded queue.
+  waiting_for_pose_.push_back(std::move(frame));
+  if (waiting_for_pose_.size() > config_.transform_queue_size) {
+    waiting_for_pose_.pop_front();
+    ++stats_.dropped_transform_queue;
+  }
+}
+
+void PerceptionPipeline::retryWaiting() {
+  std::deque<PerceptionFrame> still_waiting;
+  while (!waiting_for_pose_.empty()) {
+    PerceptionFrame frame = std::move(waiting_for_pose_.front());
+    waiting_for_pose_.pop_front();
+    if (place(frame)) {
+      last_frame_ = frame;
+      ready_queue_.push_back(std::move(frame));
+    } else if (!poses_.empty() && frame.header.stamp < poses_.oldest()) {
+      ++stats_.dropped_no_pose;
+    } else {
+      still_waiting.push_back(std::move(frame));
+    }
+  }
+  waiting_for_pose_ = std::move(still_waiting);
+  std::deque<msgs::LaserScan> scans;
+  scans.swap(scans_waiting_);
+  for (auto& scan : scans)
+    if (!forwardScan(scan)) scans_waiting_.push_back(std::move(scan));
+  deliverReady();
+}
+
+void PerceptionPipeline::spinUntil(msgs::Time now) {
+  if (now > now_) now_ = now;
+  deliverReady();
+}
+
+void PerceptionPipeline::deliverReady() {
+  while (!ready_queue_.empty()) {
+    PerceptionFrame& frame = ready_queue_.front();
+    // A result without latency is handed on at once; a delayed one when the clock reaches it.
+    if (frame.ready_time > frame.header.stamp && frame.ready_time > now_) break;
+    if (sink_ != nullptr) {
+      if (!frame.traversable_cloud.empty()) {
+        sink_->addPointCloud(config_.traversable_topic, frame.traversable_cloud, frame.camera_origin);
+        ++stats_.traversable_clouds;
+        stats_.traversable_points += frame.traversable_cloud.size();
+      } else {
+        ++stats_.empty_masks;  // the paper's node publishes nothing without detections
+      }
+      if (!config_.obstacle_topic.empty()) {
+        sink_->addPointCloud(config_.obstacle_topic, frame.obstacle_cloud, frame.camera_origin);
+        ++stats_.obstacle_clouds;
+      }
+    }
+    ready_queue_.pop_front();
+  }
+}
+
+}  // namespace ob::perception

@@ -1,0 +1,184 @@
+#pragma once
+// The paper's production pipeline without ROS: RGB and depth are synchronised (ApproximateTime),
+// RGB is segmented, the OR-merged traversable mask is ANDed with valid depth, the masked depth
+// becomes a cloud (depth_image_proc), which is placed in the odom frame where the camera was at
+// the image stamp (pose buffer) and handed to the costmap's traversability layer by topic; the
+// obstacle-class cloud and the LiDAR scans go to the obstacle/voxel layers when configured. The
+// costmap applies its plugins in the order of its params (voxel, traversability, inflation).
+//
+//   auto params = ob::YamlParams::loadFile("nav2_params.yaml");
+//   auto pipeline = PerceptionPipeline::fromParams(params, "params/dir", &sink, seed);
+//   pipeline->setCameraInfo(info);
+//   // each sensor tick, in any order:
+//   pipeline->addOdometry(odom);
+//   pipeline->addImage(rgb);  pipeline->addDepth(depth);  pipeline->addLabels(labels);
+//   pipeline->addLaserScan(scan);
+//   pipeline->spinUntil(now);  // hands over results whose (simulated) latency has passed
+//
+// Single-threaded and deterministic: same messages + seed = same clouds.
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/yaml_params.hpp"
+#include "pipeline/msgs/geometry.hpp"
+#include "pipeline/msgs/image.hpp"
+#include "pipeline/msgs/laser_scan.hpp"
+#include "pipeline/msgs/point_cloud.hpp"
+#include "pipeline/perception/pose_buffer.hpp"
+#include "pipeline/perception/segmentation.hpp"
+#include "pipeline/perception/segmenter_factory.hpp"
+#include "pipeline/perception/synchronizer.hpp"
+
+namespace ob::perception {
+
+using ImageConstPtr = std::shared_ptr<const msgs::Image>;
+
+//! Where the pipeline's output goes: the sensor input of a costmap::CostmapStack, routed by
+//! topic (costmap_stack_sink.hpp adapts a CostmapStack). Clouds are in the global frame.
+class CostmapSink {
+ public:
+  virtual ~CostmapSink() = default;
+  virtual void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+                             const msgs::Point& sensor_origin_in_global) = 0;
+  virtual void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+                            const msgs::TransformStamped& laser_in_global) = 0;
+};
+
+//! A sensor's mounting on the robot: the pose of its frame in base_link, as x y z [m] and roll
+//! pitch yaw [rad] (REP 103: x forward, y left, z up).
+struct SensorMount {
+  double x = 0.0, y = 0.0, z = 0.0;           // [m], base_link
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;  // [rad]
+  msgs::Pose pose() const;
+};
+
+//! The `perception: ros__parameters:` section of the params file (docs/perception.md).
+struct PerceptionConfig {
+  std::string global_frame = "odom";  // frame of the clouds handed on
+  std::string robot_base_frame = "base_link";
+  // Sync (message_filters ApproximateTimeSynchronizer).
+  std::uint32_t sync_queue_size = 10;  // messages per topic
+  double sync_slop = 0.1;              // [s] largest stamp spread of a set (the paper's 0.1 s); 0 = unbounded
+  double sync_age_penalty = 0.1;
+  //! [Hz] synchronised sets are segmented at most this often (the paper's node: 2 Hz); 0 = all.
+  double segmentation_rate = 0.0;
+  SegmenterConfig segmenter;
+  // Cloud (after depth_image_proc).
+  double min_range = 0.0;   // [m] points closer to the camera are dropped
+  double max_range = 0.0;   // [m] points farther are dropped; 0 = no cap
+  double voxel_size = 0.0;  // [m] VoxelGrid leaf in the global frame; 0 = off (the paper's raw cloud)
+  // Outputs, by topic (the costmap's observation sources subscribe to them).
+  std::string traversable_topic = "traversable_cloud";
+  std::string obstacle_topic;       // empty: no obstacle-class cloud
+  std::string scan_topic = "scan";  // the LiDAR scans are forwarded under it; empty: not forwarded
+  //! camera_link in base_link [x y z roll pitch yaw]; the optical frame (z forward, x right,
+  //! y down) is derived from it, as camera drivers publish it.
+  SensorMount camera_mount{0.3, 0.0, 0.5, 0.0, 0.0, 0.0};
+  SensorMount laser_mount{0.35, 0.0, 0.45, 0.0, 0.0, 0.0};  // laser frame in base_link
+  double pose_buffer_length = 10.0;                         // [s] of odometry kept (tf2's default buffer)
+  std::uint32_t transform_queue_size = 5;                   // frames waiting for a pose at their stamp
+
+  //! Reads `perception: ros__parameters:` of a params file; absent keys keep their defaults,
+  //! wrong ones are UserErrors `FILE:LINE: KEY: expected ...`. `base_dir` resolves `model`.
+  static PerceptionConfig fromParams(const YamlParams& root, const std::string& base_dir);
+  void validate() const;
+  //! Pose of the camera's optical frame in base_link.
+  msgs::Pose cameraOpticalInBase() const;
+};
+
+//! Counters of what happened to the frames (for reports and tests).
+struct PerceptionStats {
+  std::uint64_t synced_sets = 0;              // RGB/depth(/labels) sets the synchroniser published
+  std::uint64_t skipped_by_rate = 0;          // sets not segmented because of segmentation_rate
+  std::uint64_t segmented = 0;                // segmenter calls
+  std::uint64_t dropped_no_pose = 0;          // frames or scans whose stamp fell out of the pose buffer
+  std::uint64_t dropped_transform_queue = 0;  // frames dropped while waiting for a pose
+  std::uint64_t traversable_clouds = 0;       // clouds handed to the traversable topic
+  std::uint64_t obstacle_clouds = 0;
+  std::uint64_t scans = 0;               // scans forwarded
+  std::uint64_t empty_masks = 0;         // segmented frames without traversable pixels (nothing published)
+  std::uint64_t traversable_points = 0;  // points handed on, in total
+};
+
+//! Everything one segmented frame produced (kept for the last frame, for debugging and the CLI).
+struct PerceptionFrame {
+  msgs::Header header;  // the depth image's
+  Segmentation segmentation;
+  msgs::Image traversable_mask;        // 8UC1 0/255, OR of the traversable instances
+  msgs::Image masked_depth;            // depth where traversable and valid, invalid elsewhere
+  msgs::PointCloud traversable_cloud;  // global frame, after range cap and voxel filter
+  msgs::PointCloud obstacle_cloud;     // global frame (empty unless obstacle_topic is set)
+  msgs::Point camera_origin;           // [m] optical centre in the global frame at the stamp
+  msgs::Time ready_time;               // stamp + the segmenter's latency
+  bool has_pose = false;               // false while waiting for odometry at the stamp
+};
+
+class PerceptionPipeline {
+ public:
+  //! `sink` may be null (results are then only kept in lastFrame()); it must outlive the pipeline.
+  PerceptionPipeline(const PerceptionConfig& config, std::unique_ptr<Segmenter> segmenter, CostmapSink* sink);
+  //! Reads the config (PerceptionConfig::fromParams), builds its segmenter; `seed` is the oracle's.
+  static std::unique_ptr<PerceptionPipeline> fromParams(const YamlParams& root, const std::string& base_dir,
+                                                        CostmapSink* sink, std::uint64_t seed);
+  // The synchroniser's callbacks point at this object: neither copyable nor movable.
+  PerceptionPipeline(const PerceptionPipeline&) = delete;
+  PerceptionPipeline& operator=(const PerceptionPipeline&) = delete;
+  ~PerceptionPipeline();
+
+  void setCameraInfo(const msgs::CameraInfo& info);
+  //! Pose of base_link in the global frame; frames and scans waiting for it are retried.
+  void addOdometry(const msgs::Odometry& odom);
+  void addPose(msgs::Time stamp, const msgs::Pose& base_in_global);
+
+  void addImage(ImageConstPtr rgb);
+  void addDepth(ImageConstPtr depth);
+  //! Ground-truth labels (8UC1 msgs::Label), only used (and only synchronised) for the oracle.
+  void addLabels(ImageConstPtr labels);
+  void addLaserScan(const msgs::LaserScan& scan);
+
+  //! Hands every result whose ready time (stamp + latency) is <= now to the sink.
+  void spinUntil(msgs::Time now);
+
+  //! Segments one already synchronised frame and returns what it produced, without the sync,
+  //! the rate gate or the sink (the `segment` command, tests, benchmarks). Throws
+  //! ExtrapolationError when `place_in_global` and no pose is known at the stamp.
+  PerceptionFrame processFrame(const msgs::Image& rgb, const msgs::Image& depth, const msgs::Image* labels,
+                               bool place_in_global);
+
+  const PerceptionConfig& config() const { return config_; }
+  const PerceptionStats& stats() const { return stats_; }
+  const Segmenter& segmenter() const { return *segmenter_; }
+  const PoseBuffer& poseBuffer() const { return poses_; }
+  //! The last segmented frame, if any.
+  const std::optional<PerceptionFrame>& lastFrame() const { return last_frame_; }
+
+ private:
+  void onSynced(const ImageConstPtr& rgb, const ImageConstPtr& depth, const ImageConstPtr& labels);
+  void placeAndQueue(PerceptionFrame frame);
+  bool place(PerceptionFrame& frame);
+  void retryWaiting();
+  void deliverReady();
+  bool forwardScan(const msgs::LaserScan& scan);
+
+  PerceptionConfig config_;
+  std::unique_ptr<Segmenter> segmenter_;
+  CostmapSink* sink_;
+  std::optional<msgs::CameraInfo> camera_info_;
+  PoseBuffer poses_;
+  std::unique_ptr<ApproximateTimeSynchronizer<msgs::Image, msgs::Image>> sync2_;
+  std::unique_ptr<ApproximateTimeSynchronizer<msgs::Image, msgs::Image, msgs::Image>> sync3_;
+  std::optional<msgs::Time> last_segmented_;
+  std::deque<PerceptionFrame> waiting_for_pose_;
+  std::deque<msgs::LaserScan> scans_waiting_;
+  std::deque<PerceptionFrame> ready_queue_;  // placed, waiting for their ready time
+  msgs::Time now_;
+  std::optional<PerceptionFrame> last_frame_;
+  PerceptionStats stats_;
+};
+
+}  // namespace ob::perception

@@ -1,0 +1,314 @@
+// PerceptionPipeline: params, sync and rate gate, waiting for odometry, simulated latency, scans,
+// and end to end: a frame with a patch of grass in front of the robot gives a traversable cloud
+// whose costmap cells are exactly the grass cells.
+#include "pipeline/perception/perception_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "common/error.hpp"
+#include "pipeline/perception/rigid_transform.hpp"
+#include "tests/pipeline/perception/synthetic_scene.hpp"
+#include "tests/support/ascii_costmap.hpp"
+
+namespace ob::perception {
+namespace {
+
+using msgs::Time;
+
+struct RecordingSink : CostmapSink {
+  struct Cloud {
+    std::string topic;
+    msgs::PointCloud cloud;
+    msgs::Point origin;
+  };
+  std::vector<Cloud> clouds;
+  std::vector<std::pair<std::string, msgs::TransformStamped>> scans;
+  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+                     const msgs::Point& origin) override {
+    clouds.push_back({topic, cloud, origin});
+  }
+  void addLaserScan(const std::string& topic, const msgs::LaserScan&,
+                    const msgs::TransformStamped& tf) override {
+    scans.push_back({topic, tf});
+  }
+};
+
+ImageConstPtr share(msgs::Image im, Time stamp) {
+  im.header.stamp = stamp;
+  return std::make_shared<const msgs::Image>(std::move(im));
+}
+
+msgs::Pose pose2d(double x, double y, double yaw) {
+  msgs::Pose p;
+  p.position = {x, y, 0.0};
+  p.orientation = msgs::Quaternion::fromYaw(yaw);
+  return p;
+}
+
+PerceptionConfig oracleConfig() {
+  PerceptionConfig c;
+  c.segmenter.backend = "oracle";
+  return c;
+}
+
+std::unique_ptr<PerceptionPipeline> oraclePipeline(const PerceptionConfig& c, CostmapSink* sink) {
+  return std::make_unique<PerceptionPipeline>(c, makeSegmenter(c.segmenter), sink);
+}
+
+TEST(PerceptionConfig, ReadsItsSectionWithDefaultsAndClearErrors) {
+  const auto root = YamlParams::fromString(R"(
+perception:
+  ros__parameters:
+    sync_slop: 0.05
+    segmentation_rate: 2.0
+    segmenter: oracle
+    oracle: {miss_rate: 0.2, latency: 0.1}
+    cloud: {max_range: 6.0, voxel_size: 0.05}
+    traversable_topic: /traversable_cloud
+    obstacle_topic: obstacle_cloud
+    camera_pose: [0.3, 0.0, 0.6, 0.0, 0.25, 0.0]
+)",
+                                           "nav2_params.yaml");
+  const PerceptionConfig c = PerceptionConfig::fromParams(root, "/params");
+  EXPECT_DOUBLE_EQ(c.sync_slop, 0.05);
+  EXPECT_EQ(c.sync_queue_size, 10U);  // default
+  EXPECT_DOUBLE_EQ(c.segmentation_rate, 2.0);
+  EXPECT_DOUBLE_EQ(c.segmenter.oracle.miss_rate, 0.2);
+  EXPECT_DOUBLE_EQ(c.max_range, 6.0);
+  EXPECT_DOUBLE_EQ(c.camera_mount.z, 0.6);
+  EXPECT_DOUBLE_EQ(c.camera_mount.pitch, 0.25);
+  // No section at all: every default.
+  EXPECT_EQ(PerceptionConfig::fromParams(YamlParams::fromString("local_costmap: {}\n"), "").traversable_topic,
+            "traversable_cloud");
+
+  auto expectError = [](const std::string& yaml, const std::string& needle) {
+    try {
+      PerceptionConfig::fromParams(YamlParams::fromString(yaml, "p.yaml"), "/params");
+      FAIL() << yaml;
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("perception:\n  ros__parameters:\n    segmenter: cnn\n",
+              "p.yaml:3: perception.ros__parameters.segmenter: expected one of");
+  expectError("perception:\n  ros__parameters:\n    sync_slop: -1\n",
+              "p.yaml:3: perception.ros__parameters.sync_slop");
+  expectError("perception:\n  ros__parameters:\n    camera_pose: [1, 2]\n",
+              "camera_pose: expected [x, y, z, roll, pitch, yaw]");
+  expectError("perception:\n  ros__parameters:\n    segmenter: forest\n", "model: expected a model file");
+  expectError("perception:\n  ros__parameters:\n    oracle: {miss_rate: 3}\n", "miss_rate");
+  // A relative model path is relative to the params file's folder.
+  const auto yolo = YamlParams::fromString(
+      "perception:\n  ros__parameters:\n    segmenter: yolov8-onnx\n    model: models/yolo.onnx\n", "p.yaml");
+  EXPECT_EQ(PerceptionConfig::fromParams(yolo, "/params").segmenter.model, "/params/models/yolo.onnx");
+}
+
+TEST(PerceptionPipeline, SynchronisesRgbDepthLabelsAndGatesTheRate) {
+  PerceptionConfig c = oracleConfig();
+  c.segmentation_rate = 2.0;  // the paper's node
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  const auto frame = test::makeSyntheticFrame({}, 1);
+  p->setCameraInfo(frame.camera_info);
+  for (int k = 0; k <= 50; ++k) p->addPose(Time::fromSeconds(0.1 * k), pose2d(0.1 * k, 0, 0));
+  // 10 Hz RGB; depth 20 ms later; labels with the RGB stamp.
+  for (int k = 0; k < 40; ++k) {
+    const Time t = Time::fromSeconds(0.1 * k);
+    p->addImage(share(frame.rgb, t));
+    p->addLabels(share(frame.labels, t));
+    p->addDepth(share(frame.depth, t + msgs::Duration::fromSeconds(0.02)));
+  }
+  // Each set is published once the next RGB proves it optimal: 39 of 40.
+  EXPECT_EQ(p->stats().synced_sets, 39U);
+  // At 2 Hz: the sets at 0, 0.5, ..., 3.5 s.
+  EXPECT_EQ(p->stats().segmented, 8U);
+  EXPECT_EQ(p->stats().skipped_by_rate, 31U);
+  EXPECT_EQ(sink.clouds.size(), 8U);
+  for (const auto& cloud : sink.clouds) {
+    EXPECT_EQ(cloud.topic, "traversable_cloud");
+    EXPECT_EQ(cloud.cloud.header.frame_id, "odom");
+    EXPECT_FALSE(cloud.cloud.empty());
+  }
+}
+
+TEST(PerceptionPipeline, MissingCameraInfoIsAClearError) {
+  auto p = oraclePipeline(oracleConfig(), nullptr);
+  const auto frame = test::makeSyntheticFrame({}, 1);
+  try {
+    p->processFrame(frame.rgb, frame.depth, &frame.labels, false);
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("no camera info"), std::string::npos) << e.what();
+  }
+  const msgs::CameraInfo uncalibrated = test::makeSyntheticFrame({}, 1).camera_info;
+  msgs::CameraInfo no_focal = uncalibrated;
+  std::fill(std::begin(no_focal.k), std::end(no_focal.k), 0.0);
+  std::fill(std::begin(no_focal.p), std::end(no_focal.p), 0.0);
+  EXPECT_THROW(p->setCameraInfo(no_focal), UserError);  // no focal length
+  msgs::CameraInfo other = frame.camera_info;
+  other.width = 640;
+  p->setCameraInfo(other);
+  EXPECT_THROW(p->processFrame(frame.rgb, frame.depth, &frame.labels, false), UserError);  // wrong size
+}
+
+TEST(PerceptionPipeline, FramesWaitForOdometryAtTheirStampAndOldOnesAreDropped) {
+  RecordingSink sink;
+  auto p = oraclePipeline(oracleConfig(), &sink);
+  const auto frame = test::makeSyntheticFrame({}, 1);
+  p->setCameraInfo(frame.camera_info);
+  p->addPose(Time::fromSeconds(0.0), pose2d(0, 0, 0));
+  const Time t = Time::fromSeconds(0.5);
+  p->addImage(share(frame.rgb, t));
+  p->addLabels(share(frame.labels, t));
+  p->addDepth(share(frame.depth, t));
+  // Exact stamps on every topic: published at once, but the pose at 0.5 s is not known yet.
+  EXPECT_EQ(p->stats().segmented, 1U);
+  EXPECT_TRUE(sink.clouds.empty());
+  p->addPose(Time::fromSeconds(1.0), pose2d(1.0, 0, 0));
+  ASSERT_EQ(sink.clouds.size(), 1U);
+  // The camera was half way (the pose interpolated at the image stamp).
+  EXPECT_NEAR(sink.clouds[0].origin.x, 0.5 + 0.3, 1e-9);
+  EXPECT_NEAR(sink.clouds[0].origin.z, 0.5, 1e-9);
+  // A frame older than the pose buffer can never be placed: dropped and counted.
+  for (int k = 2; k <= 120; ++k) p->addPose(Time::fromSeconds(0.1 * k), pose2d(0.1 * k, 0, 0));
+  const Time old = Time::fromSeconds(0.2);
+  p->addImage(share(frame.rgb, old));
+  p->addLabels(share(frame.labels, old));
+  p->addDepth(share(frame.depth, old));
+  EXPECT_EQ(p->stats().dropped_no_pose, 1U);
+  EXPECT_EQ(sink.clouds.size(), 1U);
+}
+
+TEST(PerceptionPipeline, OracleLatencyDelaysTheResult) {
+  PerceptionConfig c = oracleConfig();
+  c.segmenter.oracle.latency = 0.3;
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  const auto frame = test::makeSyntheticFrame({}, 1);
+  p->setCameraInfo(frame.camera_info);
+  p->addPose(Time::fromSeconds(0.0), pose2d(0, 0, 0));
+  p->addPose(Time::fromSeconds(2.0), pose2d(2, 0, 0));
+  const Time t = Time::fromSeconds(1.0);
+  p->addImage(share(frame.rgb, t));
+  p->addLabels(share(frame.labels, t));
+  p->addDepth(share(frame.depth, t));
+  p->spinUntil(Time::fromSeconds(1.29));
+  EXPECT_TRUE(sink.clouds.empty());
+  p->spinUntil(Time::fromSeconds(1.3));
+  EXPECT_EQ(sink.clouds.size(), 1U);
+  // Placed where the camera was at the image stamp, not at delivery.
+  EXPECT_NEAR(sink.clouds[0].origin.x, 1.0 + 0.3, 1e-9);
+}
+
+TEST(PerceptionPipeline, ForwardsScansWithTheLaserPoseAtTheirStamp) {
+  PerceptionConfig c = oracleConfig();
+  c.laser_mount = {0.4, 0.0, 0.3, 0.0, 0.0, 0.0};
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  msgs::LaserScan scan;
+  scan.header.stamp = Time::fromSeconds(1.5);
+  scan.header.frame_id = "laser";
+  p->addLaserScan(scan);  // no pose yet: waits
+  EXPECT_TRUE(sink.scans.empty());
+  p->addPose(Time::fromSeconds(1.0), pose2d(0, 0, M_PI / 2));
+  p->addPose(Time::fromSeconds(2.0), pose2d(0, 2, M_PI / 2));
+  ASSERT_EQ(sink.scans.size(), 1U);
+  EXPECT_EQ(sink.scans[0].first, "scan");
+  const auto& tf = sink.scans[0].second;
+  EXPECT_EQ(tf.header.frame_id, "odom");
+  EXPECT_EQ(tf.child_frame_id, "laser");
+  EXPECT_NEAR(tf.translation.x, 0.0, 1e-9);  // 0.4 m ahead of a robot facing +y
+  EXPECT_NEAR(tf.translation.y, 1.0 + 0.4, 1e-9);
+  EXPECT_NEAR(tf.translation.z, 0.3, 1e-9);
+}
+
+// ---- End to end -------------------------------------------------------------------------------
+
+//! A camera frame of flat ground with a rectangle of grass, rendered from the exact geometry:
+//! robot at `base_in_odom`, camera as mounted in `config`. Grass pixels are those whose ground
+//! point lies inside `grass` shrunk by 1 cm (so that no point sits on a cell edge); `grass_cells`
+//! receives the costmap cells (resolution `res`, origin 0) those points fall in.
+struct GroundFrame {
+  test::SyntheticFrame frame;
+  std::set<std::pair<int, int>> grass_cells;
+};
+
+GroundFrame renderGround(const PerceptionConfig& config, const msgs::Pose& base_in_odom, double gx0,
+                         double gy0, double gx1, double gy1, double res) {
+  GroundFrame g;
+  const std::uint32_t w = 160, h = 100;
+  g.frame = test::makeSyntheticFrame({w, h}, 7);  // for its camera info and image sizes
+  auto& f = g.frame;
+  const msgs::Pose cam = compose(base_in_odom, config.cameraOpticalInBase());
+  const double fx = f.camera_info.fx(), cx = f.camera_info.cx(), cy = f.camera_info.cy();
+  for (std::uint32_t v = 0; v < h; ++v) {
+    for (std::uint32_t u = 0; u < w; ++u) {
+      // Ray through the pixel in the optical frame, to odom.
+      const msgs::Vector3 dir = rotate(cam.orientation, {(u - cx) / fx, (v - cy) / fx, 1.0});
+      std::uint16_t depth_mm = 0;
+      auto label = msgs::Label::kSky;
+      if (dir.z < -1e-6) {
+        const double s = -cam.position.z / dir.z;  // ray parameter to z = 0; the optical z of the point is s
+        const double px = cam.position.x + s * dir.x, py = cam.position.y + s * dir.y;
+        if (s < 30.0) {
+          depth_mm = static_cast<std::uint16_t>(std::lround(s * 1000.0));
+          const double margin = 0.01;
+          const bool grass = px > gx0 + margin && px < gx1 - margin && py > gy0 + margin && py < gy1 - margin;
+          label = grass ? msgs::Label::kGrass : msgs::Label::kGround;
+          if (grass)
+            g.grass_cells.insert(
+                {static_cast<int>(std::floor(px / res)), static_cast<int>(std::floor(py / res))});
+        }
+      }
+      f.depth.row<std::uint16_t>(v)[u] = depth_mm;
+      f.labels.row<std::uint8_t>(v)[u] = static_cast<std::uint8_t>(label);
+    }
+  }
+  return g;
+}
+
+TEST(PerceptionPipelineEndToEnd, GrassInFrontOfTheRobotMapsToExactlyTheGrassCells) {
+  PerceptionConfig c = oracleConfig();
+  c.camera_mount = {0.3, 0.0, 0.6, 0.0, 0.35, 0.0};  // pitched down 20 deg
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  const double res = 0.1;
+  const msgs::Pose base = pose2d(1.0, 2.0, 0.3);
+  // Grass 1.5..2.5 m ahead, 0.6 m to either side (in odom, as seen from that pose), cell-aligned.
+  const GroundFrame g = renderGround(c, base, 2.2, 2.0, 3.2, 3.0, res);
+  ASSERT_GT(g.grass_cells.size(), 20U);
+  p->setCameraInfo(g.frame.camera_info);
+  p->addPose(Time::fromSeconds(0.0), base);
+  p->addPose(Time::fromSeconds(2.0), base);
+  const Time t = Time::fromSeconds(1.0);
+  p->addImage(share(g.frame.rgb, t));
+  p->addLabels(share(g.frame.labels, t));
+  p->addDepth(share(g.frame.depth, t));
+  ASSERT_EQ(sink.clouds.size(), 1U);
+  // Every point on the ground, and the set of cells the cloud covers is the grass set.
+  std::set<std::pair<int, int>> cloud_cells;
+  for (const auto& pt : sink.clouds[0].cloud.points) {
+    EXPECT_NEAR(pt.z, 0.0, 0.01);
+    cloud_cells.insert({static_cast<int>(std::floor(pt.x / res)), static_cast<int>(std::floor(pt.y / res))});
+  }
+  auto draw = [](const std::set<std::pair<int, int>>& cells) {
+    costmap::Costmap2D map(40, 40, 0.1, 0.0, 0.0, costmap::LETHAL_OBSTACLE);
+    for (const auto& [x, y] : cells)
+      if (x >= 0 && y >= 0 && x < 40 && y < 40)
+        map.setCost(static_cast<unsigned>(x), static_cast<unsigned>(y), 0);
+    return test::toAscii(map);
+  };
+  EXPECT_EQ(cloud_cells, g.grass_cells) << "cells of the cloud ('.'):\n"
+                                        << draw(cloud_cells) << "grass cells ('.'):\n"
+                                        << draw(g.grass_cells);
+  // The camera origin handed on is the optical centre in odom.
+  const msgs::Pose cam = compose(base, c.cameraOpticalInBase());
+  EXPECT_NEAR(sink.clouds[0].origin.x, cam.position.x, 1e-9);
+  EXPECT_NEAR(sink.clouds[0].origin.z, 0.6, 1e-9);
+}
+
+}  // namespace
+}  // namespace ob::perception
