@@ -3,6 +3,7 @@
 ob_add_library(ob_runner
   SOURCES
     cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp
+    cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp
     report/stats.cpp
     results.cpp scenario.cpp suite.cpp
   PUBLIC_LIBS ob_pipeline ob_common spdlog::spdlog

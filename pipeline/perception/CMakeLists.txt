@@ -16,6 +16,7 @@ target_sources(ob_pipeline PRIVATE
   masked_depth.cpp
   onnx_model_info.cpp
   oracle_segmenter.cpp
+  overlay.cpp
   pcd_io.cpp
   perception_pipeline.cpp
   pose_buffer.cpp

@@ -16,11 +16,14 @@ namespace {
 constexpr bool kOpenCvParsesUltralytics = CV_VERSION_MAJOR > 4 ||
                                           (CV_VERSION_MAJOR == 4 && CV_VERSION_MINOR >= 7);
 
-//! OpenCV's multi-line error text as one line.
+//! OpenCV's multi-line error text ("> " quoted lines of nested errors) as one line.
 std::string oneLine(const std::string& s) {
   std::string out;
   bool space = false;
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool line_start = i == 0 || s[i - 1] == '\n';
+    if (c == '>' && line_start) continue;
     if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
       space = !out.empty();
       continue;

@@ -7,6 +7,8 @@ namespace ob::cli {
 void registerAllCommands(CommandRegistry& registry) {
   addSuiteCommand(registry);
   addMergeCommand(registry);
+  addSegmentCommand(registry);
+  addTrainSegmenterCommand(registry);
 }
 
 }  // namespace ob::cli

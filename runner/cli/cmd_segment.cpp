@@ -1,0 +1,186 @@
+// orchard-bench segment: runs a segmenter over a folder of images, writes mask overlays (like the
+// paper's figures) and, when ground-truth labels are there, a metrics JSON.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/yaml_params.hpp"
+#include "pipeline/perception/image_io.hpp"
+#include "pipeline/perception/overlay.hpp"
+#include "pipeline/perception/segmentation_dataset.hpp"
+#include "pipeline/perception/segmenter_factory.hpp"
+#include "runner/cli/commands.hpp"
+#include "runner/cli/segmentation_report.hpp"
+
+namespace ob::cli {
+namespace {
+namespace fs = std::filesystem;
+using namespace ob::perception;
+
+struct SegmentOptions {
+  std::string backend;
+  std::string model;
+  std::string images;
+  std::string labels;
+  std::string depth;
+  std::string out;
+  std::string params;
+  std::uint64_t seed = 0;
+  std::optional<float> confidence;
+  std::optional<float> iou;
+};
+
+//! Where a dataset keeps the other files of images/<split>: (root, split), or nothing when
+//! `images` is not laid out that way.
+std::optional<std::pair<fs::path, std::string>> datasetLayout(const fs::path& images) {
+  const fs::path dir = fs::absolute(images).lexically_normal();
+  const fs::path split = dir.filename().empty() ? dir.parent_path().filename() : dir.filename();
+  const fs::path parent = dir.filename().empty() ? dir.parent_path().parent_path() : dir.parent_path();
+  if (parent.filename() != "images") return std::nullopt;
+  return std::make_pair(parent.parent_path(), split.string());
+}
+
+std::vector<std::string> imageStems(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw UserError(dir.string() + ": expected a folder of images, found none");
+  std::vector<std::string> stems;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg"))
+      stems.push_back(e.path().stem().string());
+  }
+  std::sort(stems.begin(), stems.end());
+  if (stems.empty()) throw UserError(dir.string() + ": expected PNG or JPEG images, found none");
+  return stems;
+}
+
+fs::path imagePath(const fs::path& dir, const std::string& stem) {
+  for (const char* ext : {".png", ".jpg", ".jpeg"})
+    if (fs::exists(dir / (stem + ext))) return dir / (stem + ext);
+  return dir / (stem + ".png");
+}
+
+int runSegment(const SegmentOptions& o) {
+  const fs::path images(o.images);
+  const std::vector<std::string> stems = imageStems(images);
+
+  // Ground truth and depth: the given folders, else the dataset's own (masks/, labels/, depth/).
+  fs::path labels_dir = o.labels, depth_dir = o.depth;
+  std::optional<DatasetInfo> dataset;
+  std::string split;
+  if (const auto layout = datasetLayout(images)) {
+    const auto& [root, s] = *layout;
+    split = s;
+    if (labels_dir.empty() && fs::is_directory(root / "masks" / split)) labels_dir = root / "masks" / split;
+    if (depth_dir.empty() && fs::is_directory(root / "depth" / split)) depth_dir = root / "depth" / split;
+    if (fs::exists(root / "data.yaml")) dataset = readDatasetInfo(root.string());
+  }
+
+  SegmenterConfig config;
+  if (!o.params.empty()) {
+    const YamlParams root = YamlParams::loadFile(o.params);
+    config = SegmenterConfig::fromParams(root.child("perception").child("ros__parameters"),
+                                         fs::path(o.params).parent_path().string());
+  }
+  config.backend = o.backend;
+  if (!o.model.empty()) config.model = o.model;
+  config.oracle.seed = o.seed;
+  if (o.confidence) config.yolo.decode.confidence = *o.confidence;
+  if (o.iou) config.yolo.decode.iou = *o.iou;
+  std::unique_ptr<Segmenter> segmenter = makeSegmenter(config);
+  const bool have_truth = !labels_dir.empty() || (dataset && !split.empty());
+  if (segmenter->needsLabels() && labels_dir.empty())
+    throw UserError(
+        "segment: the oracle segmenter degrades ground-truth labels; expected --labels DIR (8-bit "
+        "label-id PNGs) or a dataset's masks/ folder, got none");
+  if (segmenter->usesDepth() && depth_dir.empty())
+    throw UserError(
+        "segment: the " + segmenter->name() +
+        " model uses depth; expected --depth DIR (16-bit PNGs [mm]) or a dataset's depth/ folder");
+
+  fs::create_directories(o.out);
+  ConfusionMatrix total;
+  nlohmann::json frames = nlohmann::json::array();
+  double total_ms = 0.0;
+  for (std::size_t k = 0; k < stems.size(); ++k) {
+    const std::string& stem = stems[k];
+    msgs::Image rgb = readImage(imagePath(images, stem).string(), ImageKind::kColour);
+    // Files carry no stamps: frame k is at k * 0.1 s (the oracle draws per stamp).
+    rgb.header.stamp = msgs::Time::fromNanoseconds(static_cast<std::int64_t>(k) * 100'000'000);
+    std::optional<msgs::Image> label_ids, depth;
+    msgs::Image truth_classes;
+    if (!labels_dir.empty()) {
+      label_ids = readImage((labels_dir / (stem + ".png")).string(), ImageKind::kLabels);
+      truth_classes = segClassesOfLabels(*label_ids);
+    } else if (dataset) {
+      truth_classes = loadDatasetFrame(*dataset, split, stem).classes;
+    }
+    if (!depth_dir.empty() && fs::exists(depth_dir / (stem + ".png")))
+      depth = readImage((depth_dir / (stem + ".png")).string(), ImageKind::kDepth);
+    SegmenterInput input;
+    input.rgb = &rgb;
+    input.depth = depth ? &*depth : nullptr;
+    input.labels = label_ids ? &*label_ids : nullptr;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Segmentation seg = segmenter->segment(input);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms += ms;
+    writePng((fs::path(o.out) / (stem + "_overlay.png")).string(), renderOverlay(rgb, seg));
+    writePng((fs::path(o.out) / (stem + "_classes.png")).string(), seg.classes);
+    nlohmann::json f = {{"image", stem}, {"segment_ms", ms}, {"instances", seg.instances.size()}};
+    if (have_truth) {
+      ConfusionMatrix cm;
+      cm.addFrameClasses(seg.classes, truth_classes);
+      total += cm;
+      f["metrics"] = metricsJson(cm);
+    }
+    frames.push_back(f);
+  }
+  std::cout << "segment: " << stems.size() << " images with '" << segmenter->name() << "', mean "
+            << total_ms / static_cast<double>(stems.size()) << " ms per image; overlays in " << o.out << "\n";
+  if (have_truth) {
+    nlohmann::json report = {{"backend", segmenter->name()},
+                             {"model", config.model},
+                             {"images", o.images},
+                             {"seed", o.seed},
+                             {"frames", frames},
+                             {"accumulated", metricsJson(total)}};
+    const std::string path = (fs::path(o.out) / "metrics.json").string();
+    writeFileAtomic(path, report.dump(1) + "\n");
+    std::cout << metricsTable(total) << "metrics: " << path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addSegmentCommand(CommandRegistry& registry) {
+  auto o = std::make_shared<SegmentOptions>();
+  CLI::App* app =
+      registry.add("segment", "Segment a folder of images: mask overlays, and metrics when labels exist",
+                   [o] { return runSegment(*o); });
+  app->add_option("--backend", o->backend, "oracle, forest or yolov8-onnx")
+      ->required()
+      ->check(CLI::IsMember(segmenterBackends()));
+  app->add_option("--model", o->model, "model file: forest .yml (train-segmenter) or YOLOv8-seg .onnx");
+  app->add_option("--images", o->images,
+                  "folder of RGB images (a dataset's images/<split> finds its masks/ and depth/)")
+      ->required();
+  app->add_option("--out", o->out, "output folder for <image>_overlay.png, <image>_classes.png, metrics.json")
+      ->required();
+  app->add_option("--labels", o->labels, "folder of 8-bit label-id PNGs (ground truth; the oracle's input)");
+  app->add_option("--depth", o->depth, "folder of 16-bit depth PNGs [mm], for models that use depth");
+  app->add_option("--params", o->params,
+                  "params file whose perception section sets the back-end's parameters");
+  app->add_option("--seed", o->seed, "seed of the oracle's degradations");
+  app->add_option("--confidence", o->confidence, "yolov8-onnx confidence threshold (default 0.25)")
+      ->check(CLI::Range(0.0, 1.0));
+  app->add_option("--iou", o->iou, "yolov8-onnx NMS IoU threshold (default 0.7)")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+}  // namespace ob::cli

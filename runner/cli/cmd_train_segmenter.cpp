@@ -1,0 +1,110 @@
+// orchard-bench train-segmenter: trains the `forest` segmenter on a YOLO-seg dataset (as
+// `orchard-bench dataset` writes it) and reports precision, recall and IoU on the held-out split.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "pipeline/perception/forest_segmenter.hpp"
+#include "pipeline/perception/segmentation_dataset.hpp"
+#include "pipeline/perception/segmentation_metrics.hpp"
+#include "runner/cli/commands.hpp"
+#include "runner/cli/segmentation_report.hpp"
+
+namespace ob::cli {
+namespace {
+namespace fs = std::filesystem;
+using namespace ob::perception;
+
+struct TrainOptions {
+  std::string data;
+  std::string out;
+  std::string train_split = "train";
+  std::string val_split;  // empty: val, else test
+  std::string metrics_json;
+  bool no_depth = false;
+  ForestTrainingParams forest;
+};
+
+std::vector<LabelledFrame> loadSplit(const DatasetInfo& info, const std::string& split) {
+  std::vector<LabelledFrame> frames;
+  for (const auto& stem : datasetStems(info, split)) frames.push_back(loadDatasetFrame(info, split, stem));
+  return frames;
+}
+
+int runTrain(const TrainOptions& o) {
+  const DatasetInfo info = readDatasetInfo(o.data);
+  const std::vector<LabelledFrame> train = loadSplit(info, o.train_split);
+  if (train.empty())
+    throw UserError(o.data + ": expected training images in images/" + o.train_split + "/, found none");
+  std::string val_split = o.val_split;
+  if (val_split.empty()) val_split = datasetStems(info, "val").empty() ? "test" : "val";
+  const std::vector<LabelledFrame> held_out = loadSplit(info, val_split);
+  if (held_out.empty())
+    throw UserError(o.data + ": expected held-out images in images/" + val_split +
+                    "/ (a val or test split), found none");
+
+  ForestTrainingParams params = o.forest;
+  const bool all_depth =
+      std::all_of(train.begin(), train.end(), [](const LabelledFrame& f) { return !f.depth.empty(); }) &&
+      std::all_of(held_out.begin(), held_out.end(), [](const LabelledFrame& f) { return !f.depth.empty(); });
+  params.use_depth = !o.no_depth && all_depth;
+  std::cout << "train-segmenter: " << train.size() << " training and " << held_out.size() << " held-out ("
+            << val_split << ") images, " << (params.use_depth ? "with" : "without") << " depth features\n";
+
+  ForestModel model = ForestModel::train(train, params);
+  model.save(o.out);
+
+  // Held-out evaluation with the saved model, as `segment --backend forest` would run it.
+  ForestSegmenter segmenter(ForestModel::load(o.out));
+  ConfusionMatrix cm;
+  for (const auto& frame : held_out) {
+    SegmenterInput input;
+    input.rgb = &frame.rgb;
+    input.depth = params.use_depth ? &frame.depth : nullptr;
+    cm.addFrameClasses(segmenter.segment(input).classes, frame.classes);
+  }
+  std::cout << "held-out (" << val_split << "):\n" << metricsTable(cm) << "model: " << o.out << "\n";
+  if (!o.metrics_json.empty()) {
+    nlohmann::json report = {{"data", o.data},
+                             {"model", o.out},
+                             {"train_images", train.size()},
+                             {"held_out_split", val_split},
+                             {"held_out_images", held_out.size()},
+                             {"use_depth", params.use_depth},
+                             {"cell_px", params.cell_px},
+                             {"trees", params.trees},
+                             {"max_depth", params.max_depth},
+                             {"seed", params.seed},
+                             {"held_out", metricsJson(cm)}};
+    writeFileAtomic(o.metrics_json, report.dump(1) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addTrainSegmenterCommand(CommandRegistry& registry) {
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* app =
+      registry.add("train-segmenter",
+                   "Train the forest segmenter on a YOLO-seg dataset; prints held-out precision, recall, IoU",
+                   [o] { return runTrain(*o); });
+  app->add_option("--data", o->data, "dataset root (data.yaml, images/, labels/ or masks/, depth/)")
+      ->required();
+  app->add_option("--out", o->out, "model file to write (YAML)")->required();
+  app->add_option("--train-split", o->train_split, "split to train on");
+  app->add_option("--val-split", o->val_split, "held-out split (default: val, else test)");
+  app->add_option("--metrics-json", o->metrics_json, "also write the held-out metrics here");
+  app->add_flag("--no-depth", o->no_depth, "do not use the depth features even when the dataset has depth");
+  app->add_option("--cell-px", o->forest.cell_px, "cell edge [px]; one decision per cell")
+      ->check(CLI::Range(1, 64));
+  app->add_option("--trees", o->forest.trees, "number of trees")->check(CLI::Range(1, 1000));
+  app->add_option("--max-depth", o->forest.max_depth, "deepest split")->check(CLI::Range(1, 30));
+  app->add_option("--max-samples-per-class", o->forest.max_samples_per_class, "training cells kept per class")
+      ->check(CLI::Range(10, 10000000));
+  app->add_option("--seed", o->forest.seed, "seed of the training-cell selection");
+}
+
+}  // namespace ob::cli
