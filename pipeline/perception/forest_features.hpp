@@ -1,11 +1,11 @@
 #pragma once
 // The per-cell features of the `forest` segmenter. The image is cut into cell_px x cell_px cells;
-// each cell gets colour (chromaticity, excess green, brightness), texture (luminance spread,
-// horizontal and vertical gradient energy), context (the same colour features over the 5 x 5
-// cells around it), position (image row) and, when a depth image is given, geometry features:
-// mean depth, the share of valid depth, and Z * (v - H/2) / H, which for a level camera is the
-// height below the camera up to the constant fy / H, so grass (low) and bushes or trunks (tall)
-// separate without the intrinsics. Training and inference use this one function.
+// each cell gets colour (chromaticity, excess green, brightness), texture (luminance spread, mean
+// absolute horizontal and vertical central differences of luminance), context (the same colour features over
+// the 5 x 5 cells around it), position (image row) and, when a depth image is given, geometry features: mean
+// depth, the share of valid depth, and Z * (v - H/2) / H, which for a level camera is the height below the
+// camera up to the constant fy / H, so grass (low) and bushes or trunks (tall) separate without the
+// intrinsics. Training and inference use this one function.
 
 #include <string>
 #include <vector>

@@ -189,47 +189,90 @@ int ForestModel::predictClassWithOpenCv(const float* features) const {
 void ForestModel::segment(const msgs::Image& rgb, const msgs::Image* depth, msgs::Image& classes,
                           msgs::Image& confidence) const {
   const ForestFeatureGrid grid = computeForestFeatures(rgb, depth, cell_px_, use_depth_);
-  std::array<cv::Mat, 3> share;
-  for (auto& s : share) s.create(grid.rows, grid.cols, CV_32F);
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) {
-      const auto s = classShares(grid.cell(r, c));
-      for (int k = 0; k < 3; ++k)
-        share[static_cast<std::size_t>(k)].at<float>(r, c) = s[static_cast<std::size_t>(k)];
+  const int rows = grid.rows, cols = grid.cols, n = rows * cols;
+  // Votes, one tree at a time over every cell: the tree stays in cache.
+  std::vector<std::uint16_t> votes(static_cast<std::size_t>(n) * 3, 0);
+  for (const std::int32_t root : roots_) {
+    for (int i = 0; i < n; ++i) {
+      const float* f = grid.values.data() + static_cast<std::size_t>(i) * grid.dims;
+      std::int32_t k = root;
+      while (nodes_[static_cast<std::size_t>(k)].feature >= 0) {
+        const FlatNode& node = nodes_[static_cast<std::size_t>(k)];
+        k = f[node.feature] <= node.threshold ? node.left : node.right;
+      }
+      ++votes[static_cast<std::size_t>(i) * 3 +
+              static_cast<std::size_t>(nodes_[static_cast<std::size_t>(k)].seg_class)];
     }
   }
-  // Cell centres sit at (c + 0.5) * cell_px, which is where INTER_LINEAR puts them when scaling
-  // the grid up to whole cells; the padding beyond the image is cut off.
-  const int w = static_cast<int>(rgb.width), h = static_cast<int>(rgb.height);
-  const cv::Rect image(0, 0, w, h);
-  std::array<cv::Mat, 3> full;
-  for (int k = 0; k < 3; ++k) {
-    cv::Mat up;
-    cv::resize(share[static_cast<std::size_t>(k)], up, cv::Size(grid.cols * cell_px_, grid.rows * cell_px_),
-               0, 0, cv::INTER_LINEAR);
-    full[static_cast<std::size_t>(k)] = up(image);
+  const float inv_trees = 1.0F / static_cast<float>(roots_.size());
+  std::vector<float> share(static_cast<std::size_t>(n) * 3);
+  std::vector<std::uint8_t> best(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const std::uint16_t* vt = &votes[static_cast<std::size_t>(i) * 3];
+    int b = 0;  // most votes, ties to the lower class (RTrees::predict)
+    for (int c = 1; c < 3; ++c)
+      if (vt[c] > vt[b]) b = c;
+    best[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(b);
+    for (int c = 0; c < 3; ++c) share[static_cast<std::size_t>(i) * 3 + c] = vt[c] * inv_trees;
   }
+
+  // Pixels: the arg-max of the cell shares interpolated bilinearly between cell centres (cell c
+  // is centred on pixel coordinate (c + 0.5) * cell_px, borders replicated, as cv::resize
+  // INTER_LINEAR places them). Where the four surrounding cells agree, every convex combination
+  // of their shares has the same arg-max, so only pixels between disagreeing cells are
+  // interpolated. Confidence is the winning share of the pixel's own cell.
+  const int w = static_cast<int>(rgb.width), h = static_cast<int>(rgb.height);
+  struct Tap {
+    int i0, i1;
+    float t;
+  };
+  auto taps = [&](int extent, int cells) {
+    std::vector<Tap> out(static_cast<std::size_t>(extent));
+    for (int p = 0; p < extent; ++p) {
+      const float g = (p + 0.5F) / static_cast<float>(cell_px_) - 0.5F;
+      int i0 = static_cast<int>(std::floor(g));
+      float t = g - static_cast<float>(i0);
+      if (i0 < 0) {
+        i0 = 0;
+        t = 0.0F;
+      }
+      if (i0 >= cells - 1) {
+        i0 = cells - 1;
+        t = 0.0F;
+      }
+      out[static_cast<std::size_t>(p)] = {i0, std::min(i0 + 1, cells - 1), t};
+    }
+    return out;
+  };
+  const std::vector<Tap> tx = taps(w, cols), ty = taps(h, rows);
   classes = msgs::Image::make(rgb.width, rgb.height, msgs::encodings::k8UC1, rgb.header);
   confidence = msgs::Image::make(rgb.width, rgb.height, msgs::encodings::k32FC1, rgb.header);
   for (int v = 0; v < h; ++v) {
-    const float* s0 = full[0].ptr<float>(v);
-    const float* s1 = full[1].ptr<float>(v);
-    const float* s2 = full[2].ptr<float>(v);
+    const Tap& y = ty[static_cast<std::size_t>(v)];
+    const int own_row = std::min(v / cell_px_, rows - 1);
     std::uint8_t* out = classes.row<std::uint8_t>(static_cast<std::uint32_t>(v));
     float* conf = confidence.row<float>(static_cast<std::uint32_t>(v));
     for (int u = 0; u < w; ++u) {
-      int best = 0;
-      float best_s = s0[u];
-      if (s1[u] > best_s) {
-        best = 1;
-        best_s = s1[u];
+      const Tap& x = tx[static_cast<std::size_t>(u)];
+      const int i00 = y.i0 * cols + x.i0, i01 = y.i0 * cols + x.i1, i10 = y.i1 * cols + x.i0,
+                i11 = y.i1 * cols + x.i1;
+      const std::uint8_t b00 = best[static_cast<std::size_t>(i00)];
+      std::uint8_t cls = b00;
+      if (b00 != best[static_cast<std::size_t>(i01)] || b00 != best[static_cast<std::size_t>(i10)] ||
+          b00 != best[static_cast<std::size_t>(i11)]) {
+        float s[3];
+        for (int c = 0; c < 3; ++c) {
+          const float top = share[i00 * 3 + c] + x.t * (share[i01 * 3 + c] - share[i00 * 3 + c]);
+          const float bottom = share[i10 * 3 + c] + x.t * (share[i11 * 3 + c] - share[i10 * 3 + c]);
+          s[c] = top + y.t * (bottom - top);
+        }
+        cls = 0;
+        if (s[1] > s[0]) cls = 1;
+        if (s[2] > s[cls]) cls = 2;
       }
-      if (s2[u] > best_s) {
-        best = 2;
-        best_s = s2[u];
-      }
-      out[u] = static_cast<std::uint8_t>(best);
-      conf[u] = best_s;
+      out[u] = cls;
+      const int own = own_row * cols + std::min(u / cell_px_, cols - 1);
+      conf[u] = share[static_cast<std::size_t>(own) * 3 + best[static_cast<std::size_t>(own)]];
     }
   }
 }

@@ -20,7 +20,7 @@ namespace ob::perception {
 struct ForestTrainingParams {
   int cell_px = 4;                    // cell edge [px]; features and decisions are per cell
   bool use_depth = true;              // use the depth features (needs depth for every frame)
-  int trees = 24;                     // number of trees
+  int trees = 16;                     // number of trees
   int max_depth = 12;                 // deepest split
   int min_sample_count = 4;           // smallest node that is split
   int max_samples_per_class = 40000;  // cells kept per class (random subset), for balance
@@ -64,8 +64,8 @@ class ForestModel {
   //! Same, through OpenCV's own RTrees::predict (for tests and for checking a loaded model).
   int predictClassWithOpenCv(const float* features) const;
 
-  //! Per-pixel class image (8UC1 SegClass) and confidence (32FC1, the winning class's vote
-  //! share) of a frame: cell vote shares, bilinearly upsampled to pixels, arg-max.
+  //! Per-pixel class image (8UC1 SegClass) and confidence (32FC1, the winning vote share of the
+  //! pixel's cell) of a frame: the arg-max of the cell vote shares interpolated bilinearly.
   void segment(const msgs::Image& rgb, const msgs::Image* depth, msgs::Image& classes,
                msgs::Image& confidence) const;
 

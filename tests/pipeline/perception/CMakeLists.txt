@@ -68,3 +68,9 @@ if(OB_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(perception_cli.segment_opencv46_message PROPERTIES FIXTURES_REQUIRED perception_cli_data LABELS "unit;cli")
 endif()
+
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_pipeline
+    SOURCES bench_pipeline.cpp
+    LIBS ob_test_synthetic_scene)
+endif()

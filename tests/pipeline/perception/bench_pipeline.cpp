@@ -1,0 +1,125 @@
+// bench_pipeline: per-frame cost of the perception pipeline at the OAK-D-like 640x400.
+//   BM_PipelineFrameWithoutSegmenter  sync -> OR-merge -> mask AND depth -> cloud -> odom -> sink,
+//                                     with a segmenter that hands back a precomputed result
+//                                     (goal <= 2 ms); /1 adds a 5 cm voxel filter
+//   BM_ForestSegment                  the forest back-end (goal <= 10 ms; the paper's yolov8n
+//                                     took 32.9 ms on an i7)
+//   BM_YoloFixtureSegment             the yolov8-onnx back-end on the 160x160 test fixture
+//                                     (letterbox, OpenCV DNN forward, decode, masks)
+//   BM_OracleSegment                  the oracle with every degradation on
+// Figures: results/BENCHMARKS.md. Never asserted on.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "pipeline/perception/forest_segmenter.hpp"
+#include "pipeline/perception/oracle_segmenter.hpp"
+#include "pipeline/perception/perception_pipeline.hpp"
+#include "pipeline/perception/yolo_segmenter.hpp"
+#include "tests/pipeline/perception/synthetic_scene.hpp"
+
+namespace ob::perception {
+namespace {
+
+constexpr std::uint32_t kWidth = 640, kHeight = 400;
+
+const test::SyntheticFrame& frame640() {
+  static const test::SyntheticFrame f = test::makeSyntheticFrame({kWidth, kHeight}, 42);
+  return f;
+}
+
+//! Hands back one precomputed segmentation: the pipeline's own cost, without a model.
+class FixedSegmenter : public Segmenter {
+ public:
+  explicit FixedSegmenter(Segmentation seg) : seg_(std::move(seg)) {}
+  std::string name() const override { return "fixed"; }
+  Segmentation segment(const SegmenterInput& input) override {
+    Segmentation out = seg_;
+    out.header = input.rgb->header;
+    return out;
+  }
+
+ private:
+  Segmentation seg_;
+};
+
+struct CountingSink : CostmapSink {
+  std::size_t points = 0;
+  void addPointCloud(const std::string&, const msgs::PointCloud& cloud, const msgs::Point&) override {
+    points += cloud.size();
+  }
+  void addLaserScan(const std::string&, const msgs::LaserScan&, const msgs::TransformStamped&) override {}
+};
+
+void BM_PipelineFrameWithoutSegmenter(benchmark::State& state) {
+  const auto& f = frame640();
+  const Segmentation precomputed = OracleSegmenter({}).segment({&f.rgb, nullptr, &f.labels});
+  PerceptionConfig config;
+  config.voxel_size = state.range(0) ? 0.05 : 0.0;
+  config.max_range = 10.0;
+  CountingSink sink;
+  PerceptionPipeline pipeline(config, std::make_unique<FixedSegmenter>(precomputed), &sink);
+  pipeline.setCameraInfo(f.camera_info);
+  msgs::Pose pose;
+  pipeline.addPose(msgs::Time{}, pose);
+  auto rgb = std::make_shared<msgs::Image>(f.rgb);
+  auto depth = std::make_shared<msgs::Image>(f.depth);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    // A new stamp each frame (exact RGB/depth match), the pose known at it.
+    const msgs::Time t = msgs::Time::fromNanoseconds(++k * 100'000'000);
+    state.PauseTiming();
+    pipeline.addPose(t, pose);
+    auto r = std::make_shared<msgs::Image>(*rgb);
+    auto d = std::make_shared<msgs::Image>(*depth);
+    r->header.stamp = t;
+    d->header.stamp = t;
+    state.ResumeTiming();
+    pipeline.addImage(r);
+    pipeline.addDepth(d);
+  }
+  state.counters["points_per_frame"] = benchmark::Counter(static_cast<double>(sink.points) /
+                                                          static_cast<double>(std::max<std::int64_t>(k, 1)));
+}
+BENCHMARK(BM_PipelineFrameWithoutSegmenter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_ForestSegment(benchmark::State& state) {
+  // Trained at setup on 320x200 procedural frames (the features are per 4-px cell, so a
+  // 640x400 frame has 4x the cells: the measured cost is that of the full-size frame).
+  std::vector<LabelledFrame> train;
+  for (std::uint64_t s = 0; s < 8; ++s) {
+    const auto t = test::makeSyntheticFrame({320, 200}, 100 + s);
+    train.push_back({"train", t.rgb, t.depth, segClassesOfLabels(t.labels)});
+  }
+  ForestSegmenter forest(ForestModel::train(train, ForestTrainingParams{}));
+  const auto& f = frame640();
+  for (auto _ : state) benchmark::DoNotOptimize(forest.segment({&f.rgb, &f.depth, nullptr}));
+  state.counters["trees"] = forest.model().trees();
+}
+BENCHMARK(BM_ForestSegment)->Unit(benchmark::kMillisecond);
+
+void BM_YoloFixtureSegment(benchmark::State& state) {
+  YoloParams params;
+  params.model = "tests/fixtures/perception/yolov8_seg_fixture.onnx";
+  YoloSegmenter yolo(params);
+  const auto& f = frame640();
+  for (auto _ : state) benchmark::DoNotOptimize(yolo.segment({&f.rgb, nullptr, nullptr}));
+}
+BENCHMARK(BM_YoloFixtureSegment)->Unit(benchmark::kMillisecond);
+
+void BM_OracleSegment(benchmark::State& state) {
+  OracleParams p;
+  p.instance_drop_rate = 0.1;
+  p.boundary_px = 2;
+  p.miss_rate = 0.1;
+  p.false_traversable_rate = 0.05;
+  OracleSegmenter oracle(p);
+  const auto& f = frame640();
+  for (auto _ : state) benchmark::DoNotOptimize(oracle.segment({&f.rgb, nullptr, &f.labels}));
+}
+BENCHMARK(BM_OracleSegment)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace ob::perception
+
+BENCHMARK_MAIN();
