@@ -160,9 +160,9 @@ msgs::PointCloud voxelDownsample(const msgs::PointCloud& cloud, double leaf) {
   return out;
 }
 
-msgs::PointCloud transformCloud(const msgs::PointCloud& cloud, const msgs::Pose& cloud_frame_in_target,
+msgs::PointCloud transformCloud(msgs::PointCloud cloud, const msgs::Pose& cloud_frame_in_target,
                                 const std::string& target_frame) {
-  msgs::PointCloud out = cloud;
+  msgs::PointCloud out = std::move(cloud);
   out.header.frame_id = target_frame;
   // Rotation matrix once, rather than a quaternion product per point.
   const msgs::Quaternion& q = cloud_frame_in_target.orientation;

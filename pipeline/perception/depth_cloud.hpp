@@ -45,7 +45,7 @@ msgs::PointCloud voxelDownsample(const msgs::PointCloud& cloud, double leaf);
 
 //! The cloud expressed in `target_frame`, given the pose of the cloud's frame in the target frame.
 //! NaN points stay NaN; organisation and stamp are kept.
-msgs::PointCloud transformCloud(const msgs::PointCloud& cloud, const msgs::Pose& cloud_frame_in_target,
+msgs::PointCloud transformCloud(msgs::PointCloud cloud, const msgs::Pose& cloud_frame_in_target,
                                 const std::string& target_frame);
 
 }  // namespace ob::perception

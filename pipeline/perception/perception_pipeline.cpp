@@ -228,7 +228,6 @@ PerceptionFrame PerceptionPipeline::processFrame(const msgs::Image& rgb, const m
   if (place_in_global && !place(frame))
     throw ExtrapolationError("perception: no " + config_.global_frame + " pose at the frame's stamp " +
                              std::to_string(frame.header.stamp.seconds()) + " s");
-  last_frame_ = frame;
   return frame;
 }
 
@@ -237,13 +236,14 @@ bool PerceptionPipeline::place(PerceptionFrame& frame) {
   const msgs::Pose camera_in_global =
       compose(poses_.lookup(frame.header.stamp), config_.cameraOpticalInBase());
   frame.camera_origin = camera_in_global.position;
-  auto toGlobal = [&](const msgs::PointCloud& cloud) {
-    return voxelDownsample(transformCloud(cloud, camera_in_global, config_.global_frame), config_.voxel_size);
+  auto toGlobal = [&](msgs::PointCloud cloud) {
+    msgs::PointCloud global = transformCloud(std::move(cloud), camera_in_global, config_.global_frame);
+    return config_.voxel_size > 0.0 ? voxelDownsample(global, config_.voxel_size) : global;
   };
-  frame.traversable_cloud = toGlobal(frame.traversable_cloud);
+  frame.traversable_cloud = toGlobal(std::move(frame.traversable_cloud));
   frame.traversable_cloud.header.frame_id = config_.global_frame;
   if (!config_.obstacle_topic.empty()) {
-    frame.obstacle_cloud = toGlobal(frame.obstacle_cloud);
+    frame.obstacle_cloud = toGlobal(std::move(frame.obstacle_cloud));
     frame.obstacle_cloud.header.frame_id = config_.global_frame;
   }
   frame.has_pose = true;
@@ -252,7 +252,6 @@ bool PerceptionPipeline::place(PerceptionFrame& frame) {
 
 void PerceptionPipeline::placeAndQueue(PerceptionFrame frame) {
   if (place(frame)) {
-    last_frame_ = frame;
     ready_queue_.push_back(std::move(frame));
     deliverReady();
     return;
@@ -275,7 +274,6 @@ void PerceptionPipeline::retryWaiting() {
     PerceptionFrame frame = std::move(waiting_for_pose_.front());
     waiting_for_pose_.pop_front();
     if (place(frame)) {
-      last_frame_ = frame;
       ready_queue_.push_back(std::move(frame));
     } else if (!poses_.empty() && frame.header.stamp < poses_.oldest()) {
       ++stats_.dropped_no_pose;
@@ -314,6 +312,7 @@ void PerceptionPipeline::deliverReady() {
         ++stats_.obstacle_clouds;
       }
     }
+    last_frame_ = std::move(frame);
     ready_queue_.pop_front();
   }
 }

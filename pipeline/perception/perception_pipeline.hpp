@@ -105,7 +105,7 @@ struct PerceptionStats {
   std::uint64_t traversable_points = 0;  // points handed on, in total
 };
 
-//! Everything one segmented frame produced (kept for the last frame, for debugging and the CLI).
+//! Everything one segmented frame produced (the last one handed on is kept, for debugging).
 struct PerceptionFrame {
   msgs::Header header;  // the depth image's
   Segmentation segmentation;
@@ -154,7 +154,7 @@ class PerceptionPipeline {
   const PerceptionStats& stats() const { return stats_; }
   const Segmenter& segmenter() const { return *segmenter_; }
   const PoseBuffer& poseBuffer() const { return poses_; }
-  //! The last segmented frame, if any.
+  //! The last frame handed on (processFrame() results are returned instead), if any.
   const std::optional<PerceptionFrame>& lastFrame() const { return last_frame_; }
 
  private:

@@ -7,7 +7,8 @@
 //   BM_YoloFixtureSegment             the yolov8-onnx back-end on the 160x160 test fixture
 //                                     (letterbox, OpenCV DNN forward, decode, masks)
 //   BM_OracleSegment                  the oracle with every degradation on
-// Figures: results/BENCHMARKS.md. Never asserted on.
+// CPU time is the whole process's (OpenCV may use worker threads). Figures: results/BENCHMARKS.md.
+// Never asserted on.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -81,7 +82,11 @@ void BM_PipelineFrameWithoutSegmenter(benchmark::State& state) {
   state.counters["points_per_frame"] = benchmark::Counter(static_cast<double>(sink.points) /
                                                           static_cast<double>(std::max<std::int64_t>(k, 1)));
 }
-BENCHMARK(BM_PipelineFrameWithoutSegmenter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineFrameWithoutSegmenter)
+    ->Arg(0)
+    ->Arg(1)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ForestSegment(benchmark::State& state) {
   // Trained at setup on 320x200 procedural frames (the features are per 4-px cell, so a
@@ -96,7 +101,7 @@ void BM_ForestSegment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(forest.segment({&f.rgb, &f.depth, nullptr}));
   state.counters["trees"] = forest.model().trees();
 }
-BENCHMARK(BM_ForestSegment)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForestSegment)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_YoloFixtureSegment(benchmark::State& state) {
   YoloParams params;
@@ -105,7 +110,7 @@ void BM_YoloFixtureSegment(benchmark::State& state) {
   const auto& f = frame640();
   for (auto _ : state) benchmark::DoNotOptimize(yolo.segment({&f.rgb, nullptr, nullptr}));
 }
-BENCHMARK(BM_YoloFixtureSegment)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_YoloFixtureSegment)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_OracleSegment(benchmark::State& state) {
   OracleParams p;
@@ -117,7 +122,7 @@ void BM_OracleSegment(benchmark::State& state) {
   const auto& f = frame640();
   for (auto _ : state) benchmark::DoNotOptimize(oracle.segment({&f.rgb, nullptr, &f.labels}));
 }
-BENCHMARK(BM_OracleSegment)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OracleSegment)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ob::perception
