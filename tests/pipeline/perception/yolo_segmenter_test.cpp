@@ -22,6 +22,13 @@ nlohmann::json expected() {
   return nlohmann::json::parse(readFile("tests/fixtures/perception/yolov8_seg_fixture.json"));
 }
 
+std::unique_ptr<YoloSegmenter> fixtureSegmenter(float iou = 0.7F) {
+  YoloParams params;
+  params.model = kFixture;
+  params.decode.iou = iou;
+  return std::make_unique<YoloSegmenter>(params);
+}
+
 //! The test image the script renders from the same spec.
 msgs::Image render(const nlohmann::json& spec) {
   const int w = spec["size"][0], h = spec["size"][1];
@@ -72,35 +79,30 @@ void expectDetections(const std::vector<YoloDetection>& got, const nlohmann::jso
 }
 
 TEST(YoloSegmenter, ReadsTheModelsOwnInputSizeAndNames) {
-  YoloParams params;
-  params.model = kFixture;
-  const YoloSegmenter seg(params);
-  EXPECT_EQ(seg.inputWidth(), 160);
-  EXPECT_EQ(seg.inputHeight(), 160);
-  EXPECT_EQ(seg.modelInfo().opset, 12);
-  EXPECT_EQ(seg.modelInfo().input_name, "images");
-  EXPECT_EQ(seg.modelInfo().metadata.at("task"), "segment");
-  const auto names = parseUltralyticsNames(seg.modelInfo().metadata.at("names"));
+  const auto seg = fixtureSegmenter();
+  EXPECT_EQ(seg->inputWidth(), 160);
+  EXPECT_EQ(seg->inputHeight(), 160);
+  EXPECT_EQ(seg->modelInfo().opset, 12);
+  EXPECT_EQ(seg->modelInfo().input_name, "images");
+  EXPECT_EQ(seg->modelInfo().metadata.at("task"), "segment");
+  const auto names = parseUltralyticsNames(seg->modelInfo().metadata.at("names"));
   EXPECT_EQ(names.at(0), "obstacle");
   EXPECT_EQ(names.at(1), "traversable");
 }
 
 TEST(YoloSegmenter, DecodesTheDetectionsTheFixtureEncodes) {
   const auto fixture = expected();
-  YoloParams params;
-  params.model = kFixture;
-  YoloSegmenter seg(params);
+  auto seg = fixtureSegmenter();
   for (const auto& [name, image] : fixture["images"].items()) {
     const msgs::Image rgb = render(image["spec"]);
-    seg.segment({&rgb, nullptr, nullptr});
-    expectDetections(seg.lastDetections(), image["detections"], name);
+    seg->segment({&rgb, nullptr, nullptr});
+    expectDetections(seg->lastDetections(), image["detections"], name);
   }
   // A looser NMS keeps the near-duplicate of A (IoU 0.85 < 0.9).
-  params.decode.iou = 0.9F;
-  YoloSegmenter loose(params);
+  auto loose = fixtureSegmenter(0.9F);
   const msgs::Image rgb = render(fixture["images"]["green_disk"]["spec"]);
-  loose.segment({&rgb, nullptr, nullptr});
-  expectDetections(loose.lastDetections(), fixture["images"]["green_disk"]["detections_iou_0_9"], "iou 0.9");
+  loose->segment({&rgb, nullptr, nullptr});
+  expectDetections(loose->lastDetections(), fixture["images"]["green_disk"]["detections_iou_0_9"], "iou 0.9");
 }
 
 //! Unpacks numpy.packbits hex (MSB first) into 0/1 values.
@@ -115,18 +117,16 @@ std::vector<std::uint8_t> unpackBits(const std::string& hex, std::size_t n) {
 
 TEST(YoloSegmenter, InputResolutionMasksMatchUltralyticsProcessMask) {
   const auto fixture = expected();
-  YoloParams params;
-  params.model = kFixture;
-  YoloSegmenter seg(params);
+  auto seg = fixtureSegmenter();
   for (const auto& [name, image] : fixture["images"].items()) {
     const msgs::Image rgb = render(image["spec"]);
-    seg.segment({&rgb, nullptr, nullptr});
-    const auto& protos = seg.lastPrototypes();
+    seg->segment({&rgb, nullptr, nullptr});
+    const auto& protos = seg->lastPrototypes();
     ASSERT_EQ(protos.mh, 40);
-    ASSERT_EQ(seg.lastDetections().size(), image["detections"].size());
-    for (std::size_t i = 0; i < seg.lastDetections().size(); ++i) {
-      const auto mine = yoloInputMask(seg.lastDetections()[i], protos.data.data(), protos.nm, protos.mh,
-                                      protos.mw, seg.inputWidth(), seg.inputHeight());
+    ASSERT_EQ(seg->lastDetections().size(), image["detections"].size());
+    for (std::size_t i = 0; i < seg->lastDetections().size(); ++i) {
+      const auto mine = yoloInputMask(seg->lastDetections()[i], protos.data.data(), protos.nm, protos.mh,
+                                      protos.mw, seg->inputWidth(), seg->inputHeight());
       const auto theirs = unpackBits(image["detections"][i]["input_mask_bits"], 160 * 160);
       std::size_t differ = 0, area = 0;
       for (std::size_t k = 0; k < theirs.size(); ++k) {
@@ -143,11 +143,9 @@ TEST(YoloSegmenter, InputResolutionMasksMatchUltralyticsProcessMask) {
 
 TEST(YoloSegmenter, MasksCoverWhatThePrototypesEncode) {
   const auto fixture = expected();
-  YoloParams params;
-  params.model = kFixture;
-  YoloSegmenter seg(params);
+  auto seg = fixtureSegmenter();
   const msgs::Image rgb = render(fixture["images"]["green_disk"]["spec"]);
-  const Segmentation out = seg.segment({&rgb, nullptr, nullptr});
+  const Segmentation out = seg->segment({&rgb, nullptr, nullptr});
   ASSERT_EQ(out.instances.size(), 3U);
   const int w = 320, h = 200;
   // The crop happens at prototype resolution (stride 4, i.e. 8 px of this image), so mask edges
