@@ -176,7 +176,7 @@ void addSegmentCommand(CommandRegistry& registry) {
   app->add_option("--depth", o->depth, "folder of 16-bit depth PNGs [mm], for models that use depth");
   app->add_option("--params", o->params,
                   "params file whose perception section sets the back-end's parameters");
-  app->add_option("--seed", o->seed, "seed of the oracle's degradations");
+  app->add_option("--seed", o->seed, "seed of the oracle's degradations")->capture_default_str();
   app->add_option("--confidence", o->confidence, "yolov8-onnx confidence threshold (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
   app->add_option("--iou", o->iou, "yolov8-onnx NMS IoU threshold (default 0.7)")

@@ -94,17 +94,23 @@ void addTrainSegmenterCommand(CommandRegistry& registry) {
   app->add_option("--data", o->data, "dataset root (data.yaml, images/, labels/ or masks/, depth/)")
       ->required();
   app->add_option("--out", o->out, "model file to write (YAML)")->required();
-  app->add_option("--train-split", o->train_split, "split to train on");
+  app->add_option("--train-split", o->train_split, "split to train on")->capture_default_str();
   app->add_option("--val-split", o->val_split, "held-out split (default: val, else test)");
   app->add_option("--metrics-json", o->metrics_json, "also write the held-out metrics here");
   app->add_flag("--no-depth", o->no_depth, "do not use the depth features even when the dataset has depth");
   app->add_option("--cell-px", o->forest.cell_px, "cell edge [px]; one decision per cell")
+      ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  app->add_option("--trees", o->forest.trees, "number of trees")->check(CLI::Range(1, 1000));
-  app->add_option("--max-depth", o->forest.max_depth, "deepest split")->check(CLI::Range(1, 30));
+  app->add_option("--trees", o->forest.trees, "number of trees")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  app->add_option("--max-depth", o->forest.max_depth, "deepest split")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 30));
   app->add_option("--max-samples-per-class", o->forest.max_samples_per_class, "training cells kept per class")
+      ->capture_default_str()
       ->check(CLI::Range(10, 10000000));
-  app->add_option("--seed", o->forest.seed, "seed of the training-cell selection");
+  app->add_option("--seed", o->forest.seed, "seed of the training-cell selection")->capture_default_str();
 }
 
 }  // namespace ob::cli
