@@ -1,7 +1,7 @@
 if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
   # Procedural labelled frames shared by the tests and the benchmarks.
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-  add_library(ob_test_synthetic_scene STATIC synthetic_scene.cpp)
+  add_library(ob_test_synthetic_scene STATIC synthetic_scene.cpp ground_frame.cpp)
   target_include_directories(ob_test_synthetic_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(ob_test_synthetic_scene SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(ob_test_synthetic_scene PUBLIC ob_pipeline PRIVATE ${OpenCV_LIBS})

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "pipeline/perception/rigid_transform.hpp"
+#include "tests/pipeline/perception/ground_frame.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
 #include "tests/support/ascii_costmap.hpp"
 
@@ -227,49 +228,6 @@ TEST(PerceptionPipeline, ForwardsScansWithTheLaserPoseAtTheirStamp) {
 
 // ---- End to end -------------------------------------------------------------------------------
 
-//! A camera frame of flat ground with a rectangle of grass, rendered from the exact geometry:
-//! robot at `base_in_odom`, camera as mounted in `config`. Grass pixels are those whose ground
-//! point lies inside `grass` shrunk by 1 cm (so that no point sits on a cell edge); `grass_cells`
-//! receives the costmap cells (resolution `res`, origin 0) those points fall in.
-struct GroundFrame {
-  test::SyntheticFrame frame;
-  std::set<std::pair<int, int>> grass_cells;
-};
-
-GroundFrame renderGround(const PerceptionConfig& config, const msgs::Pose& base_in_odom, double gx0,
-                         double gy0, double gx1, double gy1, double res) {
-  GroundFrame g;
-  const std::uint32_t w = 160, h = 100;
-  g.frame = test::makeSyntheticFrame({w, h}, 7);  // for its camera info and image sizes
-  auto& f = g.frame;
-  const msgs::Pose cam = compose(base_in_odom, config.cameraOpticalInBase());
-  const double fx = f.camera_info.fx(), cx = f.camera_info.cx(), cy = f.camera_info.cy();
-  for (std::uint32_t v = 0; v < h; ++v) {
-    for (std::uint32_t u = 0; u < w; ++u) {
-      // Ray through the pixel in the optical frame, to odom.
-      const msgs::Vector3 dir = rotate(cam.orientation, {(u - cx) / fx, (v - cy) / fx, 1.0});
-      std::uint16_t depth_mm = 0;
-      auto label = msgs::Label::kSky;
-      if (dir.z < -1e-6) {
-        const double s = -cam.position.z / dir.z;  // ray parameter to z = 0; the optical z of the point is s
-        const double px = cam.position.x + s * dir.x, py = cam.position.y + s * dir.y;
-        if (s < 30.0) {
-          depth_mm = static_cast<std::uint16_t>(std::lround(s * 1000.0));
-          const double margin = 0.01;
-          const bool grass = px > gx0 + margin && px < gx1 - margin && py > gy0 + margin && py < gy1 - margin;
-          label = grass ? msgs::Label::kGrass : msgs::Label::kGround;
-          if (grass)
-            g.grass_cells.insert(
-                {static_cast<int>(std::floor(px / res)), static_cast<int>(std::floor(py / res))});
-        }
-      }
-      f.depth.row<std::uint16_t>(v)[u] = depth_mm;
-      f.labels.row<std::uint8_t>(v)[u] = static_cast<std::uint8_t>(label);
-    }
-  }
-  return g;
-}
-
 TEST(PerceptionPipelineEndToEnd, GrassInFrontOfTheRobotMapsToExactlyTheGrassCells) {
   PerceptionConfig c = oracleConfig();
   c.camera_mount = {0.3, 0.0, 0.6, 0.0, 0.35, 0.0};  // pitched down 20 deg
@@ -278,7 +236,8 @@ TEST(PerceptionPipelineEndToEnd, GrassInFrontOfTheRobotMapsToExactlyTheGrassCell
   const double res = 0.1;
   const msgs::Pose base = pose2d(1.0, 2.0, 0.3);
   // Grass 1.5..2.5 m ahead, 0.6 m to either side (in odom, as seen from that pose), cell-aligned.
-  const GroundFrame g = renderGround(c, base, 2.2, 2.0, 3.2, 3.0, res);
+  const test::GroundFrame g =
+      test::renderGroundFrame(compose(base, c.cameraOpticalInBase()), 2.2, 2.0, 3.2, 3.0, res);
   ASSERT_GT(g.grass_cells.size(), 20U);
   p->setCameraInfo(g.frame.camera_info);
   p->addPose(Time::fromSeconds(0.0), base);
