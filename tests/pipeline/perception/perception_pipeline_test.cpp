@@ -235,9 +235,9 @@ TEST(PerceptionPipelineEndToEnd, GrassInFrontOfTheRobotMapsToExactlyTheGrassCell
   auto p = oraclePipeline(c, &sink);
   const double res = 0.1;
   const msgs::Pose base = pose2d(1.0, 2.0, 0.3);
-  // Grass 1.5..2.5 m ahead, 0.6 m to either side (in odom, as seen from that pose), cell-aligned.
+  // Grass 1.2..2.2 m ahead and across the view, cut by the image border (odom, cell-aligned).
   const test::GroundFrame g =
-      test::renderGroundFrame(compose(base, c.cameraOpticalInBase()), 2.2, 2.0, 3.2, 3.0, res);
+      test::renderGroundFrame(compose(base, c.cameraOpticalInBase()), 2.2, 0.5, 3.2, 4.5, res);
   ASSERT_GT(g.grass_cells.size(), 20U);
   p->setCameraInfo(g.frame.camera_info);
   p->addPose(Time::fromSeconds(0.0), base);
