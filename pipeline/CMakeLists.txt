@@ -4,4 +4,5 @@
 ob_add_library(ob_pipeline
   SOURCES costmap/costmap_2d.cpp costmap/footprint.cpp
   PUBLIC_LIBS ob_common)
+add_subdirectory(costmap)
 add_subdirectory(perception)

@@ -5,8 +5,12 @@ namespace ob::cli {
 // One line per subcommand; each lives in its own runner/cli/cmd_<name>.cpp and is declared in
 // commands.hpp.
 void registerAllCommands(CommandRegistry& registry) {
+  addCostmapCommand(registry);
   addSuiteCommand(registry);
   addMergeCommand(registry);
+  addReportCommand(registry);
+  addCompareCommand(registry);
+  addCheckCommand(registry);
   addSegmentCommand(registry);
   addTrainSegmenterCommand(registry);
 }
