@@ -113,3 +113,32 @@ global_costmap:
         plugin: "nav2_costmap_2d::InflationLayer"
         inflation_radius: 0.70
         cost_scaling_factor: 3.0
+
+# The perception pipeline that feeds the layers above (ob::perception::PerceptionPipeline,
+# docs/perception.md): RGB + depth synchronised, segmented, the traversable mask ANDed with
+# depth, the cloud placed in odom at the image stamp. The paper's node: slop 0.1 s, 2 Hz.
+perception:
+  ros__parameters:
+    global_frame: odom
+    robot_base_frame: base_link
+    sync_queue_size: 10
+    sync_slop: 0.1                # [s] the paper's ApproximateTime slop
+    sync_age_penalty: 0.1
+    segmentation_rate: 2.0        # [Hz] the paper's node segments at 2 Hz
+    segmenter: oracle             # oracle | forest | yolov8-onnx (then model: <file>)
+    oracle:
+      instance_drop_rate: 0.0
+      boundary_px: 0              # [px]
+      miss_rate: 0.0
+      false_traversable_rate: 0.0
+      latency: 0.0                # [s]
+    cloud:
+      min_range: 0.0              # [m]
+      max_range: 5.0              # [m] the traversability layer's obstacle_max_range
+      voxel_size: 0.05            # [m] the local costmap's resolution
+    traversable_topic: /traversable_cloud
+    obstacle_topic: /obstacle_cloud
+    scan_topic: /scan
+    camera_pose: [0.30, 0.0, 0.62, 0.0, 0.25, 0.0]  # camera_link in base_link [m, rad]
+    laser_pose: [0.42, 0.0, 0.40, 0.0, 0.0, 0.0]    # laser in base_link [m, rad]
+    pose_buffer_length: 10.0      # [s]

@@ -39,7 +39,8 @@ namespace ob::perception {
 using ImageConstPtr = std::shared_ptr<const msgs::Image>;
 
 //! Where the pipeline's output goes: the sensor input of a costmap::CostmapStack, routed by
-//! topic (costmap_stack_sink.hpp adapts a CostmapStack). Clouds are in the global frame.
+//! topic. CostmapStackSink (costmap_stack_sink.hpp) feeds one or more stacks; tests record.
+//! Clouds are in the global frame.
 class CostmapSink {
  public:
   virtual ~CostmapSink() = default;
@@ -77,9 +78,10 @@ struct PerceptionConfig {
   std::string obstacle_topic;       // empty: no obstacle-class cloud
   std::string scan_topic = "scan";  // the LiDAR scans are forwarded under it; empty: not forwarded
   //! camera_link in base_link [x y z roll pitch yaw]; the optical frame (z forward, x right,
-  //! y down) is derived from it, as camera drivers publish it.
-  SensorMount camera_mount{0.3, 0.0, 0.5, 0.0, 0.0, 0.0};
-  SensorMount laser_mount{0.35, 0.0, 0.45, 0.0, 0.0, 0.0};  // laser frame in base_link
+  //! y down) is derived from it, as camera drivers publish it. Defaults: the simulator's Husky
+  //! (OAK-D 0.62 m up, pitched down 0.25 rad; LMS111 0.40 m up).
+  SensorMount camera_mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
+  SensorMount laser_mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};  // laser frame in base_link
   double pose_buffer_length = 10.0;                         // [s] of odometry kept (tf2's default buffer)
   std::uint32_t transform_queue_size = 5;                   // frames waiting for a pose at their stamp
 

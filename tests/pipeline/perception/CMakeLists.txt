@@ -16,7 +16,7 @@ if(OB_BUILD_TESTS)
   # The segmenters train and run models: their own binary, so the fast tests stay fast.
   ob_add_gtest(perception_segmenter_test
     SOURCES forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
-            perception_pipeline_test.cpp yolo_segmenter_test.cpp
+            perception_costmap_test.cpp perception_pipeline_test.cpp yolo_segmenter_test.cpp
     LIBS ob_test_synthetic_scene nlohmann_json::nlohmann_json)
 endif()
 

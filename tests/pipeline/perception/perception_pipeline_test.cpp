@@ -172,7 +172,7 @@ TEST(PerceptionPipeline, FramesWaitForOdometryAtTheirStampAndOldOnesAreDropped) 
   ASSERT_EQ(sink.clouds.size(), 1U);
   // The camera was half way (the pose interpolated at the image stamp).
   EXPECT_NEAR(sink.clouds[0].origin.x, 0.5 + 0.3, 1e-9);
-  EXPECT_NEAR(sink.clouds[0].origin.z, 0.5, 1e-9);
+  EXPECT_NEAR(sink.clouds[0].origin.z, 0.62, 1e-9);  // the default camera mount height
   // A frame older than the pose buffer can never be placed: dropped and counted.
   for (int k = 2; k <= 120; ++k) p->addPose(Time::fromSeconds(0.1 * k), pose2d(0.1 * k, 0, 0));
   const Time old = Time::fromSeconds(0.2);
