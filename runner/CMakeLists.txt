@@ -7,6 +7,7 @@ ob_add_library(ob_runner
     cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp cli/cmd_costmap.cpp cli/cmd_render.cpp cli/cmd_dataset.cpp
     cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
     cli/cmd_plan.cpp cli/cmd_plan_bench.cpp cli/plan_support.cpp
+    cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp
     report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
     report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp
     report/plot.cpp report/figures.cpp

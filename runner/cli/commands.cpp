@@ -16,6 +16,8 @@ void registerAllCommands(CommandRegistry& registry) {
   addCheckCommand(registry);
   addPlanCommand(registry);
   addPlanBenchCommand(registry);
+  addSegmentCommand(registry);
+  addTrainSegmenterCommand(registry);
 }
 
 }  // namespace ob::cli
