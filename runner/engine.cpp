@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -226,6 +227,12 @@ std::unique_ptr<planner::GlobalPlanner> makePlanner(const YamlParams& params) {
   return planner::createPlannerFromPlugin(server.requireChild(ids.front()));
 }
 
+sim::SimulatorOptions simOptions(const RunRequest& req) {
+  sim::SimulatorOptions o;
+  o.lazy_camera = !req.eager_camera;
+  return o;
+}
+
 //! What the run loop measures of one goal.
 struct GoalTally {
   double driven = 0.0;
@@ -290,6 +297,9 @@ class FalseClearCounter {
 //! ground-truth labels of the same RGB stamp.
 class SegmentationTally {
  public:
+  //! `region_closing_px`: the truth is regionSegClasses() of the labels (the oracle's truth).
+  explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
+  void setRegionClosing(int px) { closing_px_ = px; }
   void rememberLabels(const std::shared_ptr<const msgs::Image>& labels) {
     labels_[labels->header.stamp.ns] = labels;
     while (labels_.size() > 64) labels_.erase(labels_.begin());
@@ -305,7 +315,7 @@ class SegmentationTally {
     const auto it = labels_.find(frame->segmentation.header.stamp.ns);
     if (it == labels_.end()) return;
     perception::ConfusionMatrix m;
-    m.addFrame(frame->segmentation.classes, *it->second);
+    m.addFrameClasses(frame->segmentation.classes, perception::regionSegClasses(*it->second, closing_px_));
     total_ += m;
     ++frames_;
   }
@@ -329,6 +339,7 @@ class SegmentationTally {
 
  private:
   std::map<std::int64_t, std::shared_ptr<const msgs::Image>> labels_;
+  int closing_px_ = 0;
   std::uint64_t delivered_ = 0;
   std::uint64_t frames_ = 0;
   perception::ConfusionMatrix total_;
@@ -353,7 +364,7 @@ class Run {
       : rc_(rc),
         req_(req),
         params_(rc.params()),
-        sim_(rc.sim.world, rc.sim.sensors, rc.seed),
+        sim_(rc.sim.world, rc.sim.sensors, rc.seed, simOptions(req)),
         local_(CostmapStack::fromParams(params_, kLocal)),
         global_(CostmapStack::fromParams(params_, kGlobal)),
         sink_({&local_, &global_}),
@@ -367,7 +378,12 @@ class Run {
     pc.laser_mount = mountOf(rc.sim.sensors.lidar.mount);
     pc.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
     pc.validate();
-    pipeline_ = std::make_unique<perception::PerceptionPipeline>(pc, perception::makeSegmenter(pc.segmenter), &sink_);
+    segmentation_.setRegionClosing(pc.segmenter.oracle.region_closing_px);
+    pipeline_ =
+        std::make_unique<perception::PerceptionPipeline>(pc, perception::makeSegmenter(pc.segmenter), &sink_);
+    pipeline_->setFrameMaterializer(
+        [this](perception::ImageConstPtr& rgb, perception::ImageConstPtr& depth,
+               perception::ImageConstPtr& labels) { materialize(rgb, depth, labels); });
 
     global_.setMap(solidGrid(sim_.groundTruth(), rc.known_map.resolution, rc.known_map.kinds));
     planner_ = makePlanner(params_);
@@ -440,6 +456,17 @@ class Run {
     pipeline_->addPose(now, pose3(after));
     for (auto& frame : out.camera) {
       pipeline_->setCameraInfo(frame.info);
+      if (!frame.rendered) {
+        // Headers only: the pipeline materialises the frames it segments (materialize()).
+        pipeline_->addImage(std::make_shared<const msgs::Image>(frame.rgb));
+        pipeline_->addDepth(std::make_shared<const msgs::Image>(frame.depth));
+        if (pipeline_->segmenter().needsLabels())
+          pipeline_->addLabels(std::make_shared<const msgs::Image>(frame.labels));
+        const msgs::Time rgb_stamp = frame.rgb.header.stamp, depth_stamp = frame.depth.header.stamp;
+        unrendered_.push_back({std::move(frame), rgb_stamp, depth_stamp});
+        while (unrendered_.size() > kUnrenderedKept) unrendered_.pop_front();
+        continue;
+      }
       auto labels = std::make_shared<const msgs::Image>(std::move(frame.labels));
       segmentation_.rememberLabels(labels);
       pipeline_->addImage(std::make_shared<const msgs::Image>(std::move(frame.rgb)));
@@ -468,6 +495,37 @@ class Run {
     }
   }
 
+  //! A frame delivered without pixels, waiting for the pipeline to ask for it. Its images are
+  //! looked up by their own stamps — the sync may pair the RGB of one frame with the depth of
+  //! another after a drop — and moved out once used (the sync uses each message once).
+  struct UnrenderedFrame {
+    sim::CameraFrame frame;
+    msgs::Time rgb_stamp, depth_stamp;
+  };
+
+  UnrenderedFrame& unrenderedWith(msgs::Time stamp, bool is_depth) {
+    for (auto& f : unrendered_) {
+      if ((is_depth ? f.depth_stamp : f.rgb_stamp) == stamp) {
+        sim_.render(f.frame);
+        return f;
+      }
+    }
+    throw std::logic_error("runner: no camera frame with stamp " + std::to_string(stamp.ns) +
+                           " ns to render (kept " + std::to_string(unrendered_.size()) + ")");
+  }
+
+  void materialize(perception::ImageConstPtr& rgb, perception::ImageConstPtr& depth,
+                   perception::ImageConstPtr& labels) {
+    if (!rgb->data.empty()) return;  // an eager frame
+    UnrenderedFrame& color = unrenderedWith(rgb->header.stamp, false);
+    auto truth = std::make_shared<const msgs::Image>(std::move(color.frame.labels));
+    segmentation_.rememberLabels(truth);
+    if (labels) labels = truth;
+    rgb = std::make_shared<const msgs::Image>(std::move(color.frame.rgb));
+    UnrenderedFrame& range = unrenderedWith(depth->header.stamp, true);
+    depth = std::make_shared<const msgs::Image>(std::move(range.frame.depth));
+  }
+
   //! Costmap update cycles that are due (each stack at its update_frequency).
   void updateCostmaps(bool force, GoalTally* tally = nullptr) {
     const msgs::Time now = sim_.now();
@@ -475,6 +533,11 @@ class Run {
     if (force || now >= next_local_) {
       local_.updateMap(pose, now);
       next_local_ = now + local_.updatePeriod();
+      if (const auto* t = local_.findLayerOfType<costmap::TraversabilityLayer>();
+          t && spdlog::should_log(spdlog::level::trace)) {
+        spdlog::trace("t={:.2f} local: traversability lowered {} cells, {} cleared", now.seconds(),
+                      t->lastModifiedCells().size(), t->clearedCellCount());
+      }
       if (tally) false_clears_.count(local_, tally->false_clear_cells);
     }
     if (force || now >= next_global_) {
@@ -493,8 +556,8 @@ class Run {
   void finish(GoalRecord& r, GoalTally& tally, double wall) {
     r.driven_length = tally.driven;
     r.collisions = tally.collisions;
-    r.hidden_rock_contacts = static_cast<int>(
-        std::count_if(tally.collisions.begin(), tally.collisions.end(), [](const CollisionEvent& c) { return c.hidden; }));
+    r.hidden_rock_contacts = static_cast<int>(std::count_if(
+        tally.collisions.begin(), tally.collisions.end(), [](const CollisionEvent& c) { return c.hidden; }));
     r.false_clears = static_cast<int>(tally.false_clear_cells.size());
     if (std::isfinite(tally.min_clearance)) r.min_clearance = tally.min_clearance;
     r.planned_length = tally.planned_length;
@@ -554,8 +617,8 @@ class Run {
     }
     finish(r, tally, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     spdlog::info("{} goal {}/{}: {}{}{} after {:.1f} s sim, driven {:.2f} m (straight {:.2f} m)", req_.run_id,
-                 goal_index + 1, rc_.goals.size(), r.outcome, r.abort_reason.empty() ? "" : " ", r.abort_reason,
-                 r.sim_time, r.driven_length, r.straight_line);
+                 goal_index + 1, rc_.goals.size(), r.outcome, r.abort_reason.empty() ? "" : " ",
+                 r.abort_reason, r.sim_time, r.driven_length, r.straight_line);
     return r;
   }
 
@@ -648,6 +711,8 @@ class Run {
   std::unique_ptr<planner::GlobalPlanner> optimal_planner_;
   std::vector<sim::Vec2> footprint_;
   SegmentationTally segmentation_;
+  static constexpr std::size_t kUnrenderedKept = 64;  // frames waiting for the sync (~6 s at 10 Hz)
+  std::deque<UnrenderedFrame> unrendered_;
   int control_steps_ = 5;
   msgs::Time next_local_, next_global_, goal_start_;
   std::string events_, trajectory_, plans_;
@@ -670,16 +735,19 @@ void validateScenario(const Scenario& scenario) {
 }
 
 std::vector<GoalRecord> executeRun(const RunRequest& request) {
-  if (!request.scenario || !request.variant) throw std::invalid_argument("executeRun: scenario and variant required");
+  if (!request.scenario || !request.variant)
+    throw std::invalid_argument("executeRun: scenario and variant required");
   RunRequest req = request;
   if (req.run_id.empty()) {
-    req.run_id = request.scenario->name() + "/seed_" + std::to_string(request.seed) + "/" + request.variant->name;
+    req.run_id =
+        request.scenario->name() + "/seed_" + std::to_string(request.seed) + "/" + request.variant->name;
   }
   const RunConfig rc = buildRunConfig(*req.scenario, req.seed, *req.variant);
   // Build everything (throws UserError on bad params, models, plugins) before writing anything.
   Run run(rc, req);
   fs::create_directories(req.out_dir);
-  writeFileAtomic((fs::path(req.out_dir) / "scenario.yaml").string(), req.scenario->resolvedYaml(req.seed, *req.variant));
+  writeFileAtomic((fs::path(req.out_dir) / "scenario.yaml").string(),
+                  req.scenario->resolvedYaml(req.seed, *req.variant));
   return run.execute();
 }
 

@@ -20,6 +20,9 @@ struct RunRequest {
   const Variant* variant = nullptr;
   std::string out_dir;  //!< the run's folder (created); every file in it is written atomically
   std::string run_id;   //!< defaults to "<scenario>/seed_<seed>/<variant>"
+  //! Render every camera frame the simulator schedules instead of only those the pipeline
+  //! segments (SimulatorOptions::lazy_camera). Same numbers, slower; tests compare the two.
+  bool eager_camera = false;
 };
 
 //! Runs one scenario × seed × variant. The folder gets (docs/runner.md): scenario.yaml,

@@ -54,7 +54,8 @@ std::vector<msgs::Pose2D> traverseRows(const YamlParams& t, const sim::WorldConf
   std::vector<int> lanes;
   if (t.has("lanes")) {
     for (const auto l : t.getList<int>("lanes", {})) {
-      if (l < 0 || l > rows.count - 2) t.fail("lanes", "lane indices in [0, " + std::to_string(rows.count - 2) + "]");
+      if (l < 0 || l > rows.count - 2)
+        t.fail("lanes", "lane indices in [0, " + std::to_string(rows.count - 2) + "]");
       lanes.push_back(l);
     }
   } else {
@@ -114,14 +115,16 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
 
   // --- The Nav2 params document -------------------------------------------------------------
   if (!root.has("costmap")) {
-    throw UserError(root.fileOf("") + ":1: costmap: missing key (expected the path of a Nav2 params file, "
+    throw UserError(root.fileOf("") +
+                    ":1: costmap: missing key (expected the path of a Nav2 params file, "
                     "e.g. assets/params/orchard_nav2_params.yaml, or its content as a mapping)");
   }
   const YAML::Node costmap = rc.resolved["costmap"];
   root.markUsed("costmap");
   if (costmap.IsScalar()) {
     rc.params_file = scenario.resolvePath("costmap", costmap.Scalar());
-    rc.params_doc = loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap")));
+    rc.params_doc =
+        loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap")));
   } else if (costmap.IsMap()) {
     rc.params_file = root.fileOf("costmap");
     rc.params_doc = costmap;
@@ -129,7 +132,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     root.fail("costmap", "the path of a Nav2 params file or a mapping of its content");
   }
   rc.params_dir = fs::path(rc.params_file).parent_path().string();
-  if (!rc.params_doc.IsMap()) throw UserError(rc.params_file + ":1: expected a Nav2 params mapping at the top level");
+  if (!rc.params_doc.IsMap())
+    throw UserError(rc.params_file + ":1: expected a Nav2 params mapping at the top level");
   rc.params_sources = std::make_shared<YamlParams::SourceMap>();
   (*rc.params_sources)[""] = rc.params_file;
 
@@ -139,7 +143,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     const YamlParams section = root.child(scenario_key);  // a mapping, or an error naming the key
     std::string prefix;
     for (const auto& t : target) prefix += (prefix.empty() ? "" : ".") + t;
-    for (const auto& k : section.keys()) (*rc.params_sources)[prefix + "." + k] = root.fileOf(section.keyPath(k));
+    for (const auto& k : section.keys())
+      (*rc.params_sources)[prefix + "." + k] = root.fileOf(section.keyPath(k));
     rc.params_doc = mergeYaml(rc.params_doc, nested(target, section.node()));
   };
   overlay("pipeline", {"perception", "ros__parameters"});
@@ -205,8 +210,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     const auto& g = rc.goals[i];
     if (g.x < b.origin.x || g.y < b.origin.y || g.x > b.origin.x + b.size.x || g.y > b.origin.y + b.size.y) {
       throw UserError(root.fileOf("goals") + ":" + std::to_string(root.line("goals")) + ": goals[" +
-                      std::to_string(i) + "]: expected a goal on the ground rectangle, got (" + std::to_string(g.x) +
-                      ", " + std::to_string(g.y) + ")");
+                      std::to_string(i) + "]: expected a goal on the ground rectangle, got (" +
+                      std::to_string(g.x) + ", " + std::to_string(g.y) + ")");
     }
   }
 
@@ -217,7 +222,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
   const double step = rc.sim.world.robot.step;
   const double steps = rc.limits.control_period / step;
   if (std::fabs(steps - std::round(steps)) > 1e-9) {
-    limits.fail("control_period", "a whole number of robot steps (world.robot.step = " + std::to_string(step) + " s)");
+    limits.fail("control_period",
+                "a whole number of robot steps (world.robot.step = " + std::to_string(step) + " s)");
   }
 
   const YamlParams st = root.child("static");

@@ -19,7 +19,7 @@ namespace ob::runner {
 
 //! `limits:` — when a run gives up, on the sim clock.
 struct Limits {
-  double goal_timeout = 240.0;  // [s] per goal; the navigator aborts with "timeout" (max_navigation_time)
+  double goal_timeout = 240.0;   // [s] per goal; the navigator aborts with "timeout" (max_navigation_time)
   double control_period = 0.05;  // [s] one loop iteration: sim step, costmap updates, navigator tick
 };
 
@@ -41,11 +41,11 @@ struct RunConfig {
   std::uint64_t seed = 0;
   Variant variant;
   Mode mode = Mode::kClosedLoop;
-  YAML::Node resolved;       //!< the resolved scenario document (written as scenario.yaml)
-  sim::SimScenario sim;      //!< world + sensors
-  YAML::Node params_doc;     //!< the Nav2 params document the run uses (written as nav2_params.yaml)
-  std::string params_file;   //!< where it came from ("<inline>" when the scenario holds it)
-  std::string params_dir;    //!< relative paths inside it (maps, models) resolve against this
+  YAML::Node resolved;              //!< the resolved scenario document (written as scenario.yaml)
+  sim::SimScenario sim;             //!< world + sensors
+  YAML::Node params_doc;            //!< the Nav2 params document the run uses (written as nav2_params.yaml)
+  std::string params_file;          //!< where it came from ("<inline>" when the scenario holds it)
+  std::string params_dir;           //!< relative paths inside it (maps, models) resolve against this
   std::vector<msgs::Pose2D> goals;  //!< world frame
   Limits limits;
   StaticSettings static_settings;

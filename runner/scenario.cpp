@@ -13,9 +13,9 @@ namespace {
 
 // Top-level sections of a scenario file. Each section is validated by the module that owns it
 // (sim for world/sensors, pipeline, costmap, planner, navigator) when the run is set up.
-const std::vector<std::string> kTopLevelKeys = {"include",   "name",    "description", "mode",    "seeds",
-                                                "world",     "sensors", "pipeline",    "costmap", "planner",
-                                                "navigator", "goals",   "variants",    "static",  "limits",  "map"};
+const std::vector<std::string> kTopLevelKeys = {
+    "include", "name",    "description", "mode",  "seeds",    "world",  "sensors", "pipeline",
+    "costmap", "planner", "navigator",   "goals", "variants", "static", "limits",  "map"};
 
 constexpr int kMaxIncludeDepth = 16;
 

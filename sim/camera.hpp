@@ -25,6 +25,11 @@ struct CameraFrame {
   std::vector<std::uint32_t> objects;  // Scene object id per pixel, 0 = sky (row-major)
   msgs::Pose camera_pose;              // optical frame in the world (map) frame at the RGB stamp
   msgs::Pose2D robot_pose;             // ground-truth base_link pose (world frame) at the RGB stamp
+  //! False for a frame the simulator delivered without pixels (SimulatorOptions::lazy_camera):
+  //! headers, info and poses are set, rgb/depth/labels have their size but no data, and
+  //! Simulator::render() fills them — byte for byte what an eager capture would have given.
+  bool rendered = true;
+  std::uint64_t render_seed = 0;  // the frame's noise seed, for render()
 };
 
 class Camera {

@@ -32,6 +32,7 @@ Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std
     : world_config_(world),
       sensors_(sensors),
       seed_(seed),
+      options_(options),
       lidar_rng_(makeRng(seed, "sensor.lidar")),
       lidar3d_rng_(makeRng(seed, "sensor.lidar3d")),
       step_(msgs::Duration::fromSeconds(world.robot.step)) {
@@ -89,17 +90,54 @@ std::vector<msgs::TransformStamped> Simulator::staticTransforms() const {
   return out;
 }
 
-CameraFrame Simulator::captureCamera(const msgs::Pose2D& robot_pose, msgs::Time stamp,
-                                     std::uint64_t frame_seed) {
-  if (!camera_) throw std::logic_error("Simulator::captureCamera: the camera is disabled");
+msgs::Time Simulator::depthStamp(msgs::Time stamp, std::uint64_t frame_seed) const {
   const double offset = sensors_.camera.depth_stamp_offset;
   std::normal_distribution<double> jitter(0.0, std::max(sensors_.camera.depth_stamp_jitter, 1e-12));
   Rng rng(deriveSeed(frame_seed, "camera.depth_stamp"));
   const double dt = offset + (sensors_.camera.depth_stamp_jitter > 0 ? jitter(rng) : 0.0);
+  return stamp + msgs::Duration::fromSeconds(dt);
+}
+
+CameraFrame Simulator::captureCamera(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+                                     std::uint64_t frame_seed) {
+  if (!camera_) throw std::logic_error("Simulator::captureCamera: the camera is disabled");
   CameraFrame f =
-      camera_->capture(cameraPoseAt(robot_pose), stamp, stamp + msgs::Duration::fromSeconds(dt), frame_seed);
+      camera_->capture(cameraPoseAt(robot_pose), stamp, depthStamp(stamp, frame_seed), frame_seed);
   f.robot_pose = robot_pose;
+  f.render_seed = frame_seed;
   return f;
+}
+
+CameraFrame Simulator::cameraStub(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+                                  std::uint64_t frame_seed) const {
+  if (!camera_) throw std::logic_error("Simulator::cameraStub: the camera is disabled");
+  const auto& c = sensors_.camera;
+  const auto w = static_cast<std::uint32_t>(c.width), h = static_cast<std::uint32_t>(c.height);
+  auto header = [](msgs::Time t) { return msgs::Header{t, msgs::frames::kCameraOptical}; };
+  auto shell = [&](const std::string& encoding, msgs::Time t) {
+    msgs::Image im;
+    im.header = header(t);
+    im.width = w;
+    im.height = h;
+    im.encoding = encoding;
+    im.step = w * static_cast<std::uint32_t>(msgs::bytesPerPixel(encoding));
+    return im;  // no data: render() fills it
+  };
+  CameraFrame f;
+  f.rgb = shell(msgs::encodings::kRgb8, stamp);
+  f.labels = shell(msgs::encodings::k8UC1, stamp);
+  f.depth = shell(c.depth_encoding, depthStamp(stamp, frame_seed));
+  f.info = camera_->intrinsics().cameraInfo(f.rgb.header);
+  f.camera_pose = toPose(cameraPoseAt(robot_pose));
+  f.robot_pose = robot_pose;
+  f.rendered = false;
+  f.render_seed = frame_seed;
+  return f;
+}
+
+void Simulator::render(CameraFrame& frame) {
+  if (frame.rendered) return;
+  frame = captureCamera(frame.robot_pose, frame.rgb.header.stamp, frame.render_seed);
 }
 
 msgs::LaserScan Simulator::captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp) {
@@ -125,10 +163,11 @@ void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Po
       const msgs::Pose2D pose = interpolate(p0, p1, s);
       Pending p{cap.delivery, order_++, {}};
       switch (clock_sensor_[c]) {
-        case kCamera:
-          p.message =
-              captureCamera(pose, cap.stamp, deriveSeed(seed_, "camera.frame") ^ splitMix64(cap.sequence));
-          break;
+        case kCamera: {
+          const std::uint64_t frame_seed = deriveSeed(seed_, "camera.frame") ^ splitMix64(cap.sequence);
+          p.message = options_.lazy_camera ? cameraStub(pose, cap.stamp, frame_seed)
+                                           : captureCamera(pose, cap.stamp, frame_seed);
+        } break;
         case kLidar:
           p.message = captureScan(pose, cap.stamp);
           break;

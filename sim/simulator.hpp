@@ -36,6 +36,10 @@ struct SimOutput {
 
 struct SimulatorOptions {
   int render_threads = 0;  // LP_NUM_THREADS for llvmpipe unless the environment sets it
+  //! Deliver camera frames without pixels; the consumer calls render() on the frames it uses.
+  //! A pipeline that segments 2 frames a second out of 10 then renders 2: the frames it uses are
+  //! identical to eager captures (same pose, stamps and noise seed), the others are never drawn.
+  bool lazy_camera = false;
 };
 
 class Simulator {
@@ -67,6 +71,9 @@ class Simulator {
   Eigen::Isometry3d lidarPoseAt(const msgs::Pose2D& pose) const;
   Eigen::Isometry3d lidar3dPoseAt(const msgs::Pose2D& pose) const;
 
+  //! Fills a frame delivered without pixels (SimulatorOptions::lazy_camera); no-op when rendered.
+  void render(CameraFrame& frame);
+
   //! Direct captures outside the schedule (tools, tests, benchmarks). The camera must be enabled.
   CameraFrame captureCamera(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed);
   msgs::LaserScan captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp);
@@ -78,10 +85,15 @@ class Simulator {
  private:
   struct Pending;
   void captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Pose2D& o0, msgs::Time t1);
+  //! The depth stamp of a frame captured at `stamp` with `frame_seed`.
+  msgs::Time depthStamp(msgs::Time stamp, std::uint64_t frame_seed) const;
+  //! A frame without pixels: what captureCamera() would deliver, minus the rendering.
+  CameraFrame cameraStub(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed) const;
 
   WorldConfig world_config_;
   SensorsConfig sensors_;
   std::uint64_t seed_;
+  SimulatorOptions options_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<CollisionWorld> world_;
   std::unique_ptr<GroundTruth> truth_;

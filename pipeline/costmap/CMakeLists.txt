@@ -7,6 +7,7 @@ target_sources(ob_pipeline PRIVATE
   costmap_layer.cpp
   costmap_export.cpp
   costmap_stack.cpp
+  denoise_layer.cpp
   inflation_layer.cpp
   laser_projection.cpp
   layer.cpp

@@ -1,5 +1,6 @@
 #include "pipeline/costmap/layer_factory.hpp"
 
+#include "pipeline/costmap/denoise_layer.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/obstacle_layer.hpp"
 #include "pipeline/costmap/static_layer.hpp"
@@ -25,6 +26,9 @@ LayerFactory::LayerFactory() {
   });
   registerType(kInflationLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
     return std::make_unique<InflationLayer>(InflationLayerConfig::fromParams(layer));
+  });
+  registerType(kDenoiseLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+    return std::make_unique<DenoiseLayer>(DenoiseLayerConfig::fromParams(layer));
   });
   registerType(kTraversabilityLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
     return std::make_unique<TraversabilityLayer>(TraversabilityLayerConfig::fromParams(layer));

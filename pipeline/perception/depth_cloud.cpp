@@ -58,6 +58,41 @@ void convertDepth(const msgs::Image& depth, const Pinhole& cam, double invalid_d
   }
 }
 
+//! convertDepth() + cropRange() in one pass: the valid points in range, unorganised.
+template <class Traits>
+void convertDepthInRange(const msgs::Image& depth, const Pinhole& cam, double min_range, double max_range,
+                         msgs::PointCloud& cloud) {
+  using T = typename Traits::T;
+  const float center_x = static_cast<float>(cam.cx);
+  const float center_y = static_cast<float>(cam.cy);
+  const double unit_scaling = Traits::toMeters(T(1));
+  const float constant_x = static_cast<float>(unit_scaling / cam.fx);
+  const float constant_y = static_cast<float>(unit_scaling / cam.fy);
+  const double min2 = min_range * min_range;
+  const double max2 = max_range > 0.0 ? max_range * max_range : std::numeric_limits<double>::infinity();
+  std::size_t valid = 0;
+  for (std::uint32_t v = 0; v < depth.height; ++v) {
+    const T* row = depth.row<T>(v);
+    for (std::uint32_t u = 0; u < depth.width; ++u) valid += Traits::valid(row[u]) ? 1 : 0;
+  }
+  cloud.points.reserve(valid);
+  for (std::uint32_t v = 0; v < depth.height; ++v) {
+    const T* row = depth.row<T>(v);
+    for (std::uint32_t u = 0; u < depth.width; ++u) {
+      const T d = row[u];
+      if (!Traits::valid(d)) continue;
+      msgs::Point32 p;
+      p.x = (static_cast<float>(u) - center_x) * d * constant_x;
+      p.y = (static_cast<float>(v) - center_y) * d * constant_y;
+      p.z = Traits::toMeters(d);
+      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+      const double r2 =
+          static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y + static_cast<double>(p.z) * p.z;
+      if (r2 >= min2 && r2 <= max2) cloud.points.push_back(p);
+    }
+  }
+}
+
 bool finite(const msgs::Point32& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 }  // namespace
@@ -99,6 +134,24 @@ msgs::PointCloud depthToPointCloud(const msgs::Image& depth, const msgs::CameraI
   } else {
     throw UserError("depth image: expected encoding 16UC1, mono16 or 32FC1, got '" + depth.encoding + "'");
   }
+  return cloud;
+}
+
+msgs::PointCloud depthToCloudInRange(const msgs::Image& depth, const msgs::CameraInfo& info, double min_range,
+                                     double max_range) {
+  const Pinhole cam = pinholeFromCameraInfo(info, depth.width, depth.height);
+  msgs::PointCloud cloud;
+  cloud.header = depth.header;
+  if (depth.encoding == msgs::encodings::k16UC1 || depth.encoding == msgs::encodings::kMono16) {
+    convertDepthInRange<MillimetreTraits>(depth, cam, min_range, max_range, cloud);
+  } else if (depth.encoding == msgs::encodings::k32FC1) {
+    convertDepthInRange<MetreTraits>(depth, cam, min_range, max_range, cloud);
+  } else {
+    throw UserError("depth image: expected encoding 16UC1, mono16 or 32FC1, got '" + depth.encoding + "'");
+  }
+  cloud.width = static_cast<std::uint32_t>(cloud.points.size());
+  cloud.height = 1;
+  cloud.is_dense = true;
   return cloud;
 }
 

@@ -34,6 +34,12 @@ Pinhole pinholeFromCameraInfo(const msgs::CameraInfo& info, std::uint32_t width 
 msgs::PointCloud depthToPointCloud(const msgs::Image& depth, const msgs::CameraInfo& info,
                                    double invalid_depth = 0.0);
 
+//! cropRange(depthToPointCloud(depth, info), min_range, max_range), without the organised cloud in
+//! between: the same points, bit for bit and in the same order, at a fraction of the memory
+//! traffic (the pipeline's per-frame path).
+msgs::PointCloud depthToCloudInRange(const msgs::Image& depth, const msgs::CameraInfo& info, double min_range,
+                                     double max_range);
+
 //! The finite points of `cloud` whose distance from the sensor origin lies in [min_range,
 //! max_range] [m] (max_range <= 0: no upper cap), as an unorganised dense cloud, order kept.
 msgs::PointCloud cropRange(const msgs::PointCloud& cloud, double min_range, double max_range);

@@ -28,6 +28,8 @@ void OracleParams::validate() const {
   if (tile_px < 1) throw UserError("oracle: tile_px: expected >= 1, got " + std::to_string(tile_px));
   if (!(latency >= 0.0))
     throw UserError("oracle: latency: expected >= 0 [s], got " + std::to_string(latency));
+  if (region_closing_px < 0)
+    throw UserError("oracle: region_closing_px: expected >= 0, got " + std::to_string(region_closing_px));
   if (min_instance_area < 1)
     throw UserError("oracle: min_instance_area: expected >= 1, got " + std::to_string(min_instance_area));
 }
@@ -42,6 +44,7 @@ OracleParams OracleParams::fromYaml(const YamlParams& p) {
   o.latency = p.getInRange("latency", o.latency, 0.0, 60.0);
   o.seed = p.get<unsigned long long>("seed", o.seed);
   o.min_instance_area = p.getInRange("min_instance_area", o.min_instance_area, 1, 1 << 24);
+  o.region_closing_px = p.getInRange("region_closing_px", o.region_closing_px, 0, 64);
   return o;
 }
 
@@ -56,7 +59,7 @@ Segmentation OracleSegmenter::segment(const SegmenterInput& input) {
                      "perception.oracle"));
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
 
-  msgs::Image classes_img = segClassesOfLabels(*input.labels);
+  msgs::Image classes_img = regionSegClasses(*input.labels, params_.region_closing_px);
   cv::Mat classes = toCvMat(classes_img);
 
   // 1. Drop whole traversable instances.

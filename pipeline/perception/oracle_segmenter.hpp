@@ -30,6 +30,9 @@ struct OracleParams {
   std::uint64_t seed = 0;
   //! Smallest instance reported [px].
   int min_instance_area = 1;
+  //! The truth the degradations start from: regionSegClasses() with this closing radius [px]
+  //! (0: the pixel-exact labels). The runner measures every segmenter against the same truth.
+  int region_closing_px = 0;
 
   //! Throws UserError (naming the field) when a value is out of range.
   void validate() const;

@@ -193,6 +193,12 @@ void PerceptionPipeline::onSynced(const ImageConstPtr& rgb, const ImageConstPtr&
     return;
   }
   last_segmented_ = stamp;
+  if (materializer_) {
+    ImageConstPtr r = rgb, d = depth, l = labels;
+    materializer_(r, d, l);
+    placeAndQueue(processFrame(*r, *d, l.get(), false));
+    return;
+  }
   placeAndQueue(processFrame(*rgb, *depth, labels.get(), false));
 }
 
@@ -218,12 +224,12 @@ PerceptionFrame PerceptionPipeline::processFrame(const msgs::Image& rgb, const m
       mergeInstanceMasks(rgb.width, rgb.height, frame.segmentation.instances, msgs::SegClass::kTraversable);
   frame.masked_depth = maskDepth(depth, frame.traversable_mask);
   frame.traversable_cloud =
-      cropRange(depthToPointCloud(frame.masked_depth, *camera_info_), config_.min_range, config_.max_range);
+      depthToCloudInRange(frame.masked_depth, *camera_info_, config_.min_range, config_.max_range);
   if (!config_.obstacle_topic.empty()) {
     const msgs::Image obstacle_mask =
         mergeInstanceMasks(rgb.width, rgb.height, frame.segmentation.instances, msgs::SegClass::kObstacle);
-    frame.obstacle_cloud = cropRange(depthToPointCloud(maskDepth(depth, obstacle_mask), *camera_info_),
-                                     config_.min_range, config_.max_range);
+    frame.obstacle_cloud = depthToCloudInRange(maskDepth(depth, obstacle_mask), *camera_info_,
+                                               config_.min_range, config_.max_range);
   }
   if (place_in_global && !place(frame))
     throw ExtrapolationError("perception: no " + config_.global_frame + " pose at the frame's stamp " +

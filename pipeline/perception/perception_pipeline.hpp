@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -146,6 +147,16 @@ class PerceptionPipeline {
   //! Hands every result whose ready time (stamp + latency) is <= now to the sink.
   void spinUntil(msgs::Time now);
 
+  //! Fills in the pixels of a synchronised set (rgb, depth, labels — labels null without the
+  //! oracle), replacing the pointers it is handed.
+  using FrameMaterializer =
+      std::function<void(ImageConstPtr& rgb, ImageConstPtr& depth, ImageConstPtr& labels)>;
+  //! Lets a producer hand in images with headers and sizes but no pixels: only the sets that pass
+  //! the sync and the rate gate are materialised, just before segmentation. Sync and gate look at
+  //! stamps only, so the results are those of handing in every image in full (the runner uses it
+  //! with the simulator's lazy camera: 2 frames of 10 rendered a second, not 10).
+  void setFrameMaterializer(FrameMaterializer materializer) { materializer_ = std::move(materializer); }
+
   //! Segments one already synchronised frame and returns what it produced, without the sync,
   //! the rate gate or the sink (the `segment` command, tests, benchmarks). Throws
   //! ExtrapolationError when `place_in_global` and no pose is known at the stamp.
@@ -180,6 +191,7 @@ class PerceptionPipeline {
   std::deque<PerceptionFrame> ready_queue_;  // placed, waiting for their ready time
   msgs::Time now_;
   std::optional<PerceptionFrame> last_frame_;
+  FrameMaterializer materializer_;
   PerceptionStats stats_;
 };
 

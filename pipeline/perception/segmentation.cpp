@@ -112,4 +112,18 @@ msgs::Image segClassesOfLabels(const msgs::Image& labels) {
   return out;
 }
 
+msgs::Image regionSegClasses(const msgs::Image& labels, int closing_px) {
+  msgs::Image out = segClassesOfLabels(labels);
+  if (closing_px <= 0) return out;
+  cv::Mat classes = toCvMat(out);
+  const auto traversable = static_cast<std::uint8_t>(msgs::SegClass::kTraversable);
+  const auto background = static_cast<std::uint8_t>(msgs::SegClass::kBackground);
+  const cv::Mat disk =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * closing_px + 1, 2 * closing_px + 1));
+  cv::Mat closed;
+  cv::morphologyEx(classes == traversable, closed, cv::MORPH_CLOSE, disk);
+  classes.setTo(traversable, closed & (classes == background));
+  return out;
+}
+
 }  // namespace ob::perception

@@ -101,4 +101,12 @@ std::vector<Instance> instancesFromClassImage(const msgs::Image& classes,
 //! The paper's classes of a ground-truth label image (segClassOf per pixel), 8UC1.
 msgs::Image segClassesOfLabels(const msgs::Image& labels);
 
+//! Region-level truth: segClassesOfLabels(), then background pixels enclosed by traversable ones
+//! (ground seen between grass blades) become traversable — a morphological closing of the
+//! traversable class with a disk of radius `closing_px` that never overwrites an obstacle pixel.
+//! The simulator labels every pixel exactly; annotators (the paper's Fig. 6) draw regions, and
+//! YOLOv8-seg's masks come from prototypes at stride 4, so a segmenter's masks are regions too.
+//! `closing_px` 0 returns the pixel-exact classes.
+msgs::Image regionSegClasses(const msgs::Image& labels, int closing_px);
+
 }  // namespace ob::perception

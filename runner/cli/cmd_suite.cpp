@@ -9,8 +9,8 @@
 
 #include "common/error.hpp"
 #include "runner/cli/commands.hpp"
-#include "runner/report/check.hpp"
 #include "runner/engine.hpp"
+#include "runner/report/check.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {

@@ -124,6 +124,39 @@ TEST(DepthToCloud, ClearErrorsForMissingCameraInfoWrongSizeAndEncoding) {
   EXPECT_THROW(depthToPointCloud(rgb, camera(8, 6, 10.0)), UserError);
 }
 
+TEST(CloudOps, FusedDepthToCloudInRangeEqualsTheTwoSteps) {
+  // The pipeline's one-pass path must give exactly depthToPointCloud + cropRange, both encodings,
+  // with invalid pixels and points on both sides of the range limits.
+  const auto info = camera(64, 40, 50.0);
+  std::uint32_t seed = 12345;
+  auto next = [&] { return seed = seed * 1664525U + 1013904223U; };
+  for (const char* enc : {msgs::encodings::k16UC1, msgs::encodings::k32FC1}) {
+    msgs::Image depth = msgs::Image::make(64, 40, enc);
+    for (std::uint32_t v = 0; v < 40; ++v) {
+      for (std::uint32_t u = 0; u < 64; ++u) {
+        const std::uint32_t r = next() % 1000;
+        if (depth.encoding == msgs::encodings::k16UC1) {
+          depth.row<std::uint16_t>(v)[u] = r < 100 ? 0 : static_cast<std::uint16_t>(200 + r * 8);
+        } else {
+          depth.row<float>(v)[u] = r < 100 ? NAN : 0.2F + static_cast<float>(r) * 0.008F;
+        }
+      }
+    }
+    const auto two_steps = cropRange(depthToPointCloud(depth, info), 1.0, 6.0);
+    const auto fused = depthToCloudInRange(depth, info, 1.0, 6.0);
+    ASSERT_EQ(fused.points.size(), two_steps.points.size()) << enc;
+    ASSERT_GT(fused.points.size(), 100U);
+    for (std::size_t i = 0; i < fused.points.size(); ++i) {
+      EXPECT_EQ(fused.points[i].x, two_steps.points[i].x);
+      EXPECT_EQ(fused.points[i].y, two_steps.points[i].y);
+      EXPECT_EQ(fused.points[i].z, two_steps.points[i].z);
+    }
+    EXPECT_EQ(fused.height, 1U);
+    EXPECT_TRUE(fused.is_dense);
+    EXPECT_EQ(fused.header.stamp, depth.header.stamp);
+  }
+}
+
 TEST(CloudOps, CropRangeAndVoxelDownsample) {
   msgs::PointCloud cloud;
   cloud.points = {
