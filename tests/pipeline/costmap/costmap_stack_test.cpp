@@ -309,12 +309,14 @@ TEST(CostmapStack, BadParamsFilesFailWithTheExactLineAndKey) {
        p + "4: " + k + "plugins: expected distinct plugin names (\"a\" twice), got a list"},
       {"plugins: [foo]", p + "4: " + k +
                              "foo.plugin: missing key (expected the plugin type, one of: "
-                             "nav2_costmap_2d::InflationLayer, nav2_costmap_2d::ObstacleLayer, "
+                             "nav2_costmap_2d::DenoiseLayer, nav2_costmap_2d::InflationLayer, "
+                             "nav2_costmap_2d::ObstacleLayer, "
                              "nav2_costmap_2d::StaticLayer, nav2_costmap_2d::VoxelLayer, "
                              "orchard_bench::TraversabilityLayer)"},
       {"plugins: [foo]\nfoo:\n  plugin: nav2_costmap_2d::FooLayer",
        p + "6: " + k +
-           "foo.plugin: expected one of: nav2_costmap_2d::InflationLayer, nav2_costmap_2d::ObstacleLayer, "
+           "foo.plugin: expected one of: nav2_costmap_2d::DenoiseLayer, nav2_costmap_2d::InflationLayer, "
+           "nav2_costmap_2d::ObstacleLayer, "
            "nav2_costmap_2d::StaticLayer, nav2_costmap_2d::VoxelLayer, orchard_bench::TraversabilityLayer, "
            "got "
            "\"nav2_costmap_2d::FooLayer\""},
