@@ -547,6 +547,25 @@ class Run {
     }
   }
 
+  //! Costmaps and the followed path every RunRequest::snapshot_period, for debugging a run.
+  void snapshot() {
+    if (req_.snapshot_period <= 0.0 || sim_.now() < next_snapshot_) return;
+    next_snapshot_ = sim_.now() + msgs::Duration::fromSeconds(req_.snapshot_period);
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "%07.2f", sim_.now().seconds());
+    const fs::path dir = fs::path(req_.out_dir) / "snapshots";
+    writeCostmapPng(local_.getCostmap(), local_.getGlobalFrameID(),
+                    dir / (std::string("local_") + tag + ".png"));
+    writeCostmapPng(global_.getCostmap(), global_.getGlobalFrameID(),
+                    dir / (std::string("global_") + tag + ".png"));
+    std::string path = "x,y\n";
+    for (const auto& p : navigator_->currentPath().poses) path += csvRow({p.x, p.y});
+    const msgs::Pose2D r = sim_.robot().pose();
+    path +=
+        "# robot " + std::to_string(r.x) + " " + std::to_string(r.y) + " " + std::to_string(r.theta) + "\n";
+    writeFileAtomic((dir / (std::string("path_") + tag + ".csv")).string(), path);
+  }
+
   void sample(GoalTally& tally, int goal_index) {
     const msgs::Pose2D p = sim_.robot().pose();
     tally.min_clearance = std::min(tally.min_clearance, sim_.groundTruth().minClearance(p, footprint_));
@@ -586,6 +605,7 @@ class Run {
       updateCostmaps(false, &tally);
       state = navigator_->step(sim_.now());
       sample(tally, goal_index);
+      snapshot();
       const auto& ev = navigator_->events();
       for (; events_seen < ev.size(); ++events_seen) {
         const auto& e = ev[events_seen];
@@ -714,7 +734,7 @@ class Run {
   static constexpr std::size_t kUnrenderedKept = 64;  // frames waiting for the sync (~6 s at 10 Hz)
   std::deque<UnrenderedFrame> unrendered_;
   int control_steps_ = 5;
-  msgs::Time next_local_, next_global_, goal_start_;
+  msgs::Time next_local_, next_global_, goal_start_, next_snapshot_;
   std::string events_, trajectory_, plans_;
 };
 

@@ -23,6 +23,9 @@ struct RunRequest {
   //! Render every camera frame the simulator schedules instead of only those the pipeline
   //! segments (SimulatorOptions::lazy_camera). Same numbers, slower; tests compare the two.
   bool eager_camera = false;
+  //! > 0: every this many seconds of sim time, write both costmaps (PNG + geometry JSON) and the
+  //! path being followed (CSV) to OUT/snapshots/ — for looking at what the robot saw [s].
+  double snapshot_period = 0.0;
 };
 
 //! Runs one scenario × seed × variant. The folder gets (docs/runner.md): scenario.yaml,

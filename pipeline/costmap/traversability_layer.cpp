@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "common/error.hpp"
@@ -57,6 +58,7 @@ TraversabilityLayerConfig TraversabilityLayerConfig::fromParams(const ob::YamlPa
   c.max_clear_height = p.get("max_clear_height", c.max_clear_height);
   c.expiry_time = getPositive(p, "expiry_time", c.expiry_time);
   c.min_points_per_cell = p.getInRange("min_points_per_cell", c.min_points_per_cell, 1, 65535);
+  c.clear_radius = p.getInRange("clear_radius", c.clear_radius, 0.0, 2.0);
   p.markUsed("plugin");
   warnUnusedKeys(p);
   if (c.observation_sources.empty()) {
@@ -117,6 +119,17 @@ void TraversabilityLayer::matchSize() {
   newest_stamp_ns_.assign(n, 0);
   point_counts_.assign(n, 0);
   evidence_.assign(n, 0);
+  // Offsets of the cells within clear_radius (cell-centre distance), at this resolution.
+  clear_offsets_.clear();
+  if (config_.clear_radius > 0.0 && getResolution() > 0.0) {
+    const double r = config_.clear_radius / getResolution();
+    const int reach = static_cast<int>(std::floor(r));
+    for (int dj = -reach; dj <= reach; ++dj) {
+      for (int di = -reach; di <= reach; ++di) {
+        if (di * di + dj * dj <= r * r + 1e-9) clear_offsets_.emplace_back(di, dj);
+      }
+    }
+  }
 }
 
 void TraversabilityLayer::reset() {
@@ -254,16 +267,29 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
   const bool decay = config_.clearing_policy == ClearingPolicy::Decay;
   const std::int64_t now_ns = now().ns;
   const std::int64_t expiry_ns = msgs::Duration::fromSeconds(config_.expiry_time).ns;
-  for (const SeenCell& cell : cellsWithPoints(traversable, min_points, false)) {
-    const unsigned int index = cell.index;
-    if (evidence_[index]) continue;
-    if (decay && cell.stamp_ns < now_ns - expiry_ns) continue;  // a stale message clears nothing
+  auto clearCell = [&](unsigned int index, std::int64_t stamp_ns) {
+    if (evidence_[index]) return;
     // Seen when the message was taken, not now: a buffer hands its latest cloud out again and
     // again until a new one arrives.
-    last_seen_ns_[index] = std::max(last_seen_ns_[index], cell.stamp_ns);
-    if (grid[index] == clear_cost_) continue;
+    last_seen_ns_[index] = std::max(last_seen_ns_[index], stamp_ns);
+    if (grid[index] == clear_cost_) return;
     grid[index] = clear_cost_;
     touchCell(index, min_x, min_y, max_x, max_y);
+  };
+  const int size_x = static_cast<int>(getSizeInCellsX()), size_y = static_cast<int>(getSizeInCellsY());
+  for (const SeenCell& cell : cellsWithPoints(traversable, min_points, false)) {
+    if (decay && cell.stamp_ns < now_ns - expiry_ns) continue;  // a stale message clears nothing
+    if (clear_offsets_.empty()) {
+      clearCell(cell.index, cell.stamp_ns);
+      continue;
+    }
+    unsigned int mx = 0, my = 0;
+    indexToCells(cell.index, mx, my);
+    for (const auto& [di, dj] : clear_offsets_) {
+      const int i = static_cast<int>(mx) + di, j = static_cast<int>(my) + dj;
+      if (i < 0 || j < 0 || i >= size_x || j >= size_y) continue;
+      clearCell(getIndex(static_cast<unsigned>(i), static_cast<unsigned>(j)), cell.stamp_ns);
+    }
   }
   for (unsigned int index : evidence_cells) evidence_[index] = 0;
 

@@ -39,6 +39,13 @@ struct TraversabilityLayerConfig {
   double max_clear_height = 0.6;  // [m], global frame: a LiDAR return above it is obstacle evidence
   double expiry_time = 5.0;       // [s] how long `decay` keeps a cell cleared after it was seen
   int min_points_per_cell = 1;    // traversable points a cell needs in one update (noise guard)
+  //! [m] also clear the cells whose centre lies within this distance of a cell seen traversable
+  //! (never a cell with obstacle evidence). 0 is the paper's layer: only the cells points fall in.
+  //! Stereo depth puts a point up to σz = z²·σd/(f·B) (≈ 3 cm at 3 m for an OAK-D) off the blade
+  //! it sees, and a blade the LiDAR hits may be hidden from the camera behind the one in front, so
+  //! a cell-exact clear leaves LiDAR marks scattered through the grass; one or two cells of radius
+  //! close them. The price is clearing up to that far into whatever stands next to the grass.
+  double clear_radius = 0.0;
 
   //! Reads the layer's section; wrong types and out-of-range values are UserErrors naming file,
   //! line and key.
@@ -122,6 +129,7 @@ class TraversabilityLayer : public CostmapLayer {
   std::vector<std::uint16_t> point_counts_;    // scratch: points per cell in this update
   std::vector<std::uint8_t> evidence_;         // scratch: obstacle evidence per cell in this update
   std::vector<unsigned int> last_modified_;
+  std::vector<std::pair<int, int>> clear_offsets_;  // (di, dj) of the cells within clear_radius
   bool rolling_window_ = false;
 };
 

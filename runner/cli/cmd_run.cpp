@@ -18,6 +18,7 @@ void addRunCommand(CommandRegistry& registry) {
     std::string variant;
     std::string out;
     std::string run_id;
+    double snapshots = 0.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = registry.add(
@@ -32,6 +33,7 @@ void addRunCommand(CommandRegistry& registry) {
           req.variant = &variant;
           req.out_dir = o->out;
           req.run_id = o->run_id;
+          req.snapshot_period = o->snapshots;
           const auto records = runner::executeRun(req);
           int ok = 0;
           for (const auto& r : records) ok += r.outcome == "succeeded";
@@ -59,6 +61,10 @@ void addRunCommand(CommandRegistry& registry) {
   app->add_option("--variant", o->variant, "One variant: write a single run folder to --out");
   app->add_option("--out", o->out, "Output folder")->required();
   app->add_option("--run-id", o->run_id, "Run id recorded in the results (the suite sets it)");
+  app->add_option("--snapshots", o->snapshots,
+                  "With --variant: write both costmaps and the followed path every S seconds of sim time to "
+                  "OUT/snapshots/")
+      ->check(CLI::PositiveNumber);
 }
 
 }  // namespace ob::cli

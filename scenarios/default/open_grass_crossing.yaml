@@ -4,9 +4,7 @@
 # traversable points clear the cells and the robot drives through.
 name: open_grass_crossing
 description: Tall grass across the straight line to the goal, open ground around it.
-mode: closed_loop
-seeds: 3
-costmap: ../params/orchard_nav2_params.yaml
+include: _base.yaml
 
 world:
   ground:
@@ -20,18 +18,6 @@ world:
   robot:
     start: [3, 8, 0]            # [m, m, rad]
 
-sensors:
-  camera:
-    rate: 10                    # [Hz] RGB-D
-  lidar:
-    rate: 25                    # [Hz]
-
 goals:
   - {x: 21, y: 8, yaw: 0}
 
-limits:
-  goal_timeout: 150             # [s]
-
-variants:
-  - {name: layer_off, layer: off}
-  - {name: layer_on, layer: on}

@@ -56,7 +56,8 @@ local_costmap:
         reduced_cost: 100             # [0..252] for clearing_policy reduce
         max_clear_height: 0.6         # [m] LiDAR returns above it block clearing (respect_obstacles)
         expiry_time: 5.0              # [s] for clearing_policy decay
-        min_points_per_cell: 1        # the paper clears on a single point
+        min_points_per_cell: 1
+        clear_radius: 0.1             # [m] two cells round each traversable cell (stereo error, occlusion)        # the paper clears on a single point
         observation_sources: traversable_cloud
         traversable_cloud:
           topic: /traversable_cloud   # the segmenter's traversable points, odom frame
@@ -130,6 +131,7 @@ global_costmap:
         max_clear_height: 0.6
         expiry_time: 5.0
         min_points_per_cell: 1
+        clear_radius: 0.1             # [m] two cells round each traversable cell (stereo error, occlusion)
         observation_sources: traversable_cloud
         traversable_cloud:
           topic: /traversable_cloud

@@ -1,0 +1,32 @@
+# A rock hidden in grass — the risk the paper does not measure. A 0.45 m rock stands in 0.6 m
+# grass on the straight line: lower than the grass around it, so the camera sees grass over it,
+# but taller than the LMS111's 0.40 m scan plane, so the LiDAR sees it. The paper's policy
+# (`clear`) clears the rock's cells with the grass over it and drives into it; `respect_obstacles`
+# keeps cells where the camera saw obstacle-class points.
+name: rock_in_grass
+description: A rock taller than the LiDAR plane but lower than the grass, on the straight line.
+include: _base.yaml
+
+world:
+  ground:
+    size: [26, 16]
+  patches:
+    - kind: grass
+      rectangle: {min: [8, 3], max: [14, 13]}
+      height: 0.6
+      height_std: 0.06
+      density: 100
+  obstacles:
+    - kind: rock
+      position: [11, 8]
+      size: [0.6, 0.5, 0.45]      # [m] x, y extents, height
+  robot:
+    start: [3, 8, 0]
+
+goals:
+  - {x: 21, y: 8, yaw: 0}
+
+variants:
+  - {name: layer_off, layer: off}
+  - {name: layer_on, layer: on, clearing_policy: clear}
+  - {name: respect, layer: on, clearing_policy: respect_obstacles}
