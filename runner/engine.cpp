@@ -422,7 +422,7 @@ class Run {
     r.seed = rc_.seed;
     r.variant = rc_.variant.name;
     r.layer = rc_.variant.layer;
-    r.clearing_policy = traversabilityPolicy();
+    r.clearing_policy = rc_.variant.layer ? traversabilityPolicy() : "";  // no policy acts with the layer off
     r.mode = rc_.mode == Mode::kStatic ? "static" : "closed_loop";
     r.goal_index = goal_index;
     r.goal_count = rc_.mode == Mode::kStatic ? 1 : static_cast<int>(rc_.goals.size());

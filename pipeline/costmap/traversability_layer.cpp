@@ -253,11 +253,24 @@ void TraversabilityLayer::updateBounds(double robot_x, double robot_y, double, d
       current = b->isCurrent(now()) && current;
       const bool lidar = b->config().data_type == SourceDataType::LaserScan;
       for (const SeenCell& cell : cellsWithPoints(of_source, 1, lidar)) {
-        const unsigned int index = cell.index;
-        if (evidence_[index]) continue;
-        evidence_[index] = 1;
-        evidence_cells.push_back(index);
-        if (grid[index] != NO_INFORMATION) revoke(index, min_x, min_y, max_x, max_y);
+        // With clear_radius, evidence protects the same margin that clearing reaches: an obstacle
+        // point is as uncertain as a traversable one, and a cell next to a rock the camera saw may
+        // hold the rest of it.
+        unsigned int mx = 0, my = 0;
+        indexToCells(cell.index, mx, my);
+        const std::size_t n = clear_offsets_.empty() ? 1 : clear_offsets_.size();
+        for (std::size_t k = 0; k < n; ++k) {
+          const int i = static_cast<int>(mx) + (clear_offsets_.empty() ? 0 : clear_offsets_[k].first);
+          const int j = static_cast<int>(my) + (clear_offsets_.empty() ? 0 : clear_offsets_[k].second);
+          if (i < 0 || j < 0 || i >= static_cast<int>(getSizeInCellsX()) ||
+              j >= static_cast<int>(getSizeInCellsY()))
+            continue;
+          const unsigned int index = getIndex(static_cast<unsigned>(i), static_cast<unsigned>(j));
+          if (evidence_[index]) continue;
+          evidence_[index] = 1;
+          evidence_cells.push_back(index);
+          if (grid[index] != NO_INFORMATION) revoke(index, min_x, min_y, max_x, max_y);
+        }
       }
     }
   }

@@ -44,7 +44,8 @@ struct TraversabilityLayerConfig {
   //! Stereo depth puts a point up to σz = z²·σd/(f·B) (≈ 3 cm at 3 m for an OAK-D) off the blade
   //! it sees, and a blade the LiDAR hits may be hidden from the camera behind the one in front, so
   //! a cell-exact clear leaves LiDAR marks scattered through the grass; one or two cells of radius
-  //! close them. The price is clearing up to that far into whatever stands next to the grass.
+  //! close them. The price is clearing up to that far into whatever stands next to the grass;
+  //! with respect_obstacles, obstacle evidence protects the same radius around itself.
   double clear_radius = 0.0;
 
   //! Reads the layer's section; wrong types and out-of-range values are UserErrors naming file,

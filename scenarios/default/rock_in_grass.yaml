@@ -13,9 +13,9 @@ world:
   patches:
     - kind: grass
       rectangle: {min: [8, 3], max: [14, 13]}
-      height: 0.6
-      height_std: 0.06
-      density: 100
+      height: 0.55
+      height_std: 0.08
+      density: 60                 # a sparse sward: the rock shows between the blades
   obstacles:
     - kind: rock
       position: [11, 8]

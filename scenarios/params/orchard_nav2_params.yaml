@@ -136,6 +136,7 @@ global_costmap:
         traversable_cloud:
           topic: /traversable_cloud
           data_type: "PointCloud2"
+          observation_persistence: 1.0  # [s] every cloud since the last 1 Hz update, not just the latest
           min_obstacle_height: -0.5
           max_obstacle_height: 2.0
           obstacle_max_range: 5.0
@@ -143,6 +144,7 @@ global_costmap:
         obstacle_cloud:
           topic: /obstacle_cloud
           data_type: "PointCloud2"
+          observation_persistence: 1.0  # [s] every cloud since the last 1 Hz update, not just the latest
           min_obstacle_height: -0.5
           max_obstacle_height: 2.0
           obstacle_max_range: 5.0

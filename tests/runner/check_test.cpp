@@ -181,7 +181,7 @@ TEST(Check, CommandLineExitCodes) {
 }
 
 TEST(Check, TheCiThresholdsFileIsValid) {
-  const auto t = loadThresholds("scenarios/ci/thresholds.yaml");
+  const auto t = loadThresholds("scenarios/thresholds/ci.yaml");
   EXPECT_GE(t.rules.size(), 4U);
 }
 
