@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "common/error.hpp"
 
@@ -185,7 +186,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     }
   }
   if (traversability_layers == 0) {
-    throw UserError(rc.params_file + ":1: no " + std::string(kTraversabilityType) +
+    const int line = costmap.IsMap() ? root.line("costmap") : 1;
+    throw UserError(rc.params_file + ":" + std::to_string(line) + ": no " + std::string(kTraversabilityType) +
                     " in the plugins of local_costmap or global_costmap: the variants' layer switch would "
                     "compare nothing");
   }
@@ -222,8 +224,9 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
   const double step = rc.sim.world.robot.step;
   const double steps = rc.limits.control_period / step;
   if (std::fabs(steps - std::round(steps)) > 1e-9) {
-    limits.fail("control_period",
-                "a whole number of robot steps (world.robot.step = " + std::to_string(step) + " s)");
+    std::ostringstream ss;
+    ss << "a whole number of robot steps (world.robot.step = " << step << " s)";
+    limits.fail("control_period", ss.str());
   }
 
   const YamlParams st = root.child("static");

@@ -31,3 +31,14 @@ endif()
 if(OB_BUILD_BENCHMARKS)
   ob_add_benchmark(bench_report SOURCES report_bench.cpp LIBS ob_test_synthetic ob_runner)
 endif()
+
+# The closed loop end to end on small scenarios (minutes of sim time in seconds).
+if(OB_BUILD_TESTS)
+  ob_add_gtest(runner_engine_test
+    SOURCES engine_test.cpp
+    LIBS ob_runner nlohmann_json::nlohmann_json
+    LABELS integration
+    TIMEOUT 600)
+  target_compile_definitions(runner_engine_test PRIVATE OB_CLI="$<TARGET_FILE:orchard-bench>")
+  add_dependencies(runner_engine_test orchard-bench)
+endif()

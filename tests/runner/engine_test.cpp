@@ -1,0 +1,240 @@
+// The closed loop end to end, on small scenarios (tests/runner/fixtures/engine/): the direction of
+// the layer's effect (measured, never a hard-coded number), the hidden-rock risk and the policy
+// that avoids it, the static mode, lazy vs eager rendering, determinism across --jobs, resume
+// after a killed suite, and bad scenario files.
+#include "runner/engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "runner/results.hpp"
+#include "tests/runner/support/helpers.hpp"
+
+namespace ob::runner {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kDir = "tests/runner/fixtures/engine/";
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ob_engine_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+GoalRecord runOne(const std::string& file, const std::string& variant, std::uint64_t seed,
+                  bool eager = false) {
+  const Scenario s = Scenario::load(file);
+  RunRequest req;
+  req.scenario = &s;
+  req.seed = seed;
+  req.variant = &s.variant(variant);
+  req.out_dir =
+      freshDir(s.name() + "_" + variant + "_" + std::to_string(seed) + (eager ? "_eager" : "")).string();
+  req.eager_camera = eager;
+  const auto records = executeRun(req);
+  EXPECT_EQ(records.size(), 1U);
+  EXPECT_TRUE(fs::exists(fs::path(req.out_dir) / "records.jsonl"));
+  return records.front();
+}
+
+std::string describe(const GoalRecord& r) {
+  return r.variant + ": " + r.outcome + (r.abort_reason.empty() ? "" : " (" + r.abort_reason + ")") +
+         ", driven " + std::to_string(r.driven_length) + " m of " + std::to_string(r.straight_line) +
+         " m straight, " + std::to_string(r.collisions.size()) + " collisions";
+}
+
+//! Every field but the machine-dependent ones (wall_time, rtf) and the run id.
+std::string deterministicPart(GoalRecord r) {
+  r.wall_time = 0;
+  r.rtf = 0;
+  return toJsonLine(r);
+}
+
+TEST(Engine, TheLayerLetsTheRobotThroughTheGrassItOtherwiseAvoids) {
+  const GoalRecord off = runOne(kDir + "tiny_grass.yaml", "layer_off", 1);
+  const GoalRecord on = runOne(kDir + "tiny_grass.yaml", "layer_on", 1);
+  ASSERT_EQ(on.outcome, "succeeded") << describe(on);
+  // The direction the paper claims: without the layer the goal is aborted or reached by a detour.
+  EXPECT_TRUE(off.outcome == "aborted" || off.driven_length > 1.1 * on.driven_length)
+      << describe(off) << " | " << describe(on);
+  EXPECT_LT(on.driven_length, 1.1 * on.straight_line) << describe(on);
+  EXPECT_TRUE(on.collisions.empty()) << describe(on);
+  EXPECT_EQ(off.false_clears, 0);  // nothing clears with the layer off
+  EXPECT_GT(on.segmentation.frames, 0U);
+  EXPECT_GT(on.segmentation.tp[1], 0U);
+  ASSERT_TRUE(on.optimal_length.has_value());
+  EXPECT_NEAR(*on.optimal_length, on.straight_line, 0.5);  // the ground truth has no SOLID here
+}
+
+TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
+  // scenarios/default/rock_in_grass.yaml: a 0.45 m rock in a sparse 0.55 m sward, taller than the
+  // LiDAR plane (the LiDAR marks it) and lower than the grass (flagged hidden).
+  const std::string file = "scenarios/default/rock_in_grass.yaml";
+  const GoalRecord clear = runOne(file, "layer_on", 1);
+  const GoalRecord respect = runOne(file, "respect", 1);
+  EXPECT_GT(clear.hidden_rock_contacts, 0) << describe(clear);
+  EXPECT_GT(clear.false_clears, 0) << describe(clear);
+  EXPECT_EQ(respect.hidden_rock_contacts, 0) << describe(respect);
+  EXPECT_TRUE(respect.collisions.empty()) << describe(respect);
+}
+
+TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
+  const GoalRecord off = runOne(kDir + "static_grass.yaml", "layer_off", 1);
+  const GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1);
+  EXPECT_EQ(on.mode, "static");
+  EXPECT_EQ(on.driven_length, 0.0);
+  ASSERT_TRUE(on.planned_length.has_value()) << describe(on);
+  // Without the layer the plan goes round the grass the LiDAR saw (or fails); with it, through.
+  EXPECT_TRUE(!off.planned_length || *off.planned_length > *on.planned_length + 0.5)
+      << (off.planned_length ? std::to_string(*off.planned_length) : "no plan") << " vs "
+      << *on.planned_length;
+}
+
+TEST(Engine, LazyRenderingGivesTheNumbersOfRenderingEveryFrame) {
+  const GoalRecord lazy = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, false);
+  const GoalRecord eager = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, true);
+  EXPECT_EQ(deterministicPart(lazy), deterministicPart(eager));
+}
+
+TEST(Engine, RunFolderHoldsTheResultContract) {
+  const Scenario s = Scenario::load(kDir + "tiny_grass.yaml");
+  RunRequest req;
+  req.scenario = &s;
+  req.seed = 1;
+  req.variant = &s.variant("layer_on");
+  req.out_dir = freshDir("contract").string();
+  executeRun(req);
+  for (const char* f :
+       {"scenario.yaml", "nav2_params.yaml", "records.jsonl", "events.jsonl", "trajectory.csv", "plan.csv",
+        "topdown.png", "topdown.json", "costmap_local.png", "costmap_local.json", "costmap_global.png",
+        "costmap_global.json", "perception.json"}) {
+    EXPECT_TRUE(fs::exists(fs::path(req.out_dir) / f)) << f;
+  }
+  const std::string resolved = test::slurp((fs::path(req.out_dir) / "scenario.yaml").string());
+  EXPECT_NE(resolved.find("seed: 1"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("tiny_grass"), std::string::npos);
+  // The resolved params carry the variant's switch.
+  const std::string params = test::slurp((fs::path(req.out_dir) / "nav2_params.yaml").string());
+  EXPECT_NE(params.find("orchard_bench::TraversabilityLayer"), std::string::npos);
+  const std::string trajectory = test::slurp((fs::path(req.out_dir) / "trajectory.csv").string());
+  EXPECT_EQ(trajectory.rfind("t,x,y,yaw,goal_index\n", 0), 0U);
+}
+
+// --- Through the CLI ----------------------------------------------------------------------------
+
+std::map<std::string, std::string> deterministicRecords(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& r : readRunsJsonl((dir / "runs.jsonl").string())) {
+    const auto key = r.run_id + "#" + std::to_string(r.goal_index);
+    EXPECT_EQ(out.count(key), 0U) << "duplicate record " << key;
+    out[key] = deterministicPart(r);
+  }
+  return out;
+}
+
+TEST(EngineCli, SameNumbersWhateverJobs) {
+  const fs::path a = freshDir("jobs1"), b = freshDir("jobs2");
+  const auto r1 =
+      test::runCommand(std::string(OB_CLI) + " suite " + kDir + "suite --out " + a.string() + " --jobs 1 -q");
+  ASSERT_EQ(r1.exit_code, 0) << r1.out << r1.err;
+  const auto r2 =
+      test::runCommand(std::string(OB_CLI) + " suite " + kDir + "suite --out " + b.string() + " --jobs 2 -q");
+  ASSERT_EQ(r2.exit_code, 0) << r2.out << r2.err;
+  const auto ra = deterministicRecords(a), rb = deterministicRecords(b);
+  EXPECT_EQ(ra.size(), 4U);
+  EXPECT_EQ(ra, rb);
+}
+
+TEST(EngineCli, ResumeAfterAKilledSuiteLosesNoFinishedRun) {
+  const fs::path dir = freshDir("resume"), whole = freshDir("resume_whole");
+  const std::string suite = std::string(OB_CLI) + " suite " + kDir + "suite --jobs 1 -q --out ";
+  // Kill -9 the suite once its first run is recorded (its running child dies with it).
+  const auto killed = test::runCommand("(" + suite + dir.string() +
+                                       " & pid=$!; for i in $(seq 600); do "
+                                       "[ -s " +
+                                       (dir / "runs.jsonl").string() +
+                                       " ] && break; sleep 0.1; done; "
+                                       "kill -9 $pid; wait $pid) ; true");
+  ASSERT_TRUE(fs::exists(dir / "runs.jsonl")) << killed.err;
+  const std::size_t before = readRunsJsonl((dir / "runs.jsonl").string()).size();
+  ASSERT_GE(before, 1U);
+  ASSERT_LT(before, 4U) << "the suite finished before it could be killed";
+  // Without --resume the folder is refused; with it the rest runs.
+  const auto refused = test::runCommand(suite + dir.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--resume"), std::string::npos) << refused.err;
+  const auto resumed = test::runCommand(suite + dir.string() + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  const auto full = test::runCommand(suite + whole.string());
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_EQ(deterministicRecords(dir), deterministicRecords(whole));
+}
+
+TEST(EngineCli, InterruptStopsCleanlyAndMarksTheRestNotRun) {
+  const fs::path dir = freshDir("sigint");
+  const std::string suite =
+      std::string(OB_CLI) + " suite " + kDir + "suite --jobs 1 -q --out " + dir.string();
+  const auto r = test::runCommand("(" + suite + " & pid=$!; for i in $(seq 600); do [ -s " +
+                                  (dir / "runs.jsonl").string() +
+                                  " ] && break; sleep 0.1; done; kill -INT $pid; "
+                                  "wait $pid; echo rc=$?)");
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  const std::string summary = test::slurp((dir / "summary.csv").string());
+  EXPECT_NE(summary.find("not_run"), std::string::npos) << summary;
+  const auto resumed = test::runCommand(suite + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(deterministicRecords(dir).size(), 4U);
+  EXPECT_EQ(test::slurp((dir / "summary.csv").string()).find("not_run"), std::string::npos);
+}
+
+TEST(EngineCli, BadScenarioFilesGiveOneLineExitTwoAndWriteNothing) {
+  struct Case {
+    const char* file;
+    const char* expected;  // the whole stderr line after "orchard-bench: error: "
+  } cases[] = {
+      {"unknown_section.yaml",
+       "bad/unknown_section.yaml:2: planer: unknown scenario section (expected one of: include, name, "
+       "description, "
+       "mode, seeds, world, sensors, pipeline, costmap, planner, navigator, goals, variants, static, limits, "
+       "map)"},
+      {"missing_params.yaml", "bad/missing_params.yaml:2: costmap: no such Nav2 params file "},
+      {"world_key.yaml",
+       "bad/world_key.yaml:4: world.patches[0].kind: expected one of: grass, weeds, bush, got \"moss\""},
+      {"goal_off_ground.yaml",
+       "bad/goal_off_ground.yaml:3: goals[0]: expected a goal on the ground rectangle, got (30.000000, "
+       "4.500000)"},
+      {"control_period.yaml",
+       "bad/control_period.yaml:2: limits.control_period: expected a whole number of robot steps "
+       "(world.robot.step = 0.01 s), got \"0.055\""},
+      {"planner_plugin.yaml",
+       "bad/planner_plugin.yaml:2: planner_server.ros__parameters.GridBased.plugin: expected "},
+      {"segmenter.yaml",
+       "bad/segmenter.yaml:2: perception.ros__parameters.segmenter: expected one of: oracle, forest, "
+       "yolov8-onnx, "
+       "got \"yolov9\""},
+      {"no_layer.yaml", "bad/no_layer.yaml:3: no orchard_bench::TraversabilityLayer in the plugins of "},
+      {"traverse_one_row.yaml",
+       "bad/traverse_one_row.yaml:5: goals.traverse_rows: traverse_rows needs world.rows.count >= 2"},
+  };
+  for (const auto& c : cases) {
+    for (const std::string form : {"--variant layer_on", ""}) {
+      const fs::path out = freshDir(std::string("bad_") + c.file);
+      const auto r = test::runCommand(std::string(OB_CLI) + " run " + kDir + "bad/" + c.file + " " + form +
+                                      " --out " + out.string());
+      EXPECT_EQ(r.exit_code, 2) << c.file << ": " << r.err;
+      const std::string prefix = "orchard-bench: error: " + kDir + c.expected;
+      EXPECT_EQ(r.err.rfind(prefix, 0), 0U)
+          << c.file << "\n  got:      " << r.err << "  expected: " << prefix;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.file << ": " << r.err;
+      EXPECT_FALSE(fs::exists(out)) << c.file << ": something was written";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ob::runner
