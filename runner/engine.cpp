@@ -672,7 +672,8 @@ class Run {
       for (const auto& p : plan.path.poses) plans_ += csvRow({0.0, p.x, p.y});
     } else {
       r.outcome = "aborted";
-      r.abort_reason = std::string("PlannerFailed:") + planner::planStatusName(plan.status);
+      r.abort_reason = std::string(planner::abortReasonName(planner::AbortReason::kPlannerFailed)) + ":" +
+                       planner::planStatusName(plan.status);
     }
     r.replans = 1;
     finish(r, tally, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
