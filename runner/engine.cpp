@@ -113,8 +113,6 @@ msgs::Pose pose3(const msgs::Pose2D& p) {
   return out;
 }
 
-double angleDiff(double a, double b) { return std::atan2(std::sin(a - b), std::cos(a - b)); }
-
 perception::SensorMount mountOf(const sim::MountPose& m) {
   perception::SensorMount s;
   s.x = m.x;

@@ -25,16 +25,29 @@ struct MetreTraits {
   static T fromMeters(float m) { return m; }
 };
 
+//! depth_image_proc's back-projection of pixel (u, v) with raw depth d, in its float arithmetic,
+//! so clouds match it bit for bit.
+template <class Traits>
+struct Projection {
+  using T = typename Traits::T;
+  explicit Projection(const Pinhole& cam)
+      : center_x(static_cast<float>(cam.cx)),
+        center_y(static_cast<float>(cam.cy)),
+        constant_x(static_cast<float>(static_cast<double>(Traits::toMeters(T(1))) / cam.fx)),
+        constant_y(static_cast<float>(static_cast<double>(Traits::toMeters(T(1))) / cam.fy)) {}
+  void operator()(std::uint32_t u, std::uint32_t v, T d, msgs::Point32& out) const {
+    out.x = (static_cast<float>(u) - center_x) * d * constant_x;
+    out.y = (static_cast<float>(v) - center_y) * d * constant_y;
+    out.z = Traits::toMeters(d);
+  }
+  float center_x, center_y, constant_x, constant_y;
+};
+
 template <class Traits>
 void convertDepth(const msgs::Image& depth, const Pinhole& cam, double invalid_depth,
                   msgs::PointCloud& cloud) {
   using T = typename Traits::T;
-  // The same float arithmetic as depth_image_proc, so clouds match it bit for bit.
-  const float center_x = static_cast<float>(cam.cx);
-  const float center_y = static_cast<float>(cam.cy);
-  const double unit_scaling = Traits::toMeters(T(1));
-  const float constant_x = static_cast<float>(unit_scaling / cam.fx);
-  const float constant_y = static_cast<float>(unit_scaling / cam.fy);
+  const Projection<Traits> project(cam);
   const float bad_point = std::numeric_limits<float>::quiet_NaN();
   const bool use_invalid_depth = invalid_depth != 0.0;
   const T invalid_depth_cvt =
@@ -51,9 +64,7 @@ void convertDepth(const msgs::Image& depth, const Pinhole& cam, double invalid_d
         }
         d = invalid_depth_cvt;
       }
-      out->x = (static_cast<float>(u) - center_x) * d * constant_x;
-      out->y = (static_cast<float>(v) - center_y) * d * constant_y;
-      out->z = Traits::toMeters(d);
+      project(u, v, d, *out);
     }
   }
 }
@@ -63,11 +74,7 @@ template <class Traits>
 void convertDepthInRange(const msgs::Image& depth, const Pinhole& cam, double min_range, double max_range,
                          msgs::PointCloud& cloud) {
   using T = typename Traits::T;
-  const float center_x = static_cast<float>(cam.cx);
-  const float center_y = static_cast<float>(cam.cy);
-  const double unit_scaling = Traits::toMeters(T(1));
-  const float constant_x = static_cast<float>(unit_scaling / cam.fx);
-  const float constant_y = static_cast<float>(unit_scaling / cam.fy);
+  const Projection<Traits> project(cam);
   const double min2 = min_range * min_range;
   const double max2 = max_range > 0.0 ? max_range * max_range : std::numeric_limits<double>::infinity();
   std::size_t valid = 0;
@@ -82,9 +89,7 @@ void convertDepthInRange(const msgs::Image& depth, const Pinhole& cam, double mi
       const T d = row[u];
       if (!Traits::valid(d)) continue;
       msgs::Point32 p;
-      p.x = (static_cast<float>(u) - center_x) * d * constant_x;
-      p.y = (static_cast<float>(v) - center_y) * d * constant_y;
-      p.z = Traits::toMeters(d);
+      project(u, v, d, p);
       if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
       const double r2 =
           static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y + static_cast<double>(p.z) * p.z;
