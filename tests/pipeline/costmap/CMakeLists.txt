@@ -5,7 +5,7 @@ if(OB_BUILD_TESTS)
             costmap_layer_test.cpp layered_costmap_test.cpp obstacle_layer_test.cpp laser_projection_test.cpp
             voxel_layer_test.cpp inflation_layer_test.cpp static_layer_test.cpp map_io_test.cpp
             traversability_layer_test.cpp costmap_stack_test.cpp costmap_export_test.cpp scan_file_test.cpp
-            grid_shift_test.cpp
+            grid_shift_test.cpp denoise_layer_test.cpp
     LIBS ob_pipeline ${OpenCV_LIBS} spdlog::spdlog)
   target_include_directories(costmap_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_compile_definitions(costmap_test PRIVATE OB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
