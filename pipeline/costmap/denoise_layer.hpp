@@ -25,9 +25,12 @@ struct DenoiseLayerConfig {
 //! after the TraversabilityLayer) and before inflation, it keeps isolated sensor hits from being
 //! inflated into walls. It keeps no grid of its own and works on the master grid in place.
 //!
-//! Two deliberate differences from Humble's source, both fixed upstream since: a cell is an
-//! obstacle when it is LETHAL_OBSTACLE (254; Humble compared with 255, NO_INFORMATION), and the
-//! window starts at row min_j (Humble's ROI ignored the row offset).
+//! One deliberate difference from Nav2 (Humble and later): only LETHAL_OBSTACLE (254) is an
+//! obstacle. Nav2's isBackground() also counts INSCRIBED_INFLATED_OBSTACLE (253), and
+//! NO_INFORMATION (255) when the master's default value is not NO_INFORMATION, so there an
+//! isolated 253 or unknown cell is set free and a lethal cell next to one is not alone. (The
+//! comment in Humble's header that calls 255 the obstacle value is stale; its code is as above.)
+//! The window is Nav2's: an image of its own, starting at (min_i, min_j).
 class DenoiseLayer : public Layer {
  public:
   explicit DenoiseLayer(DenoiseLayerConfig config = {}) : config_(config) {}
