@@ -1,6 +1,6 @@
 // The oracle's degradations hit their configured rates (within a tolerance set by the number of
-// tiles and instances drawn), its boundary operations move edges by exactly the set pixels, and it
-// is deterministic per (seed, stamp).
+// tiles and instances drawn), its boundary operations move edges by exactly the set pixels, its
+// truth is region-level when region_closing_px is set, and it is deterministic per (seed, stamp).
 #include "pipeline/perception/oracle_segmenter.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "pipeline/perception/segmenter_factory.hpp"
+#include "tests/pipeline/perception/label_art.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
 
 namespace ob::perception {
@@ -15,36 +17,12 @@ namespace {
 
 using msgs::Label;
 using msgs::SegClass;
+using test::classArt;
+using test::joinRows;
+using test::labelArt;
 
 std::uint8_t at(const msgs::Image& im, int u, int v) {
   return im.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u];
-}
-
-//! An image of `w` x `h` label ids from ASCII rows: 'g' grass, 't' trunk, '.' ground.
-msgs::Image labelArt(const std::vector<std::string>& rows) {
-  auto im = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
-                              static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
-  for (std::size_t v = 0; v < rows.size(); ++v)
-    for (std::size_t u = 0; u < rows[v].size(); ++u) {
-      const char c = rows[v][u];
-      im.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] =
-          static_cast<std::uint8_t>(c == 'g'   ? Label::kGrass
-                                    : c == 't' ? Label::kTrunk
-                                               : Label::kGround);
-    }
-  return im;
-}
-
-std::string classArt(const msgs::Image& classes) {
-  std::string s;
-  for (std::uint32_t v = 0; v < classes.height; ++v) {
-    for (std::uint32_t u = 0; u < classes.width; ++u) {
-      const auto c = static_cast<SegClass>(classes.row<std::uint8_t>(v)[u]);
-      s += c == SegClass::kTraversable ? 'g' : c == SegClass::kObstacle ? 't' : '.';
-    }
-    s += '\n';
-  }
-  return s;
 }
 
 struct Counts {
@@ -196,6 +174,114 @@ TEST(OracleSegmenter, DeterministicPerSeedAndStampAndReportsLatency) {
   p.seed = 10;
   const auto c = OracleSegmenter(p).segment({&f.rgb, nullptr, &f.labels});
   EXPECT_NE(a.classes.data, c.classes.data);
+}
+
+TEST(OracleSegmenter, RegionClosingIsTheTruthTheDegradationsStartFrom) {
+  // Grass with ground gaps of 1, 2, 3, 5 and 9 px (regionSegClasses' own cases), running off the
+  // top and bottom of the image.
+  const std::vector<std::string> rows(5, "ggg.www..ggg...ggg.....ggg.........ggg");
+  const msgs::Image labels = labelArt(rows);
+  auto rgb = msgs::Image::make(labels.width, labels.height, msgs::encodings::kRgb8);
+  auto traversableInstances = [](const Segmentation& seg) {
+    int n = 0;
+    for (const auto& inst : seg.instances) n += inst.seg_class == SegClass::kTraversable;
+    return n;
+  };
+  const struct {
+    int closing_px;
+    std::string row;
+    int instances;
+  } cases[] = {
+      {0, "ggg.ggg..ggg...ggg.....ggg.........ggg", 6},
+      {2, "gggggggggggggggggg.....ggg.........ggg", 3},
+      {4, "gggggggggggggggggggggggggg.........ggg", 2},
+  };
+  for (const auto& c : cases) {
+    OracleParams p;
+    p.region_closing_px = c.closing_px;
+    const Segmentation seg = OracleSegmenter(p).segment({&rgb, nullptr, &labels});
+    EXPECT_EQ(classArt(seg.classes), joinRows(std::vector<std::string>(5, c.row)))
+        << "closing_px " << c.closing_px;
+    EXPECT_EQ(seg.classes.data, regionSegClasses(labels, c.closing_px).data) << "closing_px " << c.closing_px;
+    EXPECT_EQ(traversableInstances(seg), c.instances) << "closing_px " << c.closing_px;
+  }
+
+  // The closing comes first: an erosion by 1 px of the closed truth keeps the filled gap (the
+  // image border is no edge), where eroding first would open it to 3 px, too wide to close.
+  const std::vector<std::string> gap(5, "ggg.ggg");
+  const msgs::Image gap_labels = labelArt(gap);
+  auto gap_rgb = msgs::Image::make(gap_labels.width, gap_labels.height, msgs::encodings::kRgb8);
+  OracleParams p;
+  p.region_closing_px = 1;
+  p.boundary_px = -1;
+  EXPECT_EQ(classArt(OracleSegmenter(p).segment({&gap_rgb, nullptr, &gap_labels}).classes),
+            joinRows(std::vector<std::string>(5, "ggggggg")));
+  p.region_closing_px = 0;
+  EXPECT_EQ(classArt(OracleSegmenter(p).segment({&gap_rgb, nullptr, &gap_labels}).classes),
+            joinRows(std::vector<std::string>(5, "gg...gg")))
+      << "the erosion of the pixel-exact truth";
+
+  // Obstacles stay obstacles, with their own instance.
+  const std::vector<std::string> trunk(5, "gggg.tt.gggg");
+  const msgs::Image trunk_labels = labelArt(trunk);
+  auto trunk_rgb = msgs::Image::make(trunk_labels.width, trunk_labels.height, msgs::encodings::kRgb8);
+  p = {};
+  p.region_closing_px = 2;
+  const Segmentation seg = OracleSegmenter(p).segment({&trunk_rgb, nullptr, &trunk_labels});
+  EXPECT_EQ(classArt(seg.classes), joinRows(std::vector<std::string>(5, "gggggttggggg")));
+  ASSERT_EQ(seg.instances.size(), 3U) << "two grass regions split by the trunk, one trunk";
+  EXPECT_EQ(seg.instances[2].seg_class, SegClass::kObstacle);
+  EXPECT_EQ(seg.instances[2].mask_roi.x, 5);
+  EXPECT_EQ(seg.instances[2].mask_roi.width, 2);
+}
+
+TEST(OracleSegmenter, RegionClosingParamsAreReadAndChecked) {
+  EXPECT_EQ(OracleParams{}.region_closing_px, 0) << "the pixel-exact truth by default";
+  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("{}\n", "params.yaml")).region_closing_px, 0);
+  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("region_closing_px: 4\n", "params.yaml"))
+                .region_closing_px,
+            4);
+  const struct {
+    std::string yaml, error;
+  } bad[] = {
+      {"region_closing_px: -1\n",
+       "params.yaml:1: region_closing_px: expected an integer in [0, 64], got \"-1\""},
+      {"region_closing_px: 65\n",
+       "params.yaml:1: region_closing_px: expected an integer in [0, 64], got \"65\""},
+      {"region_closing_px: 2.5\n", "params.yaml:1: region_closing_px: expected an integer, got \"2.5\""},
+  };
+  for (const auto& b : bad) {
+    try {
+      OracleParams::fromYaml(YamlParams::fromString(b.yaml, "params.yaml"));
+      ADD_FAILURE() << "no error for " << b.yaml;
+    } catch (const UserError& e) {
+      EXPECT_EQ(std::string(e.what()), b.error);
+    }
+  }
+  // In a params file: the key's full path.
+  try {
+    SegmenterConfig::fromParams(
+        YamlParams::fromString("perception:\n  ros__parameters:\n    oracle: {region_closing_px: -3}\n",
+                               "nav2_params.yaml")
+            .child("perception")
+            .child("ros__parameters"),
+        "");
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "nav2_params.yaml:3: perception.ros__parameters.oracle.region_closing_px: expected an integer in "
+        "[0, 64], got \"-3\"");
+  }
+  // Set from code: validate() (and so the constructor) rejects a negative radius.
+  OracleParams negative;
+  negative.region_closing_px = -2;
+  try {
+    OracleSegmenter{negative};
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "oracle: region_closing_px: expected >= 0, got -2");
+  }
 }
 
 TEST(OracleSegmenter, ClearErrors) {

@@ -1,4 +1,5 @@
-// Instance merging (the paper's OR), the mask AND depth rule, and the segmentation metrics.
+// Instance merging (the paper's OR), region-level truth (regionSegClasses), the mask AND depth
+// rule, and the segmentation metrics.
 #include "pipeline/perception/segmentation.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include "common/error.hpp"
 #include "pipeline/perception/masked_depth.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
+#include "tests/pipeline/perception/label_art.hpp"
 
 namespace ob::perception {
 namespace {
@@ -84,6 +86,124 @@ TEST(Segmentation, ComponentsBecomeInstances) {
   EXPECT_FLOAT_EQ(iou(inst[0].box, inst[0].box), 1.0F);
   EXPECT_FLOAT_EQ(iou(inst[0].box, inst[1].box), 0.0F);
   EXPECT_FLOAT_EQ(iou({0, 0, 2, 2}, {1, 0, 3, 2}), 2.0F / 6.0F);
+}
+
+// ---- Region-level truth ------------------------------------------------------------------------
+
+//! The class art of regionSegClasses(labelArt(rows), closing_px), with input and radius for the
+//! failure message.
+std::string regionArt(const std::vector<std::string>& rows, int closing_px) {
+  return test::classArt(regionSegClasses(test::labelArt(rows), closing_px));
+}
+
+//! `rows` copies of one row: vertical stripes that run off the top and bottom of the image, so a
+//! closing acts along the row only (the disk's middle row reaches closing_px to each side).
+std::vector<std::string> stripes(const std::string& row, int rows = 5) {
+  return std::vector<std::string>(static_cast<std::size_t>(rows), row);
+}
+
+TEST(RegionSegClasses, GroundGapsUpToTwiceTheRadiusBetweenGrassBecomeTraversable) {
+  // Grass (and weeds) 3 px wide with ground gaps of 1, 2, 3, 5 and 9 px; the outer blocks touch
+  // the left and right image borders.
+  const std::string row = "ggg.www..ggg...ggg.....ggg.........ggg";
+  const struct {
+    int closing_px;
+    std::string expected;
+  } cases[] = {
+      {0, "ggg.ggg..ggg...ggg.....ggg.........ggg"},
+      {1, "gggggggggggg...ggg.....ggg.........ggg"},
+      {2, "gggggggggggggggggg.....ggg.........ggg"},
+      {4, "gggggggggggggggggggggggggg.........ggg"},
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(regionArt(stripes(row), c.closing_px), test::joinRows(stripes(c.expected)))
+        << "labels: " << row << "\nclosing_px " << c.closing_px;
+  }
+}
+
+TEST(RegionSegClasses, ZeroIsThePixelExactTruthAndKeepsTheHeader) {
+  const std::vector<std::string> rows = {"sssss", "g.g.t", "gg.wg", ".rgg."};
+  msgs::Image labels = test::labelArt(rows);
+  labels.header.stamp = msgs::Time::fromSeconds(4.5);
+  labels.header.frame_id = "camera_color_optical_frame";
+  const msgs::Image exact = segClassesOfLabels(labels);
+  for (const int r : {0, -1}) {
+    const msgs::Image out = regionSegClasses(labels, r);
+    EXPECT_EQ(out.data, exact.data) << "closing_px " << r;
+  }
+  const msgs::Image closed = regionSegClasses(labels, 2);
+  EXPECT_EQ(closed.header.stamp, labels.header.stamp);
+  EXPECT_EQ(closed.header.frame_id, labels.header.frame_id);
+  EXPECT_EQ(closed.encoding, msgs::encodings::k8UC1);
+  EXPECT_EQ(closed.width, 5U);
+  EXPECT_EQ(closed.height, 4U);
+  EXPECT_EQ(labels.data, test::labelArt(rows).data) << "the input is not modified";
+}
+
+TEST(RegionSegClasses, AHoleInGrassFillsButATrunkInGrassStaysAnObstacle) {
+  const std::vector<std::string> labels = {
+      "gggggggggg",  //
+      "gg.gggtggg",  // a one-pixel ground hole, a one-pixel trunk
+      "gggggggggg",  //
+      "gggg.ttggg",  // a trunk with ground beside it
+      "gggggggggg",
+  };
+  EXPECT_EQ(regionArt(labels, 0), test::joinRows(labels));
+  for (const int r : {1, 2, 4}) {
+    EXPECT_EQ(regionArt(labels, r), test::joinRows({
+                                        "gggggggggg",
+                                        "ggggggtggg",
+                                        "gggggggggg",
+                                        "gggggttggg",
+                                        "gggggggggg",
+                                    }))
+        << "closing_px " << r;
+  }
+}
+
+TEST(RegionSegClasses, ATrunkThroughTheGrassIsAGapTheClosingMustSpan) {
+  // A 2-px trunk running through the whole image with one ground pixel on each side: a 4-px gap
+  // in the traversable class. Radius 1 spans 2 px and leaves the ground; radius 2 spans it and
+  // paints the ground, never the trunk.
+  const std::string row = "gggg.tt.gggg";
+  EXPECT_EQ(regionArt(stripes(row), 1), test::joinRows(stripes("gggg.tt.gggg")));
+  EXPECT_EQ(regionArt(stripes(row), 2), test::joinRows(stripes("gggggttggggg")));
+  EXPECT_EQ(regionArt(stripes(row), 4), test::joinRows(stripes("gggggttggggg")));
+  // Every obstacle label stays an obstacle, whatever surrounds it.
+  const std::string obstacles = "ggbggcggrggoggtgg";
+  for (const int r : {1, 2, 4}) {
+    EXPECT_EQ(regionArt(stripes(obstacles), r), test::joinRows(stripes("ggtggtggtggtggtgg")))
+        << "closing_px " << r;
+  }
+}
+
+TEST(RegionSegClasses, SkyEnclosedByGrassIsBackgroundLikeGround) {
+  // Both sky and ground are background: sky seen between the tips of tall grass fills too.
+  EXPECT_EQ(regionArt(stripes("ggsgg"), 1), test::joinRows(stripes("ggggg")));
+}
+
+TEST(RegionSegClasses, GrassAtTheImageBorderKeepsItsRim) {
+  // The erosion half of the closing does not eat grass that runs out of the frame: blocks in two
+  // corners, and a band from border to border (with more than closing_px of ground to the top and
+  // bottom borders: see the next test).
+  std::vector<std::string> corners(16, std::string(24, '.'));
+  for (int v = 0; v < 3; ++v) corners[v].replace(0, 3, "ggg");
+  for (int v = 13; v < 16; ++v) corners[v].replace(18, 6, "gggggg");
+  std::vector<std::string> band(11, std::string(24, '.'));
+  band[5] = std::string(24, 'g');
+  for (const int r : {1, 2, 4}) {
+    EXPECT_EQ(regionArt(corners, r), test::joinRows(corners)) << "closing_px " << r;
+    EXPECT_EQ(regionArt(band, r), test::joinRows(band)) << "closing_px " << r;
+  }
+}
+
+TEST(RegionSegClasses, GroundBetweenGrassAndTheImageBorderFillsWithinTheRadius) {
+  // OpenCV's closing counts the outside of the image as traversable when it erodes, so ground
+  // between grass and the border, though not enclosed, fills when it is at most closing_px wide.
+  const std::string row = "..gggggggggg...";  // 2 px of ground on the left, 3 on the right
+  EXPECT_EQ(regionArt(stripes(row), 1), test::joinRows(stripes("..gggggggggg...")));
+  EXPECT_EQ(regionArt(stripes(row), 2), test::joinRows(stripes("gggggggggggg...")));
+  EXPECT_EQ(regionArt(stripes(row), 4), test::joinRows(stripes("ggggggggggggggg")));
 }
 
 TEST(MaskedDepth, MaskAndValidDepthAreKeptEverythingElseIsInvalid) {
