@@ -13,6 +13,7 @@ if(OB_BUILD_TESTS)
       determinism_test.cpp
       dataset_test.cpp
       camera_model_test.cpp
+      lazy_camera_test.cpp
       lsan_suppressions.cpp
     LIBS ob_sim
     LABELS sim)
