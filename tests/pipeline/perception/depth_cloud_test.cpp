@@ -142,19 +142,28 @@ TEST(CloudOps, FusedDepthToCloudInRangeEqualsTheTwoSteps) {
         }
       }
     }
-    const auto two_steps = cropRange(depthToPointCloud(depth, info), 1.0, 6.0);
-    const auto fused = depthToCloudInRange(depth, info, 1.0, 6.0);
-    ASSERT_EQ(fused.points.size(), two_steps.points.size()) << enc;
-    ASSERT_GT(fused.points.size(), 100U);
-    for (std::size_t i = 0; i < fused.points.size(); ++i) {
-      EXPECT_EQ(fused.points[i].x, two_steps.points[i].x);
-      EXPECT_EQ(fused.points[i].y, two_steps.points[i].y);
-      EXPECT_EQ(fused.points[i].z, two_steps.points[i].z);
+    // [min, max] [m]; max 0 is no upper cap (the pipeline's default).
+    for (const auto& [min_range, max_range] :
+         {std::pair{1.0, 6.0}, std::pair{0.0, 0.0}, std::pair{2.5, 0.0}}) {
+      SCOPED_TRACE(std::string(enc) + " in [" + std::to_string(min_range) + ", " + std::to_string(max_range) +
+                   "]");
+      const auto two_steps = cropRange(depthToPointCloud(depth, info), min_range, max_range);
+      const auto fused = depthToCloudInRange(depth, info, min_range, max_range);
+      ASSERT_EQ(fused.points.size(), two_steps.points.size());
+      ASSERT_GT(fused.points.size(), 100U);
+      for (std::size_t i = 0; i < fused.points.size(); ++i) {
+        EXPECT_EQ(fused.points[i].x, two_steps.points[i].x);
+        EXPECT_EQ(fused.points[i].y, two_steps.points[i].y);
+        EXPECT_EQ(fused.points[i].z, two_steps.points[i].z);
+      }
+      EXPECT_EQ(fused.width, fused.points.size());
+      EXPECT_EQ(fused.height, 1U);
+      EXPECT_TRUE(fused.is_dense);
+      EXPECT_EQ(fused.header.stamp, depth.header.stamp);
     }
-    EXPECT_EQ(fused.height, 1U);
-    EXPECT_TRUE(fused.is_dense);
-    EXPECT_EQ(fused.header.stamp, depth.header.stamp);
   }
+  auto rgb = msgs::Image::make(8, 6, msgs::encodings::kRgb8);
+  EXPECT_THROW(depthToCloudInRange(rgb, camera(8, 6, 10.0), 0.0, 0.0), UserError);
 }
 
 TEST(CloudOps, CropRangeAndVoxelDownsample) {

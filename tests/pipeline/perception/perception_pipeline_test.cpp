@@ -1,11 +1,13 @@
 // PerceptionPipeline: params, sync and rate gate, waiting for odometry, simulated latency, scans,
-// and end to end: a frame with a patch of grass in front of the robot gives a traversable cloud
-// whose costmap cells are exactly the grass cells.
+// header-only images with a frame materializer, and end to end: a frame with a patch of grass in front of the
+// robot gives a traversable cloud whose costmap cells are exactly the grass cells.
 #include "pipeline/perception/perception_pipeline.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 
 #include "common/error.hpp"
@@ -224,6 +226,162 @@ TEST(PerceptionPipeline, ForwardsScansWithTheLaserPoseAtTheirStamp) {
   EXPECT_NEAR(tf.translation.x, 0.0, 1e-9);  // 0.4 m ahead of a robot facing +y
   EXPECT_NEAR(tf.translation.y, 1.0 + 0.4, 1e-9);
   EXPECT_NEAR(tf.translation.z, 0.3, 1e-9);
+}
+
+// ---- Header-only images and a frame materializer ------------------------------------------------
+
+//! Segments every pixel whose green channel is above its red and blue: a stand-in back-end that
+//! reads the RGB pixels and not the labels (the pipeline then synchronises RGB and depth only).
+class GreenSegmenter : public Segmenter {
+ public:
+  std::string name() const override { return "green"; }
+  Segmentation segment(const SegmenterInput& input) override {
+    checkSegmenterInput(input, "green segmenter");
+    const msgs::Image& rgb = *input.rgb;
+    msgs::Image classes = msgs::Image::make(rgb.width, rgb.height, msgs::encodings::k8UC1, rgb.header);
+    for (std::uint32_t v = 0; v < rgb.height; ++v) {
+      for (std::uint32_t u = 0; u < rgb.width; ++u) {
+        const std::uint8_t* px = rgb.row<std::uint8_t>(v) + 3 * u;
+        classes.row<std::uint8_t>(v)[u] = static_cast<std::uint8_t>(
+            px[1] > px[0] && px[1] > px[2] ? msgs::SegClass::kTraversable : msgs::SegClass::kBackground);
+      }
+    }
+    Segmentation seg;
+    seg.header = rgb.header;
+    seg.instances = instancesFromClassImage(classes, {msgs::SegClass::kTraversable}, 1);
+    seg.classes = composeClassImage(rgb.width, rgb.height, seg.instances);
+    return seg;
+  }
+};
+
+//! What one pipeline handed on, and the RGB stamps of the sets its materializer was called for.
+struct Outcome {
+  RecordingSink sink;
+  PerceptionStats stats;
+  std::vector<Time> materialized;
+};
+
+//! 24 different frames at 10 Hz (depth 20 ms after RGB, labels with the RGB stamp) into a
+//! pipeline with `segmenter`; with `header_only`, the images lose their pixels (sizes, encodings
+//! and headers stay) and a materializer puts the full ones back.
+Outcome runFrames(const PerceptionConfig& c, std::unique_ptr<Segmenter> segmenter, bool header_only) {
+  Outcome out;
+  PerceptionPipeline p(c, std::move(segmenter), &out.sink);
+  const bool with_labels = p.segmenter().needsLabels();
+  std::map<std::int64_t, ImageConstPtr> full_rgb, full_depth, full_labels;  // by stamp [ns]
+  auto shell = [](const ImageConstPtr& full) {
+    msgs::Image im;  // no pixel buffer at all (a cleared copy would keep the old one allocated)
+    im.header = full->header;
+    im.width = full->width;
+    im.height = full->height;
+    im.encoding = full->encoding;
+    im.step = full->step;
+    return std::make_shared<const msgs::Image>(std::move(im));
+  };
+  if (header_only) {
+    p.setFrameMaterializer([&](ImageConstPtr& rgb, ImageConstPtr& depth, ImageConstPtr& labels) {
+      out.materialized.push_back(rgb->header.stamp);
+      EXPECT_TRUE(rgb->data.empty() && depth->data.empty()) << "the materializer gets the images handed in";
+      EXPECT_EQ(labels != nullptr, with_labels);
+      rgb = full_rgb.at(rgb->header.stamp.ns);
+      depth = full_depth.at(depth->header.stamp.ns);
+      if (labels) labels = full_labels.at(labels->header.stamp.ns);
+    });
+  }
+  for (int k = 0; k <= 30; ++k) p.addPose(Time::fromSeconds(0.1 * k), pose2d(0.1 * k, 0.02 * k, 0.01 * k));
+  bool camera_info_set = false;
+  for (int k = 0; k < 24; ++k) {
+    const auto frame = test::makeSyntheticFrame({}, static_cast<std::uint64_t>(k + 1));
+    if (!camera_info_set) {
+      p.setCameraInfo(frame.camera_info);
+      camera_info_set = true;
+    }
+    const Time t = Time::fromSeconds(0.1 * k);
+    const ImageConstPtr rgb = share(frame.rgb, t);
+    const ImageConstPtr labels = share(frame.labels, t);
+    const ImageConstPtr depth = share(frame.depth, t + msgs::Duration::fromSeconds(0.02));
+    full_rgb[rgb->header.stamp.ns] = rgb;
+    full_labels[labels->header.stamp.ns] = labels;
+    full_depth[depth->header.stamp.ns] = depth;
+    p.addImage(header_only ? shell(rgb) : rgb);
+    p.addLabels(header_only ? shell(labels) : labels);
+    p.addDepth(header_only ? shell(depth) : depth);
+  }
+  out.stats = p.stats();
+  return out;
+}
+
+void expectSameOutput(const Outcome& eager, const Outcome& lazy) {
+  const auto& a = eager.sink.clouds;
+  const auto& b = lazy.sink.clouds;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("cloud " + std::to_string(i) + " on " + a[i].topic);
+    EXPECT_EQ(a[i].topic, b[i].topic);
+    EXPECT_EQ(a[i].cloud.header.stamp, b[i].cloud.header.stamp);
+    EXPECT_EQ(a[i].cloud.header.frame_id, b[i].cloud.header.frame_id);
+    EXPECT_EQ(a[i].cloud.width, b[i].cloud.width);
+    EXPECT_EQ(a[i].cloud.height, b[i].cloud.height);
+    ASSERT_EQ(a[i].cloud.points.size(), b[i].cloud.points.size());
+    for (std::size_t k = 0; k < a[i].cloud.points.size(); ++k) {
+      const auto& p = a[i].cloud.points[k];
+      const auto& q = b[i].cloud.points[k];
+      ASSERT_TRUE(p.x == q.x && p.y == q.y && p.z == q.z)
+          << "point " << k << ": (" << p.x << ", " << p.y << ", " << p.z << ") vs (" << q.x << ", " << q.y
+          << ", " << q.z << ")";
+    }
+    EXPECT_EQ(a[i].origin.x, b[i].origin.x);
+    EXPECT_EQ(a[i].origin.y, b[i].origin.y);
+    EXPECT_EQ(a[i].origin.z, b[i].origin.z);
+  }
+  const PerceptionStats& s = eager.stats;
+  const PerceptionStats& t = lazy.stats;
+  EXPECT_EQ(s.synced_sets, t.synced_sets);
+  EXPECT_EQ(s.skipped_by_rate, t.skipped_by_rate);
+  EXPECT_EQ(s.segmented, t.segmented);
+  EXPECT_EQ(s.dropped_no_pose, t.dropped_no_pose);
+  EXPECT_EQ(s.dropped_transform_queue, t.dropped_transform_queue);
+  EXPECT_EQ(s.traversable_clouds, t.traversable_clouds);
+  EXPECT_EQ(s.obstacle_clouds, t.obstacle_clouds);
+  EXPECT_EQ(s.scans, t.scans);
+  EXPECT_EQ(s.empty_masks, t.empty_masks);
+  EXPECT_EQ(s.traversable_points, t.traversable_points);
+}
+
+//! RGB stamps of the sets a 3 Hz gate lets through at 10 Hz: every fourth, 0 .. 2.0 s (the 24th
+//! frame has no successor to publish its set).
+std::vector<Time> gatedStamps() {
+  std::vector<Time> out;
+  for (int k = 0; k <= 20; k += 4) out.push_back(Time::fromSeconds(0.1 * k));
+  return out;
+}
+
+TEST(PerceptionPipeline, AMaterializerGivesTheCloudsOfFullImagesAndRunsOnlyPastTheRateGate) {
+  PerceptionConfig c = oracleConfig();
+  c.segmentation_rate = 3.0;
+  c.obstacle_topic = "obstacle_cloud";
+  c.voxel_size = 0.05;
+  c.max_range = 8.0;
+  const Outcome eager = runFrames(c, makeSegmenter(c.segmenter), false);
+  const Outcome lazy = runFrames(c, makeSegmenter(c.segmenter), true);
+  EXPECT_EQ(eager.stats.synced_sets, 23U);
+  EXPECT_EQ(eager.stats.segmented, 6U);
+  EXPECT_EQ(eager.stats.skipped_by_rate, 17U);
+  ASSERT_EQ(eager.sink.clouds.size(), 12U) << "a traversable and an obstacle cloud per segmented set";
+  expectSameOutput(eager, lazy);
+  EXPECT_EQ(lazy.materialized, gatedStamps());
+  EXPECT_TRUE(eager.materialized.empty());
+}
+
+TEST(PerceptionPipeline, AMaterializerWithoutLabelsForABackEndThatReadsThePixels) {
+  PerceptionConfig c;
+  c.segmentation_rate = 3.0;
+  const Outcome eager = runFrames(c, std::make_unique<GreenSegmenter>(), false);
+  const Outcome lazy = runFrames(c, std::make_unique<GreenSegmenter>(), true);
+  EXPECT_EQ(eager.stats.segmented, 6U);
+  ASSERT_GT(eager.stats.traversable_points, 0U) << "the stand-in back-end finds green pixels";
+  expectSameOutput(eager, lazy);
+  EXPECT_EQ(lazy.materialized, gatedStamps());
 }
 
 // ---- End to end -------------------------------------------------------------------------------
