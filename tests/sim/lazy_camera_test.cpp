@@ -73,6 +73,17 @@ void expectSamePose2D(const msgs::Pose2D& a, const msgs::Pose2D& b) {
   EXPECT_EQ(a.theta, b.theta);
 }
 
+//! Everything but the pixels: the images' headers and sizes, info, poses and noise seed.
+void expectSameButPixels(const CameraFrame& lazy, const CameraFrame& eager) {
+  expectSameShell(lazy.rgb, eager.rgb, "rgb");
+  expectSameShell(lazy.depth, eager.depth, "depth");
+  expectSameShell(lazy.labels, eager.labels, "labels");
+  EXPECT_EQ(toJson(lazy.info), toJson(eager.info));
+  EXPECT_EQ(toJson(lazy.camera_pose), toJson(eager.camera_pose));
+  expectSamePose2D(lazy.robot_pose, eager.robot_pose);
+  EXPECT_EQ(lazy.render_seed, eager.render_seed);
+}
+
 void checkLazyAgainstEager(const std::string& depth_encoding) {
   const SimScenario sc = scenario(depth_encoding);
   const std::uint64_t seed = 11;
@@ -99,13 +110,7 @@ void checkLazyAgainstEager(const std::string& depth_encoding) {
     const CameraFrame& ef = e.frames[i];
     const CameraFrame& lf = l.frames[i];
     EXPECT_TRUE(ef.rendered);
-    expectSameShell(lf.rgb, ef.rgb, "rgb");
-    expectSameShell(lf.depth, ef.depth, "depth");
-    expectSameShell(lf.labels, ef.labels, "labels");
-    EXPECT_EQ(toJson(lf.info), toJson(ef.info));
-    EXPECT_EQ(toJson(lf.camera_pose), toJson(ef.camera_pose));
-    expectSamePose2D(lf.robot_pose, ef.robot_pose);
-    EXPECT_EQ(lf.render_seed, ef.render_seed);
+    expectSameButPixels(lf, ef);
   }
   for (std::size_t i = l.frames.size(); i-- > 0;) {
     if (i % 2 == 1) lazy.render(l.frames[i]);
@@ -113,19 +118,14 @@ void checkLazyAgainstEager(const std::string& depth_encoding) {
   for (std::size_t i = 0; i < e.frames.size(); ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
     const CameraFrame& ef = e.frames[i];
-    CameraFrame& lf = l.frames[i];
+    const CameraFrame& lf = l.frames[i];
     EXPECT_TRUE(lf.rendered);
     EXPECT_EQ(lf.rgb.data, ef.rgb.data);
     EXPECT_EQ(lf.depth.data, ef.depth.data);
     EXPECT_EQ(lf.labels.data, ef.labels.data);
     EXPECT_EQ(lf.true_depth, ef.true_depth);
     EXPECT_EQ(lf.objects, ef.objects);
-    expectSameShell(lf.rgb, ef.rgb, "rgb after render");
-    expectSameShell(lf.depth, ef.depth, "depth after render");
-    expectSameShell(lf.labels, ef.labels, "labels after render");
-    EXPECT_EQ(toJson(lf.info), toJson(ef.info));
-    EXPECT_EQ(toJson(lf.camera_pose), toJson(ef.camera_pose));
-    expectSamePose2D(lf.robot_pose, ef.robot_pose);
+    expectSameButPixels(lf, ef);
   }
   // render() on a rendered frame is a no-op: a mark made in its pixels survives it.
   CameraFrame& first = l.frames.front();

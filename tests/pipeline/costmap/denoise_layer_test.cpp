@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "common/error.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
