@@ -8,6 +8,7 @@ void registerAllCommands(CommandRegistry& registry) {
   addCostmapCommand(registry);
   addRenderCommand(registry);
   addDatasetCommand(registry);
+  addRunCommand(registry);
   addSuiteCommand(registry);
   addMergeCommand(registry);
   addReportCommand(registry);
@@ -15,6 +16,8 @@ void registerAllCommands(CommandRegistry& registry) {
   addCheckCommand(registry);
   addPlanCommand(registry);
   addPlanBenchCommand(registry);
+  addSegmentCommand(registry);
+  addTrainSegmenterCommand(registry);
 }
 
 }  // namespace ob::cli
