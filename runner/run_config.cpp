@@ -16,6 +16,8 @@ const char* const kCostmapNodes[] = {"local_costmap", "global_costmap"};
 
 YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
   if (!fs::exists(path)) throw UserError(where + ": costmap: no such Nav2 params file " + path);
+  if (!fs::is_regular_file(path))
+    throw UserError(where + ": costmap: expected a Nav2 params file, got a folder or device: " + path);
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
@@ -109,8 +111,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
   rc.variant = variant;
   rc.mode = scenario.mode();
   rc.resolved = scenario.resolve(seed, variant);
-  const YamlParams root = scenario.paramsOf(rc.resolved);
-  for (const char* k : {"include", "name", "description", "mode", "seed", "variant"}) root.markUsed(k);
+  const YamlParams root = scenario.paramsOf(rc.resolved, variant);
+  for (const char* k : {"include", "name", "description", "mode", "seeds", "variants"}) root.markUsed(k);
 
   rc.sim = sim::readSimScenario(root);
 

@@ -1,7 +1,10 @@
 #include "runner/scenario.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 #include "common/error.hpp"
@@ -24,6 +27,9 @@ std::string joinPath(const std::string& path, const std::string& key) {
 }
 
 YAML::Node loadYamlFile(const std::string& file) {
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw UserError(file + ": cannot read file (expected a YAML file, not a folder or device)");
   try {
     return YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
@@ -131,12 +137,19 @@ std::vector<Variant> parseVariants(const YamlParams& root) {
           v.getChoice("clearing_policy", "clear", {"clear", "reduce", "respect_obstacles", "decay"});
     }
     if (v.has("set")) {
-      const YAML::Node s = v.node()["set"];
-      v.markUsed("set");
-      if (!s.IsMap()) v.fail("set", "a mapping of scenario keys to override");
-      if (s["variants"] || s["include"] || s["seeds"])
-        v.fail("set", "overrides of scenario sections (not variants, include or seeds)");
-      var.set = s;
+      const YamlParams s = v.child("set");  // a mapping, or an error naming the key
+      for (const auto& k : s.keys()) {
+        const bool section = std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), k) != kTopLevelKeys.end();
+        if (!section || k == "include" || k == "name" || k == "mode" || k == "seeds" || k == "variants") {
+          s.fail(k,
+                 "a scenario section to override (world, sensors, pipeline, costmap, planner, navigator, "
+                 "goals, static, limits, map, description); a variant cannot change name, mode, include, "
+                 "seeds or variants");
+        }
+        s.markUsed(k);
+      }
+      var.set = s.node();
+      var.set_file = v.fileOf("set");
     }
     v.rejectUnknownKeys();
     out.push_back(std::move(var));
@@ -200,16 +213,7 @@ Scenario Scenario::load(const std::string& path) {
   s.mode_ = mode == "static" ? Mode::kStatic : Mode::kClosedLoop;
   s.seeds_ = parseSeeds(root);
   s.variants_ = parseVariants(root);
-  for (const auto& k : root.keys()) {
-    bool known = false;
-    for (const auto& t : kTopLevelKeys) known = known || (t == k);
-    if (!known) {
-      std::string list;
-      for (const auto& t : kTopLevelKeys) list += (list.empty() ? "" : ", ") + t;
-      throw UserError(root.fileOf(k) + ":" + std::to_string(root.line(k)) + ": " + k +
-                      ": unknown scenario section (expected one of: " + list + ")");
-    }
-  }
+  checkSections(root);
   if (!root.has("world")) {
     throw UserError(path +
                     ":1: world: missing key (expected the world description, see scenarios/README.md)");
@@ -228,19 +232,50 @@ const Variant& Scenario::variant(const std::string& name) const {
 
 YamlParams Scenario::params() const { return YamlParams(doc_, path_, "", sources_); }
 
+void Scenario::checkSections(const YamlParams& root) {
+  for (const auto& k : root.keys()) {
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), k) != kTopLevelKeys.end()) continue;
+    std::string list;
+    for (const auto& t : kTopLevelKeys) list += (list.empty() ? "" : ", ") + t;
+    throw UserError(root.fileOf(k) + ":" + std::to_string(root.line(k)) + ": " + k +
+                    ": unknown scenario section (expected one of: " + list + ")");
+  }
+}
+
 YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
-  YAML::Node out(YAML::NodeType::Map);
   const YAML::Node merged = variant.set.IsMap() ? mergeYaml(doc_, variant.set) : doc_;
+  YAML::Node out(YAML::NodeType::Map);
   for (const auto& kv : merged) {
     const std::string key = kv.first.as<std::string>();
     if (key != "variants" && key != "seeds") out[key] = kv.second;
   }
-  out["seed"] = seed;
+  // Paths are relative to the file that set them; the resolved file lives elsewhere.
+  const YamlParams p = paramsOf(out, variant);
+  auto absolute = [&](const std::string& key_path, const YAML::Node& value) {
+    const fs::path v(value.Scalar());
+    if (v.is_absolute()) return v.string();
+    return fs::absolute(fs::path(p.fileOf(key_path)).parent_path() / v).lexically_normal().string();
+  };
+  if (out["costmap"] && out["costmap"].IsScalar()) {
+    out["costmap"] = absolute("costmap", out["costmap"]);
+  }
+  if (out["pipeline"] && out["pipeline"].IsMap() && out["pipeline"]["model"] &&
+      out["pipeline"]["model"].IsScalar()) {
+    YAML::Node pipeline(YAML::NodeType::Map);  // a copy: out shares its nodes with doc_
+    for (const auto& kv : out["pipeline"]) pipeline[kv.first.as<std::string>()] = kv.second;
+    pipeline["model"] = absolute("pipeline.model", out["pipeline"]["model"]);
+    out["pipeline"] = pipeline;
+  }
+  YAML::Node seeds(YAML::NodeType::Sequence);
+  seeds.push_back(seed);
+  out["seeds"] = seeds;
   YAML::Node v(YAML::NodeType::Map);
   v["name"] = variant.name;
   v["layer"] = variant.layer;
   if (variant.clearing_policy) v["clearing_policy"] = *variant.clearing_policy;
-  out["variant"] = v;
+  YAML::Node variants(YAML::NodeType::Sequence);
+  variants.push_back(v);
+  out["variants"] = variants;
   return out;
 }
 
@@ -250,14 +285,34 @@ std::string Scenario::resolvedYaml(std::uint64_t seed, const Variant& variant) c
   return std::string(e.c_str()) + "\n";
 }
 
-YamlParams Scenario::paramsOf(const YAML::Node& resolved) const {
-  return YamlParams(resolved, path_, "", sources_);
+YamlParams Scenario::paramsOf(const YAML::Node& resolved, const Variant& variant) const {
+  if (!variant.set.IsMap()) return YamlParams(resolved, path_, "", sources_);
+  auto sources = std::make_shared<YamlParams::SourceMap>(*sources_);
+  mergeYaml(doc_, variant.set, "", sources.get(), variant.set_file);
+  return YamlParams(resolved, path_, "", sources);
 }
 
 std::string Scenario::hash() const {
   YAML::Emitter e;
   e << doc_;
-  return hashHex(e.c_str());
+  std::string text = e.c_str();
+  // The files the scenario names are part of what it means: a changed Nav2 params file or model
+  // must not be mistaken for the same suite on --resume or merge.
+  std::set<std::string> files;
+  for (const auto& v : variants_) {
+    const YAML::Node r = resolve(0, v);
+    if (r["costmap"] && r["costmap"].IsScalar()) files.insert(r["costmap"].Scalar());
+    if (r["pipeline"] && r["pipeline"].IsMap() && r["pipeline"]["model"] && r["pipeline"]["model"].IsScalar())
+      files.insert(r["pipeline"]["model"].Scalar());
+  }
+  for (const auto& f : files) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) continue;  // reported when the run is set up
+    std::ifstream in(f, std::ios::binary);
+    text += "\n--- " + fs::path(f).filename().string() + "\n";
+    text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return hashHex(text);
 }
 
 std::string Scenario::resolvePath(const std::string& key_path, const std::string& value) const {

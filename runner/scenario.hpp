@@ -25,7 +25,10 @@ struct Variant {
   //! Overrides the layer's `clearing_policy` (clear | reduce | respect_obstacles | decay).
   std::optional<std::string> clearing_policy;
   //! Any other override, deep-merged onto the scenario document (maps merge, lists replace).
+  //! Its top-level keys are scenario sections, other than name, mode, include, seeds, variants:
+  //! variants of one seed are a pair, so they share the mode and the seed list.
   YAML::Node set;
+  std::string set_file;  // the file that defines this variant (for error messages)
 };
 
 //! A scenario file with its `include:` chain resolved.
@@ -48,14 +51,20 @@ class Scenario {
 
   //! The merged document (without `include:`) as parameters, with per-key source files.
   YamlParams params() const;
-  //! The merged document with a variant's `set:` applied, and `seed:` / `variant:` recorded: the
-  //! fully resolved scenario of one run, as written next to its results.
+  //! The merged document with a variant's `set:` applied, reduced to that one run: `seeds: [seed]`
+  //! and `variants:` holding only this variant (its `set:` already merged in), with `costmap:` and
+  //! `pipeline.model` made absolute. It is the fully resolved scenario written next to the run's
+  //! results, and `run` accepts it as it is.
   YAML::Node resolve(std::uint64_t seed, const Variant& variant) const;
   //! resolve() as YAML text.
   std::string resolvedYaml(std::uint64_t seed, const Variant& variant) const;
-  //! Parameters of a resolved document (same source attribution as params()).
-  YamlParams paramsOf(const YAML::Node& resolved) const;
-  //! 16 hex digits identifying the merged document's content (FNV-1a of its YAML text).
+  //! Parameters of resolve(seed, variant): keys from the variant's `set:` are attributed to the
+  //! file that defines the variant, all others as in params().
+  YamlParams paramsOf(const YAML::Node& resolved, const Variant& variant) const;
+  //! Fails (UserError naming file, line and key) on a top-level key that is not a scenario section.
+  static void checkSections(const YamlParams& root);
+  //! 16 hex digits identifying the merged document's content and the files it names (the Nav2
+  //! params file, a pipeline model): FNV-1a of their text.
   std::string hash() const;
   //! A path given in the scenario under `key_path` (e.g. "costmap"), made relative to the
   //! directory of the file that set it; absolute paths are returned as they are.

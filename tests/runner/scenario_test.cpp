@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "common/error.hpp"
 #include "runner/suite.hpp"
 
@@ -52,11 +55,18 @@ TEST(Scenario, VariantsAndResolvedDocument) {
   const auto& respect = s.variant("respect");
   EXPECT_EQ(respect.clearing_policy.value_or(""), "respect_obstacles");
   const auto resolved = s.resolve(5, respect);
-  EXPECT_EQ(resolved["seed"].as<int>(), 5);
-  EXPECT_EQ(resolved["variant"]["name"].as<std::string>(), "respect");
+  ASSERT_EQ(resolved["seeds"].size(), 1U);
+  EXPECT_EQ(resolved["seeds"][0].as<int>(), 5);
+  ASSERT_EQ(resolved["variants"].size(), 1U);
+  EXPECT_EQ(resolved["variants"][0]["name"].as<std::string>(), "respect");
+  EXPECT_EQ(resolved["variants"][0]["clearing_policy"].as<std::string>(), "respect_obstacles");
+  EXPECT_FALSE(resolved["variants"][0]["set"]);  // already merged in
   EXPECT_EQ(resolved["planner"]["name"].as<std::string>(), "navfn");
   EXPECT_DOUBLE_EQ(resolved["planner"]["tolerance"].as<double>(), 0.25);
-  EXPECT_FALSE(resolved["variants"]);
+  // The override is attributed to the file that defines the variant, the rest as before.
+  const auto rp = s.paramsOf(resolved, respect);
+  EXPECT_EQ(rp.fileOf("planner.name"), kDir + "suite_a/crossing.yaml");
+  EXPECT_EQ(rp.fileOf("costmap"), kDir + "suite_a/_base.yaml");
   // The variant's override does not leak into the scenario itself.
   EXPECT_EQ(s.params().child("planner").get<std::string>("name", ""), "smac2d");
   EXPECT_NE(s.resolvedYaml(5, respect), s.resolvedYaml(6, respect));
@@ -71,7 +81,27 @@ TEST(Scenario, VariantWithoutSetKeepsTheWholeDocument) {
   const auto resolved = s.resolve(0, s.variant("layer_off"));
   EXPECT_EQ(resolved["planner"]["name"].as<std::string>(), "smac2d");
   EXPECT_EQ(resolved["world"]["rows"]["count"].as<int>(), 3);
-  EXPECT_FALSE(resolved["variant"]["layer"].as<bool>());
+  EXPECT_FALSE(resolved["variants"][0]["layer"].as<bool>());
+}
+
+TEST(Scenario, TheResolvedScenarioRunsAgainFromAnywhere) {
+  const auto s = Scenario::load(kDir + "suite_a/crossing.yaml");
+  const auto& respect = s.variant("respect");
+  const std::string text = s.resolvedYaml(5, respect);
+  const auto resolved = YAML::Load(text);
+  const std::filesystem::path costmap(resolved["costmap"].as<std::string>());
+  EXPECT_TRUE(costmap.is_absolute());
+  EXPECT_EQ(costmap, std::filesystem::absolute(kDir + "params/base_params.yaml").lexically_normal());
+
+  const auto dir = std::filesystem::temp_directory_path() / "ob_resolved_test";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "scenario.yaml").string();
+  { std::ofstream(file) << text; }
+  const auto again = Scenario::load(file);
+  EXPECT_EQ(again.seeds(), (std::vector<std::uint64_t>{5}));
+  ASSERT_EQ(again.variants().size(), 1U);
+  EXPECT_EQ(again.resolvedYaml(5, again.variant("respect")), text);  // a fixed point
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Scenario, DefaultVariantsAreLayerOffAndOn) {
@@ -90,6 +120,21 @@ TEST(Scenario, HashFollowsContent) {
   EXPECT_EQ(a.hash(), b.hash());
   EXPECT_NE(a.hash(), c.hash());
   EXPECT_EQ(a.hash().size(), 16U);
+}
+
+TEST(Scenario, HashFollowsTheParamsFileItNames) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "ob_hash_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "suite_a");
+  fs::copy(kDir + "suite_a", dir / "suite_a", fs::copy_options::recursive);
+  fs::create_directories(dir / "params");
+  { std::ofstream(dir / "params/base_params.yaml") << "local_costmap: {}\n"; }
+  const std::string before = Scenario::load((dir / "suite_a/crossing.yaml").string()).hash();
+  { std::ofstream(dir / "params/base_params.yaml", std::ios::app) << "# edited\n"; }
+  EXPECT_NE(Scenario::load((dir / "suite_a/crossing.yaml").string()).hash(), before)
+      << "an edited Nav2 params file is a different suite for --resume";
+  fs::remove_all(dir);
 }
 
 TEST(Scenario, BadFilesGiveOneLineNamingFileLineAndKey) {
@@ -114,6 +159,16 @@ TEST(Scenario, BadFilesGiveOneLineNamingFileLineAndKey) {
                                "scenarios/README.md)"},
       {"bad_mode.yaml",
        kDir + "bad/bad_mode.yaml:2: mode: expected one of: closed_loop, static, got \"open_loop\""},
+      {"set_unknown.yaml",
+       kDir + "bad/set_unknown.yaml:4: variants[0].set.wolrd: expected a scenario section to override "
+              "(world, sensors, pipeline, costmap, planner, navigator, "
+              "goals, static, limits, map, description); a variant cannot change name, mode, include, "
+              "seeds or variants, got a mapping"},
+      {"set_mode.yaml",
+       kDir + "bad/set_mode.yaml:6: variants[1].set.mode: expected a scenario section to override (world, "
+              "sensors, pipeline, costmap, planner, navigator, "
+              "goals, static, limits, map, description); a variant cannot change name, mode, include, "
+              "seeds or variants, got \"static\""},
   };
   for (const auto& c : cases) {
     EXPECT_EQ(errorOf([&] { Scenario::load(kDir + "bad/" + c.file); }), c.expected) << c.file;
