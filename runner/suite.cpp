@@ -270,6 +270,26 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
     }
     if (fs::exists(jsonl)) {
       dropPartialTail(jsonl);
+      // A run that ended in an error (the child crashed or was killed from outside) is run again:
+      // its line goes, atomically, before anything is appended.
+      std::set<std::string> failed;
+      for (const auto& r : readRunsJsonl(jsonl)) {
+        if (r.outcome == "error") failed.insert(r.run_id);
+      }
+      if (!failed.empty()) {
+        const std::string text = readFile(jsonl);
+        std::string kept;
+        for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos;
+             start = end + 1) {
+          const std::string line = text.substr(start, end - start);
+          const auto j = nlohmann::json::parse(line, nullptr, false);
+          const bool drop = !j.is_discarded() && j.is_object() && failed.count(j.value("run_id", ""));
+          if (!drop) kept += line + "\n";
+        }
+        writeFileAtomic(jsonl, kept);
+        if (!o.quiet)
+          std::fprintf(stderr, "resume: %zu run(s) that ended in an error are run again\n", failed.size());
+      }
       std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
       for (const auto& r : readRunsJsonl(jsonl)) {
         auto& g = goals[r.run_id];
@@ -433,16 +453,28 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
     const std::string jsonl = (fs::path(dir) / "runs.jsonl").string();
     if (!fs::exists(jsonl)) continue;
     std::set<std::string> ids_here;
-    for (const auto& r : readRunsJsonl(jsonl)) ids_here.insert(r.run_id);
+    bool cut = false;
+    for (const auto& r : readRunsJsonl(jsonl, &cut)) ids_here.insert(r.run_id);
+    if (cut) {
+      std::fprintf(stderr, "merge: warning: %s ends in a line cut short (a killed run); it is left out\n",
+                   jsonl.c_str());
+    }
+    const std::size_t expected = m.value("runs_in_shard", std::size_t{0});
+    if (ids_here.size() < expected) {
+      std::fprintf(stderr,
+                   "merge: warning: %s holds %zu of its %zu runs (interrupted? `suite --resume` it first)\n",
+                   dir.c_str(), ids_here.size(), expected);
+    }
     for (const auto& id : ids_here) {
       auto [it, inserted] = owner.emplace(id, dir);
       if (!inserted)
         throw UserError("merge: run " + id + " is in both " + it->second + " and " + dir +
                         " (overlapping shards)");
     }
-    std::istringstream in(readFile(jsonl));
-    for (std::string l; std::getline(in, l);) {
-      if (!l.empty()) lines.push_back(l);
+    // Complete lines only, as readRunsJsonl reads them: a cut last line has no '\n'.
+    const std::string text = readFile(jsonl);
+    for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+      if (end > start) lines.push_back(text.substr(start, end - start));
     }
   }
   if (static_cast<int>(by_index.size()) != count) {

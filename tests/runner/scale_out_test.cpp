@@ -116,6 +116,27 @@ TEST(ScaleOut, MergeOfAllShardsEqualsTheUnshardedSuite) {
   EXPECT_EQ(chk.checks, 10);  // 2 rules x 5 (scenario, variant)
 }
 
+TEST(ScaleOut, MergeLeavesOutALineCutShortAndWarns) {
+  const std::string d = test::freshDir("scale_cut");
+  for (int i = 0; i < 2; ++i) runFakeSuite(d + "/s" + std::to_string(i), std::to_string(i) + "/2");
+  // Shard 1 was killed while appending: its last record is cut short (no '\n').
+  const std::string jsonl = d + "/s1/runs.jsonl";
+  const std::string text = slurp(jsonl);
+  const std::size_t last = text.rfind('\n', text.size() - 2);
+  std::ofstream(jsonl, std::ios::trunc) << text.substr(0, last + 1) << text.substr(last + 1, 20);
+  const auto r = runCommand(std::string(OB_CLI) + " merge " + d + "/s0 " + d + "/s1 --out " + d + "/m");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(
+      r.err.find("merge: warning: " + jsonl + " ends in a line cut short (a killed run); it is left out"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(interrupted? `suite --resume` it first)"), std::string::npos) << r.err;
+  const auto merged = sortedLines(d + "/m/runs.jsonl");
+  for (const auto& l : merged) EXPECT_EQ(l.back(), '}') << "a cut line was copied: " << l;
+  EXPECT_EQ(merged.size(), sortedLines(unsharded() + "/runs.jsonl").size() - 1);
+  EXPECT_EQ(runCommand(std::string(OB_CLI) + " report " + d + "/m").exit_code, 0);
+}
+
 TEST(ScaleOut, MergeRefusesOverlappingAndMismatchedShards) {
   const std::string d = test::freshDir("scale_refuse");
   runFakeSuite(d + "/s0", "0/2");
