@@ -69,13 +69,16 @@ std::string encodeCostmapPng(const Costmap2D& costmap) {
   if (rows == 0 || cols == 0) throw std::invalid_argument("encodeCostmapPng: empty costmap");
   const auto& table = costTranslationTable();
   const auto& palette = costmapPalette();
-  cv::Mat image(rows, cols, CV_8UC3);
+  // RGBA: free cells (palette index 0) are transparent, as RViz draws them; their colour stays
+  // white for viewers that drop the alpha channel.
+  cv::Mat image(rows, cols, CV_8UC4);
   for (int y = 0; y < rows; ++y) {
     const unsigned int my = static_cast<unsigned>(rows - 1 - y);
-    auto* row = image.ptr<cv::Vec3b>(y);
+    auto* row = image.ptr<cv::Vec4b>(y);
     for (int x = 0; x < cols; ++x) {
-      const Rgb c = palette[static_cast<std::uint8_t>(table[costmap.getCost(static_cast<unsigned>(x), my)])];
-      row[x] = cv::Vec3b(c.b, c.g, c.r);  // OpenCV stores BGR
+      const auto index = static_cast<std::uint8_t>(table[costmap.getCost(static_cast<unsigned>(x), my)]);
+      const Rgb c = palette[index];
+      row[x] = cv::Vec4b(c.b, c.g, c.r, index == 0 ? 0 : 255);  // OpenCV stores BGRA
     }
   }
   std::vector<std::uint8_t> bytes;

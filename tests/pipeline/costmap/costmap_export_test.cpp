@@ -72,13 +72,18 @@ TEST(CostmapExport, WritesPgmYamlAndPngThatReadBack) {
                                 back.at(3, 1), back.at(4, 1), back.at(5, 1)};
   EXPECT_EQ(top, (std::vector<int>{100, 100, 100, -1, 0, -1}));
 
-  const cv::Mat png = cv::imread((dir / "costmap.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat png = cv::imread((dir / "costmap.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(png.rows, 2);
   ASSERT_EQ(png.cols, 6);
+  ASSERT_EQ(png.channels(), 4) << "RGBA, free cells transparent as in RViz";
   auto rgb = [&](int row, int col) {
-    const cv::Vec3b bgr = png.at<cv::Vec3b>(row, col);
-    return Rgb{bgr[2], bgr[1], bgr[0]};
+    const cv::Vec4b bgra = png.at<cv::Vec4b>(row, col);
+    return Rgb{bgra[2], bgra[1], bgra[0]};
   };
+  auto alpha = [&](int row, int col) { return png.at<cv::Vec4b>(row, col)[3]; };
+  EXPECT_EQ(alpha(1, 0), 0) << "free";
+  EXPECT_EQ(alpha(0, 0), 255) << "lethal";
+  EXPECT_EQ(alpha(0, 5), 255) << "unknown";
   EXPECT_EQ(rgb(0, 0), (Rgb{255, 0, 255}));
   EXPECT_EQ(rgb(0, 1), (Rgb{0, 255, 255}));
   EXPECT_EQ(rgb(0, 2), costmapPalette()[costTranslationTable()[200]]);
