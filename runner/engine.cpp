@@ -136,6 +136,51 @@ std::string geometryJson(double origin_x, double origin_y, double resolution, un
   return j.dump(2) + "\n";
 }
 
+//! The driven path into an rgb8 top-down map (pixel centre (u, v) at x = min_x + (u + 0.5)·res,
+//! y = max_y − (v + 0.5)·res), 3 px wide, in orange: a run folder shows where the robot went
+//! without the report.
+void drawPath(msgs::Image& img, const std::vector<sim::Vec2>& path, double min_x, double max_y, double res) {
+  auto put = [&](long u, long v) {
+    for (long dv = -1; dv <= 1; ++dv) {
+      for (long du = -1; du <= 1; ++du) {
+        const long x = u + du, y = v + dv;
+        if (x < 0 || y < 0 || x >= static_cast<long>(img.width) || y >= static_cast<long>(img.height))
+          continue;
+        std::uint8_t* px =
+            &img.data[static_cast<std::size_t>(y) * img.step + static_cast<std::size_t>(x) * 3];
+        px[0] = 255;
+        px[1] = 140;
+        px[2] = 0;
+      }
+    }
+  };
+  auto pixel = [&](const sim::Vec2& p) {
+    return std::make_pair(static_cast<long>(std::floor((p.x - min_x) / res)),
+                          static_cast<long>(std::floor((max_y - p.y) / res)));
+  };
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    auto [u0, v0] = pixel(path[i]);
+    const auto [u1, v1] = pixel(path[i + 1]);
+    // Bresenham from (u0, v0) to (u1, v1).
+    const long du = std::labs(u1 - u0), dv = -std::labs(v1 - v0);
+    const long su = u0 < u1 ? 1 : -1, sv = v0 < v1 ? 1 : -1;
+    long err = du + dv;
+    for (int guard = 0; guard < 100000; ++guard) {
+      put(u0, v0);
+      if (u0 == u1 && v0 == v1) break;
+      const long e2 = 2 * err;
+      if (e2 >= dv) {
+        err += dv;
+        u0 += su;
+      }
+      if (e2 <= du) {
+        err += du;
+        v0 += sv;
+      }
+    }
+  }
+}
+
 void writeCostmapPng(const costmap::Costmap2D& map, const std::string& frame, const fs::path& png) {
   writeFileAtomic(png.string(), costmap::encodeCostmapPng(map));
   fs::path json = png;
@@ -568,6 +613,7 @@ class Run {
     const msgs::Pose2D p = sim_.robot().pose();
     tally.min_clearance = std::min(tally.min_clearance, sim_.groundTruth().minClearance(p, footprint_));
     trajectory_ += csvRow({sim_.now().seconds(), p.x, p.y, p.theta, static_cast<double>(goal_index)});
+    driven_.push_back({p.x, p.y});
   }
 
   void finish(GoalRecord& r, GoalTally& tally, double wall) {
@@ -688,9 +734,13 @@ class Run {
     writeFileAtomic((dir / "plan.csv").string(), plans_);
     const double res = 0.05;
     const msgs::Pose2D pose = sim_.robot().pose();
-    const msgs::Image top = sim::renderTopDownMap(sim_.scene(), &pose, footprint_, res);
-    writeFileAtomic((dir / "topdown.png").string(), sim::encodePng(top));
+    msgs::Image top = sim::renderTopDownMap(sim_.scene(), &pose, footprint_, res);
     const auto& b = sim_.groundTruth().bounds();
+    writeFileAtomic((dir / "topdown.png").string(), sim::encodePng(top));  // the report draws on it
+    if (!driven_.empty()) {
+      drawPath(top, driven_, b.min.x, b.max.y, res);
+      writeFileAtomic((dir / "topdown_path.png").string(), sim::encodePng(top));
+    }
     writeFileAtomic((dir / "topdown.json").string(),
                     geometryJson(b.min.x, b.min.y, res, top.width, top.height, msgs::frames::kMap));
     writeCostmapPng(local_.getCostmap(), local_.getGlobalFrameID(), dir / "costmap_local.png");
@@ -735,6 +785,7 @@ class Run {
   int control_steps_ = 5;
   msgs::Time next_local_, next_global_, goal_start_, next_snapshot_;
   std::string events_, trajectory_, plans_;
+  std::vector<sim::Vec2> driven_;  // the robot's positions, as in trajectory.csv
 };
 
 }  // namespace

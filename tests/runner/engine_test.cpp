@@ -5,6 +5,7 @@
 #include "runner/engine.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <map>
@@ -81,6 +82,12 @@ TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
   EXPECT_GT(clear.false_clears, 0) << describe(clear);
   EXPECT_EQ(respect.hidden_rock_contacts, 0) << describe(respect);
   EXPECT_TRUE(respect.collisions.empty()) << describe(respect);
+  // Avoided means driven around, not stopped in front of it: with seed 1 the robot gets past the
+  // rock to the goal. (Seed 0 is the benchmark's other outcome: boxed in by the rock's marks and
+  // the grass beside it, the navigator aborts with collision_ahead 1 m short of the rock; the
+  // suite reports it as an abort, not as a success.)
+  EXPECT_EQ(respect.outcome, "succeeded") << describe(respect);
+  EXPECT_GT(respect.driven_length, 0.95 * respect.straight_line) << describe(respect);
 }
 
 TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
@@ -112,11 +119,16 @@ TEST(Engine, RunFolderHoldsTheResultContract) {
   for (const char* f :
        {"scenario.yaml", "nav2_params.yaml", "records.jsonl", "events.jsonl", "trajectory.csv", "plan.csv",
         "topdown.png", "topdown.json", "costmap_local.png", "costmap_local.json", "costmap_global.png",
-        "costmap_global.json", "perception.json"}) {
+        "costmap_global.json", "perception.json", "topdown_path.png"}) {
     EXPECT_TRUE(fs::exists(fs::path(req.out_dir) / f)) << f;
   }
   const std::string resolved = test::slurp((fs::path(req.out_dir) / "scenario.yaml").string());
-  EXPECT_NE(resolved.find("seed: 1"), std::string::npos) << resolved;
+  const YAML::Node doc = YAML::Load(resolved);
+  ASSERT_TRUE(doc["seeds"] && doc["seeds"].IsSequence()) << resolved;
+  EXPECT_EQ(doc["seeds"].size(), 1U);
+  EXPECT_EQ(doc["seeds"][0].as<int>(), 1);
+  EXPECT_EQ(doc["variants"][0]["name"].as<std::string>(), "layer_on");
+  EXPECT_TRUE(fs::path(doc["costmap"].as<std::string>()).is_absolute()) << "runs again from anywhere";
   EXPECT_NE(resolved.find("tiny_grass"), std::string::npos);
   // The resolved params carry the variant's switch.
   const std::string params = test::slurp((fs::path(req.out_dir) / "nav2_params.yaml").string());
