@@ -57,7 +57,7 @@ local_costmap:
         max_clear_height: 0.6         # [m] LiDAR returns above it block clearing (respect_obstacles)
         expiry_time: 5.0              # [s] for clearing_policy decay
         min_points_per_cell: 1
-        clear_radius: 0.1             # [m] two cells round each traversable cell (stereo error, occlusion)        # the paper clears on a single point
+        clear_radius: 0.1             # [m] two cells round each traversable cell (stereo error, occlusion); the paper's layer is 0
         observation_sources: traversable_cloud
         traversable_cloud:
           topic: /traversable_cloud   # the segmenter's traversable points, odom frame
