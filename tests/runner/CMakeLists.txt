@@ -4,8 +4,8 @@ if(OB_BUILD_TESTS)
     LIBS ob_runner)
 endif()
 
-# Synthetic result folders and ob_fake_engine, a stand-in for `orchard-bench run` until the engine
-# lands: the report, compare, check and scale-out tests run on folders with known content.
+# Synthetic result folders and ob_fake_engine, a stand-in for `orchard-bench run` with made-up
+# numbers: the report, compare, check and scale-out tests run on folders with known content.
 if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   add_library(ob_test_synthetic STATIC support/synthetic_results.cpp)

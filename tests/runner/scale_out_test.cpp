@@ -1,6 +1,6 @@
 // Scale-out (docs/scale-out.md): `suite --shard i/N` + `merge`, and the Slurm and Kubernetes
 // examples in docs/examples run as a batch engine would run them. ob_fake_engine stands in for
-// `orchard-bench suite`/`run` (the engine lands later); merge, report and check are the real CLI.
+// `orchard-bench suite`/`run` (known numbers, seconds); merge, report and check are the real CLI.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 

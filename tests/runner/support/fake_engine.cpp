@@ -1,4 +1,4 @@
-// ob_fake_engine: stands in for `orchard-bench run` until the engine lands, so that the suite
+// ob_fake_engine: stands in for `orchard-bench run` (fast, with known numbers), so that the suite
 // executor, shards, merge, report and check are tested end to end on real processes. It writes
 // the run folder the engine will write, with numbers from the made-up model of
 // synthetic_results.cpp (not measurements).
