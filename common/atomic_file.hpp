@@ -7,12 +7,14 @@ namespace ob {
 
 //! Writes `content` to `path` atomically: a temporary file in the same folder, flushed and
 //! renamed over `path`. A killed process leaves either the old file or the new one, never half a
-//! file. Creates missing parent folders. Throws std::runtime_error on I/O failure.
+//! file. Creates missing parent folders. A folder or file that cannot be created there (a file in
+//! the way, no permission, /proc) throws UserError naming the path; a failed write or sync throws
+//! std::runtime_error.
 void writeFileAtomic(const std::string& path, std::string_view content);
 
 //! Appends one line (a '\n' is added) to `path` with a single write(2) on an O_APPEND descriptor,
 //! then fsync: concurrent appenders never interleave inside a line, and a crash loses at most
-//! the line being written. Used for runs.jsonl.
+//! the line being written. Used for runs.jsonl. Errors as for writeFileAtomic.
 void appendLineAtomic(const std::string& path, std::string_view line);
 
 //! Reads a whole file; throws UserError naming the path when it cannot be opened.

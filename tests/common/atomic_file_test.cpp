@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/error.hpp"
 
@@ -44,6 +48,40 @@ TEST_F(AtomicFileTest, AppendAddsWholeLines) {
 
 TEST_F(AtomicFileTest, ReadMissingFileIsUserError) {
   EXPECT_THROW(readFile((dir_ / "nope").string()), UserError);
+}
+
+std::string userErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not a UserError: ") + e.what();
+  }
+  return "no error";
+}
+
+TEST_F(AtomicFileTest, OutputFolderThatIsAFileIsUserError) {
+  fs::create_directories(dir_);
+  const auto file = (dir_ / "outfile").string();
+  writeFileAtomic(file, "x");
+  // {what is written, the folder the message must name}
+  const std::vector<std::pair<std::function<void()>, std::string>> cases = {
+      {[&] { writeFileAtomic(file + "/costmap.pgm", "y"); }, file},
+      {[&] { writeFileAtomic(file + "/sub/costmap.pgm", "y"); }, file + "/sub"},
+      {[&] { appendLineAtomic(file + "/runs.jsonl", "{}"); }, file},
+  };
+  for (const auto& [write, folder] : cases) {
+    const std::string msg = userErrorOf(write);
+    EXPECT_EQ(msg.rfind(folder + ": cannot create the output folder: ", 0), 0u) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  EXPECT_EQ(readFile(file), "x") << "the file in the way was changed";
+}
+
+TEST_F(AtomicFileTest, OutputFolderUnderProcIsUserError) {
+  const std::string msg = userErrorOf([] { writeFileAtomic("/proc/ob_no_such/x/a.txt", "y"); });
+  EXPECT_EQ(msg.rfind("/proc/ob_no_such/x: cannot create the output folder: ", 0), 0u) << msg;
 }
 
 }  // namespace
