@@ -1,7 +1,8 @@
 # cmake -DROOT=<tree> -P check_includes.cmake
 #
 # The dependency direction of the folders (README.md, "Architecture"), checked on every
-# #include "..." of every C++ file under ROOT:
+# #include "..." of every C++ file under ROOT, and on every #include <...> that names a project
+# folder (every library has the repository root on its include path, so <sim/world.hpp> compiles):
 #   common/          -> common/
 #   pipeline/msgs/   -> pipeline/msgs/
 #   pipeline/        -> common/, pipeline/
@@ -29,6 +30,20 @@ file(GLOB_RECURSE files RELATIVE ${ROOT}
      ${ROOT}/planner/*.hpp ${ROOT}/planner/*.cpp)
 
 set(violations 0)
+
+# Counts a violation when the project header `inc`, included by `f`, is outside `allowed`.
+function(check_folder f inc allowed shown)
+  foreach(prefix ${allowed})
+    string(FIND "${inc}" "${prefix}" pos)
+    if(pos EQUAL 0)
+      return()
+    endif()
+  endforeach()
+  message("${f}: includes ${shown} (allowed: ${allowed})")
+  math(EXPR v "${violations} + 1")
+  set(violations ${v} PARENT_SCOPE)
+endfunction()
+
 foreach(f ${files})
   if(f MATCHES "^pipeline/msgs/")
     set(allowed ${allowed_pipeline_msgs})
@@ -48,23 +63,16 @@ foreach(f ${files})
       set(inc ${CMAKE_MATCH_1})
       # Project includes name their folder; a bare "x.hpp" would be resolved relative to the file.
       if(inc MATCHES "^(common|pipeline|sim|planner|runner|apps|tests)/")
-        set(ok FALSE)
-        foreach(prefix ${allowed})
-          string(FIND "${inc}" "${prefix}" pos)
-          if(pos EQUAL 0)
-            set(ok TRUE)
-          endif()
-        endforeach()
-        if(NOT ok)
-          message("${f}: includes \"${inc}\" (allowed: ${allowed})")
-          math(EXPR violations "${violations} + 1")
-        endif()
+        check_folder("${f}" "${inc}" "${allowed}" "\"${inc}\"")
       elseif(NOT inc MATCHES "version_info\\.hpp$")
         message("${f}: includes \"${inc}\": name the folder (\"common/...\", \"pipeline/...\")")
         math(EXPR violations "${violations} + 1")
       endif()
     elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
       set(inc ${CMAKE_MATCH_1})
+      if(inc MATCHES "^(common|pipeline|sim|planner|runner|apps|tests)/")
+        check_folder("${f}" "${inc}" "${allowed}" "<${inc}>")
+      endif()
       set(shared_header FALSE)
       if(f MATCHES "\\.hpp$" AND NOT f MATCHES "_(cv|ompl|bt|gl)\\.hpp$" AND NOT f MATCHES "^common/")
         set(shared_header TRUE)
