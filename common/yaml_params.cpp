@@ -1,6 +1,7 @@
 #include "common/yaml_params.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -56,7 +57,41 @@ std::string show(const T& v) {
 
 }  // namespace
 
+namespace {
+
+//! yaml-cpp keeps every pair of a mapping, also a repeated key, and `node[key]` finds the first:
+//! a later value would be ignored without a word. Walks the whole document.
+void checkDuplicates(const YAML::Node& n, const std::string& file, const std::string& path) {
+  if (n.IsMap()) {
+    std::map<std::string, int> first_line;  // key -> 1-based line of its first occurrence
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string& key = kv.first.Scalar();
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, inserted] = first_line.emplace(key, line);
+      if (!inserted) {
+        throw UserError(file + ":" + std::to_string(line) + ": " + joinKey(path, key) +
+                        ": duplicate key (first given at line " + std::to_string(it->second) + ")");
+      }
+      checkDuplicates(kv.second, file, joinKey(path, key));
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      checkDuplicates(n[i], file, path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
+void YamlParams::rejectDuplicateKeys(const YAML::Node& root, const std::string& file) {
+  checkDuplicates(root, file, "");
+}
+
 YamlParams YamlParams::loadFile(const std::string& path) {
+  // A directory opens as a stream and fails on the first read, past yaml-cpp's BadFile.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw UserError(path + ": cannot read file (it is a directory)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -64,11 +99,14 @@ YamlParams YamlParams::loadFile(const std::string& path) {
     throw UserError(path + ": cannot open file");
   } catch (const YAML::ParserException& e) {
     throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  } catch (const std::exception& e) {
+    throw UserError(path + ": cannot read file (" + e.what() + ")");
   }
   if (root.IsNull()) throw UserError(path + ":1: expected a YAML mapping, got an empty file");
   if (!root.IsMap())
     throw UserError(path + ":" + std::to_string(root.Mark().line + 1) +
                     ": expected a YAML mapping at the top level");
+  rejectDuplicateKeys(root, path);
   return YamlParams(root, path, "");
 }
 
@@ -83,6 +121,7 @@ YamlParams YamlParams::fromString(const std::string& text, const std::string& fi
     throw UserError(file + ":" + std::to_string(root.Mark().line + 1) +
                     ": expected a YAML mapping at the top level");
   }
+  rejectDuplicateKeys(root, file);
   return YamlParams(root, file, "");
 }
 

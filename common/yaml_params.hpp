@@ -25,10 +25,15 @@ namespace ob {
 //! Copies share the "keys read" record of the same mapping; children keep their own.
 class YamlParams {
  public:
-  //! Loads and parses `path`; a syntax error becomes a UserError with the file and line.
+  //! Loads and parses `path`; a syntax error, a repeated key in any mapping, or a path that is not
+  //! a readable file becomes a UserError with the file (and line).
   static YamlParams loadFile(const std::string& path);
-  //! Parses YAML text; `file` is only used in messages.
+  //! Parses YAML text; `file` is only used in messages. Repeated keys are rejected as in loadFile.
   static YamlParams fromString(const std::string& text, const std::string& file = "<string>");
+  //! Throws `FILE:LINE: KEY: duplicate key (first given at line N)` for the first mapping anywhere
+  //! in `root` that repeats a key. yaml-cpp keeps both pairs and every lookup finds the first, so
+  //! the second value would be ignored silently. For callers that load YAML with yaml-cpp directly.
+  static void rejectDuplicateKeys(const YAML::Node& root, const std::string& file);
   //! Wraps an existing node (a mapping, or null for "absent": every get() returns its default).
   YamlParams(YAML::Node node, std::string file, std::string path);
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
 namespace ob {
 namespace {
 
@@ -85,6 +88,35 @@ TEST(YamlParams, SyntaxErrorAndMissingFile) {
             "/nonexistent/dir/p.yaml: cannot open file");
   EXPECT_EQ(errorOf([] { YamlParams::fromString("- 1\n- 2\n", "l.yaml"); }),
             "l.yaml:1: expected a YAML mapping at the top level");
+}
+
+TEST(YamlParams, PathThatIsNotAReadableFile) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_EQ(errorOf([&] { YamlParams::loadFile(dir); }), dir + ": cannot read file (it is a directory)");
+  // Opens, then fails on the first read (EIO): the stream's exception becomes a UserError too.
+  const std::string msg = errorOf([] { YamlParams::loadFile("/proc/self/mem"); });
+  EXPECT_EQ(msg.rfind("/proc/self/mem: cannot", 0), 0U) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+TEST(YamlParams, RejectsDuplicateKeysAnywhere) {
+  EXPECT_EQ(errorOf([] {
+              YamlParams::fromString("ground:\n  size: [10, 10]\nground:\n  size: [20, 20]\n", "d.yaml");
+            }),
+            "d.yaml:3: ground: duplicate key (first given at line 1)");
+  EXPECT_EQ(
+      errorOf([] { YamlParams::fromString("world:\n  rows:\n    count: 4\n    count: 5\n", "d.yaml"); }),
+      "d.yaml:4: world.rows.count: duplicate key (first given at line 3)");
+  EXPECT_EQ(errorOf([] { YamlParams::fromString("a:\n  - {x: 1, y: 2}\n  - {x: 1, x: 2}\n", "d.yaml"); }),
+            "d.yaml:3: a[1].x: duplicate key (first given at line 3)");
+  // The same key in different mappings is fine.
+  EXPECT_NO_THROW(YamlParams::fromString("a: {x: 1}\nb: {x: 1}\nc: [{x: 1}, {x: 2}]\n", "ok.yaml"));
+  // A file goes through the same check.
+  const std::string path = ::testing::TempDir() + "/ob_dup_keys.yaml";
+  { std::ofstream(path) << "seed: 1\nname: a\nseed: 2\n"; }
+  EXPECT_EQ(errorOf([&] { YamlParams::loadFile(path); }),
+            path + ":3: seed: duplicate key (first given at line 1)");
+  std::remove(path.c_str());
 }
 
 TEST(YamlParams, RejectsNonFiniteNumbers) {
