@@ -90,6 +90,17 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
       ray.direction = (cam.linear() * dir_optical).normalized();
       ray.max_range = 150.0;
       (o->info.group == kGroupSolid ? a.checked_solid : a.checked_ground)++;
+      // The label is checked on every pixel checked, also where depth and object agree: the
+      // label comes from its own bits of the id target, so a wrong one can sit on a right id.
+      const auto expected_label = static_cast<std::uint8_t>(labelOf(o->info.kind));
+      if (out.labels[i] != expected_label) {
+        ++a.label_mismatch;
+        if (logged++ < 10) {
+          log << "  pixel (" << u << ", " << v << "): rendered object " << id << " ("
+              << toString(o->info.kind) << ") has label " << int(out.labels[i]) << ", expected "
+              << int(expected_label) << "\n";
+        }
+      }
       auto agrees = [&](const RayHit& hit, double& err) {
         err = hit.hit ? std::abs(hit.distance / dir_optical.norm() - out.depth[i]) : INFINITY;
         return err <= 0.01 && hit.object_id == id;
@@ -111,7 +122,6 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
       const double bullet_z = hit.distance / dir_optical.norm();
       a.depth_mismatch += !(err <= 0.01);
       a.object_mismatch += hit.object_id != id;
-      a.label_mismatch += !h || static_cast<std::uint8_t>(labelOf(h->info.kind)) != out.labels[i];
       if (logged++ < 10) {
         log << "  pixel (" << u << ", " << v << "): rendered object " << id << " (" << toString(o->info.kind)
             << ") label " << int(out.labels[i]) << " depth " << out.depth[i] << " m; Bullet object "
