@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ob::sim {
 namespace {
@@ -52,6 +54,11 @@ Robot::Robot(const RobotConfig& config, const Scene& scene, const CollisionWorld
 }
 
 void Robot::setCommand(const msgs::Twist& cmd) {
+  // std::clamp passes NaN through, and one NaN command makes every later pose NaN.
+  if (!std::isfinite(cmd.linear.x) || !std::isfinite(cmd.angular.z))
+    throw std::invalid_argument("Robot::setCommand: non-finite twist (linear.x " +
+                                std::to_string(cmd.linear.x) + ", angular.z " +
+                                std::to_string(cmd.angular.z) + ")");
   cmd_v_ = std::clamp(cmd.linear.x, -config_.max_linear_vel, config_.max_linear_vel);
   cmd_w_ = std::clamp(cmd.angular.z, -config_.max_angular_vel, config_.max_angular_vel);
 }

@@ -33,7 +33,8 @@ class Robot {
   Robot(const RobotConfig& config, const Scene& scene, const CollisionWorld& world, std::uint64_t seed);
 
   //! Body-frame command: linear.x [m/s], angular.z [rad/s] (others ignored), clamped to the
-  //! velocity limits. Holds until the next call.
+  //! velocity limits. Holds until the next call. A non-finite linear.x or angular.z throws
+  //! std::invalid_argument (callers validate user input first).
   void setCommand(const msgs::Twist& cmd);
   //! Advances one fixed step (config().step seconds) ending at `stamp`.
   void step(msgs::Time stamp);

@@ -48,7 +48,8 @@ class Simulator {
             const SimulatorOptions& options = {});
   ~Simulator();
 
-  //! Body twist command for the robot (linear.x, angular.z); holds until changed.
+  //! Body twist command for the robot (linear.x, angular.z); holds until changed. A non-finite
+  //! value throws std::invalid_argument (Robot::setCommand).
   void setCommand(const msgs::Twist& cmd) { robot_->setCommand(cmd); }
   //! Advances the clock by `dt`, a positive whole number of robot steps (else
   //! std::invalid_argument), and returns what was delivered in (now, now + dt].

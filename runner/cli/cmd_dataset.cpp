@@ -1,6 +1,7 @@
 // orchard-bench dataset SCENARIO --frames N --out DIR: an Ultralytics YOLO-seg dataset of the
 // scenario's world from random robot poses (layout in sim/dataset.hpp and docs/sim.md).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -12,6 +13,15 @@
 
 namespace ob::cli {
 namespace {
+
+//! CLI11 reads "nan" and "inf" as numbers, and CLI::Range lets NaN through (every comparison is false).
+const CLI::Validator kFiniteNumber(
+    [](std::string& s) -> std::string {
+      double v = 0.0;
+      if (CLI::detail::lexical_cast(s, v) && !std::isfinite(v)) return "expected a finite number, got " + s;
+      return {};
+    },
+    "FINITE");
 
 struct DatasetArgs {
   std::string scenario;
@@ -49,8 +59,10 @@ void addDatasetCommand(CommandRegistry& registry) {
   cmd->add_option("--frames", args->options.frames, "Number of images")->required();
   cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
   cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
-  cmd->add_option("--val", args->options.val_fraction, "Share of images in val/ (default 0.2)");
-  cmd->add_option("--test", args->options.test_fraction, "Share of images in test/ (default 0)");
+  cmd->add_option("--val", args->options.val_fraction, "Share of images in val/ (default 0.2)")
+      ->check(kFiniteNumber);
+  cmd->add_option("--test", args->options.test_fraction, "Share of images in test/ (default 0)")
+      ->check(kFiniteNumber);
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
 }

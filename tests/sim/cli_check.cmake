@@ -1,4 +1,4 @@
-# cmake -DMODE=render|dataset|bad_scenario -DBIN=orchard-bench -DOUT=dir -P cli_check.cmake
+# cmake -DMODE=render|dataset|bad_scenario|bad_flags -DBIN=orchard-bench -DOUT=dir -P cli_check.cmake
 # Runs one orchard-bench subcommand of the simulator and checks its exit code and output files.
 file(REMOVE_RECURSE ${OUT})
 # Mesa's own leaks must not fail an ASan build's run (a no-op without ASan).
@@ -48,4 +48,31 @@ elseif(MODE STREQUAL "bad_scenario")
   if(EXISTS ${OUT})
     message(FATAL_ERROR "a failed render left ${OUT} behind")
   endif()
+elseif(MODE STREQUAL "bad_flags")
+  # Each case: the arguments, then the start of the one error line. Non-finite numbers parse as
+  # doubles, so they need their own check; a folder given as the scenario must not be read as one.
+  set(cases
+      "render|${world}|--frames|1|--speed|nan@--speed: expected a finite number, got nan"
+      "render|${world}|--frames|1|--yaw-rate|inf@--yaw-rate: expected a finite number, got inf"
+      "dataset|${world}|--frames|2|--val|nan@--val: expected a finite number, got nan"
+      "dataset|${world}|--frames|2|--test|-inf@--test: expected a finite number, got -inf"
+      "render|scenarios|--frames|1@scenarios: cannot read file (it is a directory)")
+  foreach(c ${cases})
+    string(FIND "${c}" "@" at)
+    string(SUBSTRING "${c}" 0 ${at} args)
+    math(EXPR at "${at} + 1")
+    string(SUBSTRING "${c}" ${at} -1 expected)
+    string(REPLACE "|" ";" args "${args}")
+    execute_process(COMMAND ${BIN} ${args} --out ${OUT}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    string(FIND "${err}" "${expected}" pos)
+    string(REGEX MATCHALL "\n" newlines "${err}")
+    list(LENGTH newlines nlines)
+    if(NOT rc EQUAL 2 OR pos EQUAL -1 OR NOT nlines EQUAL 1)
+      message(FATAL_ERROR "${args}: expected exit 2 and one line with\n${expected}\ngot exit ${rc} and\n${err}")
+    endif()
+    if(EXISTS ${OUT})
+      message(FATAL_ERROR "${args}: a rejected command left ${OUT} behind")
+    endif()
+  endforeach()
 endif()

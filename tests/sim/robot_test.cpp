@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "common/error.hpp"
 #include "sim/collision_world.hpp"
@@ -55,6 +56,18 @@ TEST(Robot, StraightLineMatchesTheAnalyticSolution) {
   EXPECT_NEAR(p.x, 5 + 8.0 * std::cos(0.3), 1e-9);
   EXPECT_NEAR(p.y, 5 + 8.0 * std::sin(0.3), 1e-9);
   EXPECT_NEAR(p.theta, 0.3, 1e-12);
+}
+
+TEST(Robot, NonFiniteCommandIsRejectedAndTheOldOneHolds) {
+  Rig r(instantWorld());
+  r.robot.setCommand(twist(0.8, 0.0));
+  const double nan = std::nan(""), inf = INFINITY;
+  for (const msgs::Twist& bad : {twist(nan, 0.0), twist(0.0, nan), twist(inf, 0.0), twist(0.0, -inf)}) {
+    EXPECT_THROW(r.robot.setCommand(bad), std::invalid_argument);
+  }
+  r.run(1.0);
+  EXPECT_NEAR(r.robot.pose().x, 5 + 0.8 * std::cos(0.3), 1e-9) << "a rejected command changed the robot";
+  EXPECT_TRUE(std::isfinite(r.robot.pose().y));
 }
 
 TEST(Robot, ArcMatchesTheAnalyticCircle) {
@@ -179,6 +192,14 @@ TEST(Robot, AStartInsideASolidObjectIsAScenarioError) {
               "w.yaml:12: world.robot.start: expected a pose clear of SOLID objects, got one inside post 2 "
               "(seed 3)");
   }
+}
+
+TEST(Robot, SimulatorRejectsANonFiniteCommand) {
+  SensorsConfig s;
+  s.camera.enabled = false;
+  Simulator sim(instantWorld(), s, 1);
+  EXPECT_THROW(sim.setCommand(twist(std::nan(""), 0.0)), std::invalid_argument);
+  EXPECT_NO_THROW(sim.setCommand(twist(0.5, 0.1)));
 }
 
 TEST(Robot, FollowsTheGroundSlope) {
