@@ -236,7 +236,8 @@ ObstacleConfig parseObstacle(const YamlParams& p, const GroundConfig& ground) {
   }
 
   const bool has_pos = p.has("position"), has_region = p.has("region");
-  for (const char* k : {"position", "region", "count", "yaw", "size_jitter"}) p.markUsed(k);
+  // `yaw` belongs to a single obstacle, `count` and `size_jitter` to a region: each is read only in
+  // its branch, so the other branch's rejectUnknownKeys() reports it instead of ignoring it.
   if (has_pos && has_region) p.fail("region", "either `position` or `region` + `count`, not both");
   if (!has_pos && !has_region) p.failHere("missing key `position` (or `region` + `count`)");
   if (has_pos) {
