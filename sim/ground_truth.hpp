@@ -40,7 +40,8 @@ class GroundTruth {
 
   //! SOLID objects rasterised onto a grid: a cell holds an object when the object's footprint
   //! overlaps any part of the cell (conservative: a 5 cm post still fills a 10 cm cell).
-  //! `include_hidden` = false leaves out objects hidden in vegetation.
+  //! `include_hidden` = false leaves out objects flagged `hidden` (lower than the patch they stand
+  //! in; ObjectInfo::hidden), whether or not the camera would see parts of them.
   SolidRaster rasterizeSolids(double origin_x, double origin_y, unsigned size_x, unsigned size_y,
                               double resolution, bool include_hidden = true) const;
 

@@ -65,7 +65,10 @@ struct ObjectInfo {
   // [m] outline on the ground plane, counter-clockwise: the convex hull of a SOLID object's
   // above-ground part, a patch's polygon, a foliage ellipse.
   std::vector<Vec2> footprint;
-  bool hidden = false;    // a SOLID object lower than the vegetation it stands in
+  // A SOLID object (not a trunk or bush stem) lower than the mean height of a patch its centre
+  // lies in: mostly covered by the vegetation, though the camera may see parts of it between the
+  // blades. A height rule (Scene::markHidden), not a visibility test.
+  bool hidden = false;
   double slowdown = 1.0;  // [-] robot speed factor while touching it (VEGETATION)
 };
 

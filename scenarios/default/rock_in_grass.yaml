@@ -1,6 +1,7 @@
-# A rock hidden in grass — the risk the paper does not measure. A 0.45 m rock stands in 0.6 m
-# grass on the straight line: lower than the grass around it, so the camera sees grass over it,
-# but taller than the LMS111's 0.40 m scan plane, so the LiDAR sees it. The paper's policy
+# A rock in grass taller than itself — the risk the paper does not measure. A 0.45 m rock stands
+# in 0.55 m grass on the straight line: lower than the grass around it, so mostly covered by it
+# (flagged `hidden`; the camera may still see parts of it between the blades), but taller than
+# the LMS111's 0.40 m scan plane, so the LiDAR sees it. The paper's policy
 # (`clear`) clears the rock's cells with the grass over it and drives into it; `respect_obstacles`
 # keeps cells where the camera saw obstacle-class points.
 name: rock_in_grass
@@ -15,7 +16,7 @@ world:
       rectangle: {min: [8, 3], max: [14, 13]}
       height: 0.55
       height_std: 0.08
-      density: 60                 # a sparse sward: the rock shows between the blades
+      density: 60                 # a sparse sward: parts of the rock show between the blades
   obstacles:
     - kind: rock
       position: [11, 8]
