@@ -77,11 +77,21 @@ DatasetSummary writeYoloDataset(Simulator& sim, const std::string& out_dir, cons
                                 std::uint64_t seed) {
   if (!sim.camera()) throw UserError("dataset: the scenario's camera is disabled (sensors.camera.enabled)");
   if (opt.frames < 1) throw UserError("dataset: --frames: expected at least 1 frame");
-  StagedDirectory dir(out_dir);
   const int n_val = static_cast<int>(std::lround(opt.frames * opt.val_fraction));
   const int n_test = static_cast<int>(std::lround(opt.frames * opt.test_fraction));
   const int n_train = opt.frames - n_val - n_test;
   if (n_train < 0) throw UserError("dataset: --val + --test: expected fractions that sum to at most 1");
+  // Ultralytics needs both `train:` and `val:` to name folders with images (it stops at train time
+  // otherwise). Pointing val at the training images would pass that check and report metrics on
+  // the training set, so an empty split is refused instead.
+  if (n_train < 1 || n_val < 1) {
+    std::ostringstream msg;
+    msg << "dataset: --frames " << opt.frames << " with --val " << opt.val_fraction << " and --test "
+        << opt.test_fraction << " gives " << n_train << " train and " << n_val
+        << " val images: expected at least one of each (an Ultralytics data.yaml needs both)";
+    throw UserError(msg.str());
+  }
+  StagedDirectory dir(out_dir);
 
   const GroundTruth& truth = sim.groundTruth();
   const auto& b = truth.bounds();

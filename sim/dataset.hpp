@@ -42,7 +42,8 @@ std::vector<std::string> yoloRows(const std::vector<std::uint32_t>& objects,
 
 //! Renders `options.frames` frames from seeded random robot poses (uniform on the ground, yaw
 //! uniform, at least min_clearance from SOLID) and writes the dataset into `out_dir`
-//! (whole, or nothing on failure).
+//! (whole, or nothing on failure). The first frames go to train, then val, then test; a split of
+//! less than one train or one val image is a UserError (Ultralytics needs both).
 DatasetSummary writeYoloDataset(Simulator& sim, const std::string& out_dir, const DatasetOptions& options,
                                 std::uint64_t seed);
 

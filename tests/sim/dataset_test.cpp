@@ -103,5 +103,47 @@ TEST(Dataset, WritesTheUltralyticsLayout) {
   fs::remove_all(dir);
 }
 
+TEST(Dataset, AnEmptyTrainOrValSplitIsRefusedBeforeWriting) {
+  namespace fs = std::filesystem;
+  const std::string dir = (fs::temp_directory_path() / "ob_sim_dataset_empty_split").string();
+  fs::remove_all(dir);
+  SensorsConfig s;
+  s.camera.width = 32;
+  s.camera.height = 20;
+  Simulator sim(test::emptyWorld(20, 12), s, 2);
+  struct Case {
+    int frames;
+    double val, test;
+    const char* expected;
+  };
+  for (const Case& c :
+       {Case{1, 0.2, 0.0,
+             "dataset: --frames 1 with --val 0.2 and --test 0 gives 1 train and 0 val images: "
+             "expected at least one of each (an Ultralytics data.yaml needs both)"},
+        Case{4, 0.0, 0.0,
+             "dataset: --frames 4 with --val 0 and --test 0 gives 4 train and 0 val images: "
+             "expected at least one of each (an Ultralytics data.yaml needs both)"},
+        Case{2, 1.0, 0.0,
+             "dataset: --frames 2 with --val 1 and --test 0 gives 0 train and 2 val images: "
+             "expected at least one of each (an Ultralytics data.yaml needs both)"},
+        Case{3, 0.34, 0.66,
+             "dataset: --frames 3 with --val 0.34 and --test 0.66 gives 0 train and 1 val "
+             "images: expected at least one of each (an Ultralytics data.yaml needs both)"}}) {
+    DatasetOptions opt;
+    opt.frames = c.frames;
+    opt.val_fraction = c.val;
+    opt.test_fraction = c.test;
+    std::string got = "(no error)";
+    try {
+      writeYoloDataset(sim, dir, opt, 2);
+    } catch (const UserError& e) {
+      got = e.what();
+    }
+    EXPECT_EQ(got, c.expected);
+    EXPECT_FALSE(fs::exists(dir)) << "a refused dataset left " << dir << " behind";
+    fs::remove_all(dir);
+  }
+}
+
 }  // namespace
 }  // namespace ob::sim
