@@ -44,7 +44,10 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
 
 Lidar2d::Lidar2d(const LidarConfig& config, const CollisionWorld& world, const VegetationModel& vegetation)
     : config_(config), world_(world), vegetation_(vegetation) {
-  const int n = static_cast<int>(std::lround(config.fov / config.resolution)) + 1;
+  // A sector has a beam at both ends; a full circle has no last beam, which would repeat the first
+  // direction (the next revolution's first sample). As Lidar3d below.
+  const bool full_circle = config.fov >= 2 * M_PI - 1e-9;
+  const int n = static_cast<int>(std::lround(config.fov / config.resolution)) + (full_circle ? 0 : 1);
   for (int i = 0; i < n; ++i) {
     const double a = -config.fov / 2 + i * config.resolution;
     directions_.emplace_back(std::cos(a), std::sin(a), 0.0);

@@ -6,7 +6,10 @@
 namespace ob::sim {
 
 SensorClock::SensorClock(const SensorTiming& timing, Rng rng, msgs::Time start)
-    : timing_(timing), rng_(std::move(rng)), period_(msgs::Duration::fromSeconds(1.0 / timing.rate)) {
+    : timing_(timing),
+      rng_(std::move(rng)),
+      start_(start),
+      period_(msgs::Duration::fromSeconds(1.0 / timing.rate)) {
   std::uniform_real_distribution<double> phase(0.0, 1.0);
   first_slot_ = start + period_ * phase(rng_);
   draw();
@@ -21,7 +24,9 @@ void SensorClock::draw() {
   }
   std::uniform_real_distribution<double> u(0.0, 1.0);
   next_.dropped = timing_.drop_probability > 0 && u(rng_) < timing_.drop_probability;
-  next_.stamp = nominal + msgs::Duration::fromSeconds(jitter);
+  // A slot drawn early in the first period can jitter to before the clock started; nothing is
+  // sampled before `start`. Later slots are at least 0.6 period past it, so only slot 0 moves.
+  next_.stamp = std::max(start_, nominal + msgs::Duration::fromSeconds(jitter));
   next_.delivery = next_.stamp + msgs::Duration::fromSeconds(timing_.latency);
   next_.sequence = slot_;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // When each sensor samples, on the sim clock: nominal slots at the sensor's rate (with a random
 // phase, so sensors do not all fire at t = 0), Gaussian jitter on each capture stamp (clipped to
-// ±0.4 period, so stamps stay ordered), a fixed latency to delivery, and random drops. All of it
-// drawn from one seeded stream per sensor; no threads.
+// ±0.4 period, so stamps stay ordered, and never before the clock's start), a fixed latency to delivery, and
+// random drops. All of it drawn from one seeded stream per sensor; no threads.
 
 #include <cstdint>
 
@@ -34,6 +34,7 @@ class SensorClock {
 
   SensorTiming timing_;
   Rng rng_;
+  msgs::Time start_;  // no capture is stamped before it
   msgs::Time first_slot_;
   msgs::Duration period_;
   std::uint64_t slot_ = 0;

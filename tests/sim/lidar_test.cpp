@@ -57,6 +57,19 @@ TEST(Lidar2d, Lms111Geometry) {
   for (float r : s.ranges) EXPECT_TRUE(std::isinf(r) && r > 0) << r;
 }
 
+TEST(Lidar2d, FullCircleHasNoRepeatedBeam) {
+  // 360° at 0.5°: 720 beams from -180° to 179.5°; a 721st at +180° would repeat the first.
+  LidarConfig lc = Rig::noiseFree();
+  lc.fov = 2 * M_PI;
+  const Rig rig(test::emptyWorld(), lc);
+  Rng rng(1);
+  const msgs::LaserScan s = rig.lidar.scan(sensorAt(10, 10, 0.4), msgs::Time::fromSeconds(2.0), rng);
+  EXPECT_EQ(s.size(), 720U);
+  EXPECT_NEAR(s.angle_min, -M_PI, 1e-6);
+  EXPECT_NEAR(s.angle_max, M_PI - 0.5 * M_PI / 180, 1e-5);
+  EXPECT_NEAR(s.angle_min + (s.size() - 1) * s.angle_increment, s.angle_max, 1e-5);
+}
+
 TEST(Lidar2d, ExactRangesToAWallAndAPost) {
   WorldConfig w = test::emptyWorld(30, 30);
   // A wall: a long crate whose near face is the plane x = 8.

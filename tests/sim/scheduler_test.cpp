@@ -33,6 +33,23 @@ TEST(SensorClock, RateJitterAndDrops) {
   EXPECT_NEAR(static_cast<double>(drops) / captures, 0.2, 4 * std::sqrt(0.2 * 0.8 / captures));
 }
 
+TEST(SensorClock, NoCaptureIsStampedBeforeTheStart) {
+  // Large jitter (the allowed maximum, 0.4 period) and a phase early in the first period would
+  // put slot 0 before the start; it is held at the start instead, and the order is kept.
+  const SensorTiming t{10.0, 0.0, 0.04, 0.0};
+  const msgs::Time start = msgs::Time::fromSeconds(2.0);
+  int at_start = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    SensorClock clock(t, Rng(seed), start);
+    const msgs::Time first = clock.next().stamp;
+    EXPECT_GE(first, start) << "seed " << seed << ": first stamp " << first.seconds() << " s";
+    at_start += first == start;
+    clock.advance();
+    EXPECT_GT(clock.next().stamp, first) << "seed " << seed;
+  }
+  EXPECT_GT(at_start, 0) << "no seed drew an early slot: the case is not exercised";
+}
+
 TEST(SensorClock, SameSeedSameStamps) {
   const SensorTiming t{15.0, 0.05, 0.003, 0.1};
   SensorClock a(t, Rng(9), msgs::Time{}), b(t, Rng(9), msgs::Time{}), c(t, Rng(10), msgs::Time{});
