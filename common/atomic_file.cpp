@@ -30,22 +30,18 @@ void writeAll(int fd, std::string_view data, const std::string& path) {
   }
 }
 
-//! Creates the folder that will hold an output file. A path the user named that cannot be a folder
-//! (an existing file on the way, /proc, no permission) is bad input, not an internal error.
-void createParentFolder(const std::filesystem::path& target) {
-  if (!target.has_parent_path()) return;
-  const std::filesystem::path parent = target.parent_path();
-  std::error_code ec;
-  std::filesystem::create_directories(parent, ec);
-  if (ec) throw UserError(parent.string() + ": cannot create the output folder: " + ec.message());
-}
-
 }  // namespace
+
+void createOutputFolder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw UserError(path + ": cannot create the output folder: " + ec.message());
+}
 
 void writeFileAtomic(const std::string& path, std::string_view content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  createParentFolder(target);
+  if (target.has_parent_path()) createOutputFolder(target.parent_path().string());
   std::string tmpl = (target.has_parent_path() ? target.parent_path().string() + "/" : "") + "." +
                      target.filename().string() + ".tmpXXXXXX";
   int fd = ::mkstemp(tmpl.data());
@@ -69,7 +65,7 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
 void appendLineAtomic(const std::string& path, std::string_view line) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  createParentFolder(target);
+  if (target.has_parent_path()) createOutputFolder(target.parent_path().string());
   int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw UserError(path + ": cannot open the output file: " + std::strerror(errno));
   std::string buf(line);

@@ -5,6 +5,12 @@
 
 namespace ob {
 
+//! Creates `path` and its missing parents. A folder that cannot be created there (a file in the
+//! way, no permission, /proc) is bad input: UserError `PATH: cannot create the output folder:
+//! REASON`, one line. Use it instead of std::filesystem::create_directories for any folder the
+//! user named, whose filesystem_error would otherwise reach the CLI as an internal error.
+void createOutputFolder(const std::string& path);
+
 //! Writes `content` to `path` atomically: a temporary file in the same folder, flushed and
 //! renamed over `path`. A killed process leaves either the old file or the new one, never half a
 //! file. Creates missing parent folders. A folder or file that cannot be created there (a file in
