@@ -158,7 +158,10 @@ StagedDirectory::StagedDirectory(const std::string& path) : path_(path) {
   staging_ =
       (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
   fs::remove_all(staging_, ec);
-  fs::create_directories(staging_);
+  // The user named `path`; its staging sibling is ours. Either failing (/proc, no permission) is
+  // bad input, said about `path`.
+  fs::create_directories(staging_, ec);
+  if (ec) throw UserError(path + ": cannot create the output folder: " + ec.message());
 }
 
 StagedDirectory::~StagedDirectory() {

@@ -75,4 +75,10 @@ elseif(MODE STREQUAL "bad_flags")
       message(FATAL_ERROR "${args}: a rejected command left ${OUT} behind")
     endif()
   endforeach()
+  # An output folder that cannot be made (its staging sibling neither).
+  execute_process(COMMAND ${BIN} render ${world} --frames 1 --out /proc/ob_no_such_folder
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "^orchard-bench: error: /proc/ob_no_such_folder: cannot create the output folder: [^\n]*\n$")
+    message(FATAL_ERROR "render --out /proc/...: expected exit 2 and one line, got exit ${rc} and\n${err}")
+  endif()
 endif()
