@@ -32,15 +32,20 @@ void writeAll(int fd, std::string_view data, const std::string& path) {
 
 }  // namespace
 
+void createOutputFolder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw UserError(path + ": cannot create the output folder: " + ec.message());
+}
+
 void writeFileAtomic(const std::string& path, std::string_view content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  if (target.has_parent_path()) createOutputFolder(target.parent_path().string());
   std::string tmpl = (target.has_parent_path() ? target.parent_path().string() + "/" : "") + "." +
                      target.filename().string() + ".tmpXXXXXX";
   int fd = ::mkstemp(tmpl.data());
-  if (fd < 0)
-    throw std::runtime_error("cannot create a temporary file for " + path + ": " + std::strerror(errno));
+  if (fd < 0) throw UserError(path + ": cannot create the output file: " + std::strerror(errno));
   try {
     writeAll(fd, content, path);
     if (::fsync(fd) != 0) throw std::runtime_error("cannot sync " + path + ": " + std::strerror(errno));
@@ -60,9 +65,9 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
 void appendLineAtomic(const std::string& path, std::string_view line) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  if (target.has_parent_path()) createOutputFolder(target.parent_path().string());
   int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  if (fd < 0) throw UserError(path + ": cannot open the output file: " + std::strerror(errno));
   std::string buf(line);
   buf.push_back('\n');
   try {
