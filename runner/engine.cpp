@@ -815,7 +815,7 @@ std::vector<GoalRecord> executeRun(const RunRequest& request) {
   const RunConfig rc = buildRunConfig(*req.scenario, req.seed, *req.variant);
   // Build everything (throws UserError on bad params, models, plugins) before writing anything.
   Run run(rc, req);
-  fs::create_directories(req.out_dir);
+  createOutputFolder(req.out_dir);
   writeFileAtomic((fs::path(req.out_dir) / "scenario.yaml").string(),
                   req.scenario->resolvedYaml(req.seed, *req.variant));
   return run.execute();

@@ -19,7 +19,9 @@ YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
   if (!fs::is_regular_file(path))
     throw UserError(where + ": costmap: expected a Nav2 params file, got a folder or device: " + path);
   try {
-    return YAML::LoadFile(path);
+    YAML::Node doc = YAML::LoadFile(path);
+    YamlParams::rejectDuplicateKeys(doc, path);
+    return doc;
   } catch (const YAML::ParserException& e) {
     throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   } catch (const YAML::BadFile&) {

@@ -31,7 +31,9 @@ YAML::Node loadYamlFile(const std::string& file) {
   if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
     throw UserError(file + ": cannot read file (expected a YAML file, not a folder or device)");
   try {
-    return YAML::LoadFile(file);
+    YAML::Node doc = YAML::LoadFile(file);
+    YamlParams::rejectDuplicateKeys(doc, file);
+    return doc;
   } catch (const YAML::BadFile&) {
     throw UserError(file + ": cannot open file");
   } catch (const YAML::ParserException& e) {

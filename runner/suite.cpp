@@ -303,7 +303,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   } else if (fs::exists(jsonl)) {
     throw UserError(o.out_dir + ": holds a runs.jsonl without suite.json; choose another --out");
   }
-  fs::create_directories(out / "runs");
+  createOutputFolder((out / "runs").string());
   writeFileAtomic((out / "suite.json").string(), manifest.dump(2) + "\n");
 
   std::vector<RunSpec> pending;
@@ -490,7 +490,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
   if (fs::exists(out / "suite.json") || fs::exists(out / "runs.jsonl")) {
     throw UserError("merge: " + out_dir + " holds results already; choose an empty --out");
   }
-  fs::create_directories(out / "runs");
+  createOutputFolder((out / "runs").string());
   for (const auto& [id, dir] : owner) {
     const fs::path src = fs::path(dir) / "runs" / id;
     if (fs::exists(src)) {
