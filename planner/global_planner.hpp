@@ -11,8 +11,10 @@
 namespace ob::planner {
 
 //! Outcome of one planning request. The failure names are nav2_core's planner exceptions
-//! (planner_exceptions.hpp); Approximate is OMPL's APPROXIMATE_SOLUTION and, for the grid planners,
-//! a path that ends within `tolerance` of an unreachable goal (Nav2 counts that as a success).
+//! (planner_exceptions.hpp). Approximate is, for the grid planners, a path that ends within
+//! `tolerance` of an unreachable goal (Nav2 counts that as a success) and, for OMPL, an
+//! APPROXIMATE_SOLUTION whose end is within goal_tolerance of the goal position; one that ends
+//! farther away is a Timeout with no path.
 enum class PlanStatus {
   kSuccess,                //!< a path that ends at the goal cell (or, OMPL: inside the goal region)
   kApproximate,            //!< a path that ends near, not at, the goal

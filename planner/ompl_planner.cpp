@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 
 #include "common/error.hpp"
@@ -431,6 +432,24 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   }
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   og::PathGeometric solution(*path);
+  if (status == ob_::PlannerStatus::APPROXIMATE_SOLUTION) {
+    // OMPL's approximate solution is the tree's state nearest the goal, at any distance: a path
+    // to somewhere else. Like a Nav2 planner, hand it on only when it ends within goal_tolerance
+    // of the goal position (in SE(2) the goal region also weighs the yaw, which the last pose
+    // takes from the goal below); otherwise the budget ran out before the goal was reached.
+    double end_x = 0.0, end_y = 0.0;
+    positionOf(solution.getState(solution.getStateCount() - 1), se2, end_x, end_y);
+    const double miss = std::hypot(end_x - goal.x, end_y - goal.y);
+    if (miss > config_.goal_tolerance) {
+      char why[160];
+      std::snprintf(
+          why, sizeof why,
+          "goal not reached after %ld iterations: the approximate solution ends %.2f m from the goal "
+          "(goal_tolerance %.3f m)",
+          result.iterations, miss, config_.goal_tolerance);
+      return finish(PlanStatus::kTimeout, why);
+    }
+  }
   if (config_.simplify) {
     og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
     simplifier.simplifyMax(solution);

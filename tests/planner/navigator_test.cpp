@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planner/grid_planners.hpp"
+#include "planner/ompl_planner.hpp"
 #include "tests/planner/fake_robot.hpp"
 #include "tests/planner/planner_test_support.hpp"
 
@@ -45,13 +46,14 @@ struct Scenario {
   test::FakeCostmap global{corridor(), 0.2};
   test::FakeCostmap local{corridor(), 0.2};
   SmacPlanner2D planner;
+  GlobalPlanner* other_planner = nullptr;  // used instead of `planner` when set
   NavigatorConfig config;
   std::unique_ptr<Navigator> nav;
   double t = 0.0;
 
   //! Steps the loop at 100 Hz until the navigator ends or `limit` [s] of sim time pass.
   NavState run(msgs::Pose2D goal, double limit = 300.0) {
-    nav = std::make_unique<Navigator>(config, planner, robot, global, local);
+    nav = std::make_unique<Navigator>(config, other_planner ? *other_planner : planner, robot, global, local);
     nav->setGoal(goal, msgs::Time::fromSeconds(t));
     const double dt = 0.01;
     while (t < limit) {
@@ -130,6 +132,23 @@ TEST(Navigator, BlockedCorridorAbortsAfterTheRecoverySequence) {
             (std::vector<std::string>{"clear_costmaps", "spin", "wait", "backup", "clear_costmaps", "spin"}));
   // The robot turned 2 x 1.57 rad and backed up 0.3 m, within a few cells of where it began.
   EXPECT_LT(std::hypot(s.robot.pose().x - 1.0, s.robot.pose().y - 1.5), 0.35);
+}
+
+// OMPL's approximate solution ends at the wall: following it and "reaching" its end is no success.
+TEST(Navigator, OmplPlannerOnABlockedCorridorAborts) {
+  Scenario s;
+  addCrossWall(s.global.map());
+  addCrossWall(s.local.map());
+  OmplPlannerConfig c;
+  c.planner = "rrtstar";
+  c.max_iterations = 300;
+  OmplPlanner rrtstar(c);
+  s.other_planner = &rrtstar;
+  ASSERT_EQ(s.run({8.0, 1.5, 0.0}), NavState::kAborted) << s.eventLog();
+  EXPECT_EQ(s.nav->abortReason(), AbortReason::kPlannerFailed) << s.eventLog();
+  EXPECT_EQ(s.nav->lastPlanStatus(), PlanStatus::kTimeout);
+  EXPECT_EQ(s.count(NavEventType::kFollowPathStarted), 0) << s.eventLog();
+  EXPECT_LT(s.robot.pose().x, 5.0);
 }
 
 TEST(Navigator, CorridorThatOpensAfterAClearSucceeds) {

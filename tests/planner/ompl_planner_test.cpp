@@ -182,11 +182,21 @@ TEST_F(OrchardProblem, TypedFailures) {
         walled.setCost(gx + dx, gy + dy, costmap::LETHAL_OBSTACLE);
     }
   }
-  c.max_iterations = 300;
-  const auto r = OmplPlanner(c).plan(walled, start, goal);
-  EXPECT_TRUE(r.status == PlanStatus::kApproximate || r.status == PlanStatus::kTimeout)
-      << planStatusName(r.status);
-  EXPECT_NE(r.status, PlanStatus::kSuccess);
+  // OMPL returns the tree's state nearest the goal as an APPROXIMATE_SOLUTION; a path that ends
+  // outside the goal region is no path to the goal: a failure with no path, for every planner.
+  for (const std::string planner : {"rrtstar", "informed_rrtstar", "bitstar", "lazyprmstar"}) {
+    c.planner = planner;
+    c.max_iterations = 300;
+    const auto r = OmplPlanner(c).plan(walled, start, goal);
+    EXPECT_EQ(r.status, PlanStatus::kTimeout)
+        << planner << ": " << planStatusName(r.status) << ", " << r.message << "\n"
+        << test::drawPath(walled, r.path.poses);
+    EXPECT_FALSE(r.hasPath()) << planner;
+    EXPECT_TRUE(r.path.poses.empty()) << planner;
+    // RRT*'s tree always has a state nearest the goal (BIT* and LazyPRM* report plain TIMEOUT).
+    if (planner == "rrtstar")
+      EXPECT_NE(r.message.find("approximate solution ends"), std::string::npos) << r.message;
+  }
 }
 
 TEST(OmplPlannerConfig, BadValuesAreUserErrors) {
