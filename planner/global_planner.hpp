@@ -33,9 +33,11 @@ const char* planStatusName(PlanStatus status);
 //! Limits of one request. Unset fields use the planner's configured parameters
 //! (max_iterations, max_planning_time). Iteration limits make results reproducible; the wall-clock
 //! limit depends on machine load and exists because Nav2 has it (max_planning_time).
+//! A limit <= 0 means "no limit" to the grid planners (Nav2's -1: their search ends anyway) and is
+//! a UserError to the OMPL planners, which optimise until stopped and would never return.
 struct PlanBudget {
-  std::optional<long> max_iterations;       // A* expansions / OMPL planner iterations; <= 0: no limit
-  std::optional<double> max_planning_time;  // [s] wall clock; <= 0: no limit
+  std::optional<long> max_iterations;       // A* expansions / OMPL planner iterations
+  std::optional<double> max_planning_time;  // [s] wall clock
 };
 
 //! What a planner returns: the path or a typed failure, and what it cost to find it.
@@ -62,6 +64,9 @@ class GlobalPlanner {
   virtual std::string name() const = 0;
   virtual PlanResult plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
                           const msgs::Pose2D& goal, const PlanBudget& budget = {}) = 0;
+  //! Throws UserError when this planner cannot honour `budget` (see PlanBudget; PRM* takes no
+  //! iteration limit). plan() checks the same; callers check before a batch of requests.
+  virtual void validateBudget(const PlanBudget& budget) const { (void)budget; }
   //! Seed of a sampling-based planner's random numbers; deterministic planners ignore it.
   virtual void setSeed(std::uint64_t seed) { (void)seed; }
 };

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/random.hpp"
@@ -275,8 +276,30 @@ OmplPlanner::OmplPlanner(OmplPlannerConfig config, std::string name)
 
 OmplPlanner::~OmplPlanner() = default;
 
+void OmplPlanner::validateBudget(const PlanBudget& budget) const {
+  if (budget.max_iterations && *budget.max_iterations <= 0) {
+    throw UserError(name_ +
+                    ": max_iterations: expected >= 1 (an OMPL planner optimises until stopped), got " +
+                    std::to_string(*budget.max_iterations));
+  }
+  if (budget.max_planning_time && !(*budget.max_planning_time > 0.0)) {
+    std::ostringstream got;
+    got << *budget.max_planning_time;
+    throw UserError(name_ +
+                    ": max_planning_time: expected > 0 s (an OMPL planner optimises until stopped), got " +
+                    got.str());
+  }
+  if (config_.planner == "prmstar" && budget.max_iterations) {
+    throw UserError(
+        name_ +
+        ": max_iterations: prmstar takes a time budget only (OMPL's PRM* grows its roadmap in time "
+        "slices); use lazyprmstar for an iteration budget");
+  }
+}
+
 PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
                              const msgs::Pose2D& goal, const PlanBudget& budget) {
+  validateBudget(budget);
   const Clock::time_point t0 = Clock::now();
   time_to_first_solution_ = -1.0;
   PlanResult result;
@@ -395,15 +418,13 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
       max_time = config_.max_planning_time;
     }
   }
-  if (config_.planner == "prmstar" && max_iterations) {
-    return finish(PlanStatus::kNoValidPath, "prmstar cannot be stopped by an iteration count");
-  }
+  // validateBudget() and validate() leave at least one limit, each > 0: the request ends.
   ob_::PlannerTerminationCondition ptc = ob_::plannerNonTerminatingCondition();
-  if (max_iterations && *max_iterations > 0) {
+  if (max_iterations) {
     const long n = *max_iterations;
     ptc = ob_::PlannerTerminationCondition([iterations, n] { return iterations() >= n; });
   }
-  if (max_time && *max_time > 0.0) {
+  if (max_time) {
     ptc = ob_::plannerOrTerminationCondition(ptc, ob_::timedPlannerTerminationCondition(*max_time));
   }
   if (config_.stop_on_first_solution) {

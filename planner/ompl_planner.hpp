@@ -62,6 +62,8 @@ class OmplPlanner : public GlobalPlanner {
   std::string name() const override { return name_; }
   PlanResult plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start, const msgs::Pose2D& goal,
                   const PlanBudget& budget = {}) override;
+  //! A limit <= 0 (the request would never end) or, for prmstar, any iteration limit: UserError.
+  void validateBudget(const PlanBudget& budget) const override;
   void setSeed(std::uint64_t seed) override { config_.seed = seed; }
   const OmplPlannerConfig& config() const { return config_; }
 

@@ -32,7 +32,24 @@ struct PlanOptions {
   std::string out;
   long max_iterations = 0;
   std::uint64_t seed = 42;
+  const CLI::Option* max_iterations_flag = nullptr;  // given on the command line when count() > 0
 };
+
+//! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
+long checkedMaxIterations(long n) {
+  if (n < 1) throw UserError("--max-iterations: expected >= 1, got " + std::to_string(n));
+  return n;
+}
+
+//! The budget the flags ask for, checked against a planner before any planning (PRM* takes no
+//! iteration budget): a usage error, not a planner failure.
+void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget) {
+  try {
+    planner.validateBudget(budget);
+  } catch (const UserError& e) {
+    throw UserError(std::string("--max-iterations: ") + e.what());
+  }
+}
 
 //! The PNG of the costmap (RViz palette) with the path (red), start (green) and goal (blue)
 //! drawn in, scaled up by a whole factor to about 800 pixels across so one cell stays visible.
@@ -68,13 +85,14 @@ std::string pathPng(const costmap::Costmap2D& costmap, const planner::Path& path
 int runPlan(const PlanOptions& o) {
   const msgs::Pose2D start = parsePlanPose(o.start, "--start");
   const msgs::Pose2D goal = parsePlanPose(o.goal, "--goal");
+  planner::PlanBudget budget;
+  if (o.max_iterations_flag->count() > 0) budget.max_iterations = checkedMaxIterations(o.max_iterations);
   const YamlParams params = YamlParams::loadFile(o.params);
   std::unique_ptr<planner::GlobalPlanner> planner = plannerFromParams(params, o.planner);
+  checkBudgetFlags(*planner, budget);
   planner->setSeed(o.seed);
   PlanCostmap costmap = buildPlanCostmap(o.map, params, o.node, start);
 
-  planner::PlanBudget budget;
-  if (o.max_iterations > 0) budget.max_iterations = o.max_iterations;
   planner::PlanResult result = planner->plan(costmap.stack.getCostmap(), start, goal, budget);
   result.path.frame_id = costmap.frame_id;
 
@@ -132,8 +150,8 @@ void addPlanCommand(CommandRegistry& registry) {
                   "a planner_server plugin id of the params file (e.g. GridBased) or a planner name: " +
                       plannerNameList() + " (default smac_2d)");
   sub->add_option("--node", o->node, "costmap node in the params file (default global_costmap)");
-  sub->add_option("--max-iterations", o->max_iterations,
-                  "iteration budget of this request (default: the planner's)");
+  o->max_iterations_flag = sub->add_option("--max-iterations", o->max_iterations,
+                                           "iteration budget of this request, >= 1 (default: the planner's)");
   sub->add_option("--seed", o->seed, "seed of a sampling planner (default 42)");
   sub->add_option("--out", o->out, "output folder")->required();
 }

@@ -32,8 +32,25 @@ struct PlanBenchOptions {
   int trials = 1;
   std::uint64_t seed = 1;
   long max_iterations = 0;
+  const CLI::Option* max_iterations_flag = nullptr;  // given on the command line when count() > 0
   std::string out;
 };
+
+//! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
+long checkedMaxIterations(long n) {
+  if (n < 1) throw UserError("--max-iterations: expected >= 1, got " + std::to_string(n));
+  return n;
+}
+
+//! The budget the flags ask for, checked against a planner before any planning (PRM* takes no
+//! iteration budget): a usage error, not a planner failure.
+void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget) {
+  try {
+    planner.validateBudget(budget);
+  } catch (const UserError& e) {
+    throw UserError(std::string("--max-iterations: ") + e.what());
+  }
+}
 
 std::string cpuInfo() {
   std::ifstream in("/proc/cpuinfo");
@@ -59,21 +76,23 @@ std::string nowIso() {
 int runPlanBench(const PlanBenchOptions& o) {
   if (o.pairs < 1) throw UserError("--pairs: expected >= 1, got " + std::to_string(o.pairs));
   if (o.trials < 1) throw UserError("--trials: expected >= 1, got " + std::to_string(o.trials));
+  planner::PlannerBenchmarkConfig config;
+  if (o.max_iterations_flag->count() > 0)
+    config.budget.max_iterations = checkedMaxIterations(o.max_iterations);
   const YamlParams params = YamlParams::loadFile(o.params);
   std::vector<std::string> names = o.planners.empty() ? planner::plannerNames() : o.planners;
   std::vector<std::unique_ptr<planner::GlobalPlanner>> owned;
   std::vector<planner::GlobalPlanner*> planners;
   for (const auto& n : names) {
     owned.push_back(plannerFromParams(params, n));
+    checkBudgetFlags(*owned.back(), config.budget);  // before any run: a usage error, not a failure
     planners.push_back(owned.back().get());
   }
   PlanCostmap costmap = buildPlanCostmap(o.map, params, o.node, msgs::Pose2D{});
 
-  planner::PlannerBenchmarkConfig config;
   config.pairs = o.pairs;
   config.trials = o.trials;
   config.seed = o.seed;
-  if (o.max_iterations > 0) config.budget.max_iterations = o.max_iterations;
   config.experiment_name = "plan-bench " + o.map;
   const planner::PlannerBenchmarkResult result =
       planner::runPlannerBenchmark(costmap.stack.getCostmap(), planners, config);
@@ -141,8 +160,9 @@ void addPlanBenchCommand(CommandRegistry& registry) {
   sub->add_option("--pairs", o->pairs, "random start/goal pairs (default 100)");
   sub->add_option("--trials", o->trials, "runs per pair and planner (default 1)");
   sub->add_option("--seed", o->seed, "seed of the pairs and the sampling planners (default 1)");
-  sub->add_option("--max-iterations", o->max_iterations,
-                  "iteration budget of every request (default: each planner's)");
+  o->max_iterations_flag =
+      sub->add_option("--max-iterations", o->max_iterations,
+                      "iteration budget of every request, >= 1 (default: each planner's)");
   sub->add_option("--node", o->node, "costmap node in the params file (default global_costmap)");
   sub->add_option("--out", o->out, "output folder")->required();
 }

@@ -199,6 +199,45 @@ TEST_F(OrchardProblem, TypedFailures) {
   }
 }
 
+// A limit <= 0 would let an optimising planner run forever, and PRM* cannot stop at an iteration
+// count: both are the caller's error, thrown before any planning, not a planner failure.
+TEST_F(OrchardProblem, BudgetsItCannotHonourAreUserErrors) {
+  OmplPlannerConfig c;
+  OmplPlanner rrtstar(c);
+  for (const long n : {0L, -1L}) {
+    PlanBudget budget;
+    budget.max_iterations = n;
+    EXPECT_THROW(rrtstar.validateBudget(budget), UserError) << n;
+    EXPECT_THROW(rrtstar.plan(map, start, goal, budget), UserError) << n;
+  }
+  for (const double t : {0.0, -0.5}) {
+    PlanBudget budget;
+    budget.max_planning_time = t;
+    EXPECT_THROW(rrtstar.plan(map, start, goal, budget), UserError) << t;
+  }
+  c.planner = "prmstar";
+  c.termination = OmplTermination::kTime;
+  OmplPlanner prmstar(c);
+  PlanBudget iterations;
+  iterations.max_iterations = 100;
+  try {
+    prmstar.plan(map, start, goal, iterations);
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("prmstar: max_iterations: prmstar takes a time budget only"),
+              std::string::npos)
+        << e.what();
+  }
+  PlanBudget time;
+  time.max_planning_time = 0.05;
+  EXPECT_NO_THROW(prmstar.validateBudget(time));
+  // The grid planners read <= 0 as Nav2's -1 (no limit): their search ends by itself.
+  PlanBudget unlimited;
+  unlimited.max_iterations = 0;
+  EXPECT_NO_THROW(SmacPlanner2D().validateBudget(unlimited));
+  EXPECT_EQ(SmacPlanner2D().plan(map, start, goal, unlimited).status, PlanStatus::kSuccess);
+}
+
 TEST(OmplPlannerConfig, BadValuesAreUserErrors) {
   OmplPlannerConfig c;
   c.planner = "rrt_star";
