@@ -1,5 +1,7 @@
 // orchard-bench segment: runs a segmenter over a folder of images, writes mask overlays (like the
 // paper's figures) and, when ground-truth labels are there, a metrics JSON.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -63,6 +65,48 @@ fs::path imagePath(const fs::path& dir, const std::string& stem) {
   return dir / (stem + ".png");
 }
 
+//! A label or depth image must have the RGB image's size; the error names the file.
+void expectSizeOf(const msgs::Image& rgb, const msgs::Image& other, const fs::path& file) {
+  if (other.width == rgb.width && other.height == rgb.height) return;
+  throw UserError(file.string() + ": expected the image's size " + std::to_string(rgb.width) + "x" +
+                  std::to_string(rgb.height) + ", got " + std::to_string(other.width) + "x" +
+                  std::to_string(other.height));
+}
+
+//! A hidden folder beside `out` that collects the outputs; commit() moves them into `out`
+//! (created then), and a destructor without commit() removes the folder and all in it.
+class StagedOutput {
+ public:
+  explicit StagedOutput(const std::string& out) {
+    fs::path target = fs::absolute(out).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();  // "dir/"
+    out_ = target;
+    dir_ =
+        target.parent_path() / ("." + target.filename().string() + ".segment-" + std::to_string(::getpid()));
+  }
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+  ~StagedOutput() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);  // empty after commit(); everything when a frame failed
+  }
+  //! Where to write; writeFileAtomic/writePng create it with the first file.
+  const fs::path& dir() const { return dir_; }
+  void commit() {
+    try {
+      fs::create_directories(out_);
+      if (!fs::exists(dir_)) return;
+      for (const auto& e : fs::directory_iterator(dir_)) fs::rename(e.path(), out_ / e.path().filename());
+    } catch (const fs::filesystem_error& e) {
+      throw UserError("--out: cannot write " + out_.string() + ": " + e.code().message());
+    }
+  }
+
+ private:
+  fs::path out_;
+  fs::path dir_;
+};
+
 int runSegment(const SegmentOptions& o) {
   const fs::path images(o.images);
   const std::vector<std::string> stems = imageStems(images);
@@ -101,7 +145,9 @@ int runSegment(const SegmentOptions& o) {
         "segment: the " + segmenter->name() +
         " model uses depth; expected --depth DIR (16-bit PNGs [mm]) or a dataset's depth/ folder");
 
-  fs::create_directories(o.out);
+  // Everything goes to a hidden folder beside --out first and is moved in only when every frame
+  // has been segmented: a frame that fails half-way leaves --out as it was (not even created).
+  StagedOutput staged(o.out);
   ConfusionMatrix total;
   nlohmann::json frames = nlohmann::json::array();
   double total_ms = 0.0;
@@ -113,13 +159,21 @@ int runSegment(const SegmentOptions& o) {
     std::optional<msgs::Image> label_ids, depth;
     msgs::Image truth_classes;
     if (!labels_dir.empty()) {
-      label_ids = readImage((labels_dir / (stem + ".png")).string(), ImageKind::kLabels);
-      truth_classes = segClassesOfLabels(*label_ids);
+      const fs::path label_path = labels_dir / (stem + ".png");
+      label_ids = readImage(label_path.string(), ImageKind::kLabels);
+      expectSizeOf(rgb, *label_ids, label_path);
+      // The runner's truth (runner/engine.cpp, SegmentationTally): region-level with the params'
+      // closing radius, so `segment` and `run`/`report` give the same segmenter the same numbers.
+      truth_classes = regionSegClasses(*label_ids, config.oracle.region_closing_px);
     } else if (dataset) {
+      // Polygon labels (labels/*.txt) are drawn as regions already: no closing.
       truth_classes = loadDatasetFrame(*dataset, split, stem).classes;
     }
-    if (!depth_dir.empty() && fs::exists(depth_dir / (stem + ".png")))
-      depth = readImage((depth_dir / (stem + ".png")).string(), ImageKind::kDepth);
+    if (const fs::path depth_path = depth_dir / (stem + ".png");
+        !depth_dir.empty() && fs::exists(depth_path)) {
+      depth = readImage(depth_path.string(), ImageKind::kDepth);
+      expectSizeOf(rgb, *depth, depth_path);
+    }
     SegmenterInput input;
     input.rgb = &rgb;
     input.depth = depth ? &*depth : nullptr;
@@ -129,8 +183,8 @@ int runSegment(const SegmentOptions& o) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     total_ms += ms;
-    writePng((fs::path(o.out) / (stem + "_overlay.png")).string(), renderOverlay(rgb, seg));
-    writePng((fs::path(o.out) / (stem + "_classes.png")).string(), seg.classes);
+    writePng((staged.dir() / (stem + "_overlay.png")).string(), renderOverlay(rgb, seg));
+    writePng((staged.dir() / (stem + "_classes.png")).string(), seg.classes);
     nlohmann::json f = {{"image", stem}, {"segment_ms", ms}, {"instances", seg.instances.size()}};
     if (have_truth) {
       ConfusionMatrix cm;
@@ -140,17 +194,21 @@ int runSegment(const SegmentOptions& o) {
     }
     frames.push_back(f);
   }
+  nlohmann::json report;
+  if (have_truth) {
+    report = {{"backend", segmenter->name()},
+              {"model", config.model},
+              {"images", o.images},
+              {"seed", o.seed},
+              {"frames", frames},
+              {"accumulated", metricsJson(total)}};
+    writeFileAtomic((staged.dir() / "metrics.json").string(), report.dump(1) + "\n");
+  }
+  staged.commit();
   std::cout << "segment: " << stems.size() << " images with '" << segmenter->name() << "', mean "
             << total_ms / static_cast<double>(stems.size()) << " ms per image; overlays in " << o.out << "\n";
   if (have_truth) {
-    nlohmann::json report = {{"backend", segmenter->name()},
-                             {"model", config.model},
-                             {"images", o.images},
-                             {"seed", o.seed},
-                             {"frames", frames},
-                             {"accumulated", metricsJson(total)}};
     const std::string path = (fs::path(o.out) / "metrics.json").string();
-    writeFileAtomic(path, report.dump(1) + "\n");
     std::cout << metricsTable(total) << "metrics: " << path << "\n";
   }
   return 0;
