@@ -43,7 +43,8 @@ PerceptionConfig PerceptionConfig::fromParams(const YamlParams& root, const std:
   c.global_frame = p.get<std::string>("global_frame", c.global_frame);
   c.robot_base_frame = p.get<std::string>("robot_base_frame", c.robot_base_frame);
   c.sync_queue_size = p.getInRange<unsigned>("sync_queue_size", c.sync_queue_size, 1U, 10000U);
-  c.sync_slop = p.getInRange("sync_slop", c.sync_slop, 0.0, 3600.0);
+  c.sync_slop = p.get("sync_slop", c.sync_slop);
+  if (!(c.sync_slop <= 3600.0)) p.fail("sync_slop", "<= 3600 [s] (0: identical stamps only, < 0: unbounded)");
   c.sync_age_penalty = p.getInRange("sync_age_penalty", c.sync_age_penalty, 0.0, 100.0);
   c.segmentation_rate = p.getInRange("segmentation_rate", c.segmentation_rate, 0.0, 1000.0);
   c.segmenter = SegmenterConfig::fromParams(p, base_dir);
@@ -71,7 +72,7 @@ void PerceptionConfig::validate() const {
     throw UserError("perception: " + field + ": expected " + expected);
   };
   if (sync_queue_size == 0) bad("sync_queue_size", ">= 1");
-  if (!(sync_slop >= 0.0)) bad("sync_slop", ">= 0 [s]");
+  if (!(sync_slop <= 3600.0)) bad("sync_slop", "<= 3600 [s] (0: identical stamps only, < 0: unbounded)");
   if (!(sync_age_penalty >= 0.0)) bad("sync_age_penalty", ">= 0");
   if (!(segmentation_rate >= 0.0)) bad("segmentation_rate", ">= 0 [Hz]");
   if (!(min_range >= 0.0) || !(max_range >= 0.0)) bad("cloud.min_range/max_range", ">= 0 [m]");
@@ -95,8 +96,9 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& config, std::uniq
   ApproximateTimeParams sync;
   sync.queue_size = config_.sync_queue_size;
   sync.age_penalty = config_.sync_age_penalty;
+  // As message_filters: 0 is a bound (identical stamps only); only an unset slop is unbounded.
   sync.max_interval =
-      config_.sync_slop > 0.0 ? msgs::Duration::fromSeconds(config_.sync_slop) : msgs::Duration::max();
+      config_.sync_slop >= 0.0 ? msgs::Duration::fromSeconds(config_.sync_slop) : msgs::Duration::max();
   if (segmenter_->needsLabels()) {
     sync3_ = std::make_unique<ApproximateTimeSynchronizer<msgs::Image, msgs::Image, msgs::Image>>(sync);
     sync3_->registerCallback([this](const ImageConstPtr& rgb, const ImageConstPtr& depth,

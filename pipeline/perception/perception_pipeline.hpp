@@ -65,7 +65,9 @@ struct PerceptionConfig {
   std::string robot_base_frame = "base_link";
   // Sync (message_filters ApproximateTimeSynchronizer).
   std::uint32_t sync_queue_size = 10;  // messages per topic
-  double sync_slop = 0.1;              // [s] largest stamp spread of a set (the paper's 0.1 s); 0 = unbounded
+  //! [s] largest stamp spread of a set, message_filters' max_interval_duration ("slop"): < 0 (the
+  //! default, as when message_filters' is never set) unbounded; 0 identical stamps only. The paper: 0.1.
+  double sync_slop = -1.0;
   double sync_age_penalty = 0.1;
   //! [Hz] synchronised sets are segmented at most this often (the paper's node: 2 Hz); 0 = all.
   double segmentation_rate = 0.0;
@@ -158,7 +160,7 @@ class PerceptionPipeline {
   void setFrameMaterializer(FrameMaterializer materializer) { materializer_ = std::move(materializer); }
 
   //! Segments one already synchronised frame and returns what it produced, without the sync,
-  //! the rate gate or the sink (the `segment` command, tests, benchmarks). Throws
+  //! the rate gate or the sink (tests, benchmarks). Throws
   //! ExtrapolationError when `place_in_global` and no pose is known at the stamp.
   PerceptionFrame processFrame(const msgs::Image& rgb, const msgs::Image& depth, const msgs::Image* labels,
                                bool place_in_global);

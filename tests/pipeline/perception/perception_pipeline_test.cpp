@@ -97,7 +97,9 @@ perception:
   };
   expectError("perception:\n  ros__parameters:\n    segmenter: cnn\n",
               "p.yaml:3: perception.ros__parameters.segmenter: expected one of");
-  expectError("perception:\n  ros__parameters:\n    sync_slop: -1\n",
+  expectError("perception:\n  ros__parameters:\n    sync_slop: 4000\n",
+              "p.yaml:3: perception.ros__parameters.sync_slop");
+  expectError("perception:\n  ros__parameters:\n    sync_slop: .nan\n",
               "p.yaml:3: perception.ros__parameters.sync_slop");
   expectError("perception:\n  ros__parameters:\n    camera_pose: [1, 2]\n",
               "camera_pose: expected [x, y, z, roll, pitch, yaw]");
@@ -135,6 +137,41 @@ TEST(PerceptionPipeline, SynchronisesRgbDepthLabelsAndGatesTheRate) {
     EXPECT_EQ(cloud.cloud.header.frame_id, "odom");
     EXPECT_FALSE(cloud.cloud.empty());
   }
+}
+
+// sync_slop as message_filters' max_interval_duration: unset (or < 0) is unbounded, 0 accepts only
+// identical stamps (Python's slop=0), a positive slop bounds a set's spread.
+TEST(PerceptionConfig, SyncSlopZeroIsExactAndOnlyAnUnsetSlopIsUnbounded) {
+  auto slopOf = [](const std::string& value) {
+    const std::string yaml =
+        "perception:\n  ros__parameters:\n" + (value.empty() ? "" : "    sync_slop: " + value + "\n");
+    return PerceptionConfig::fromParams(YamlParams::fromString(yaml, "p.yaml"), "").sync_slop;
+  };
+  EXPECT_LT(slopOf(""), 0.0);
+  EXPECT_DOUBLE_EQ(slopOf("0"), 0.0);
+  EXPECT_DOUBLE_EQ(slopOf("-1"), -1.0);
+  EXPECT_DOUBLE_EQ(slopOf("0.1"), 0.1);
+  // Sets published for RGB + labels at k s and depth `offset` s later, 10 frames.
+  auto synced = [](double slop, double offset) {
+    PerceptionConfig c = oracleConfig();
+    c.sync_slop = slop;
+    auto p = oraclePipeline(c, nullptr);
+    const auto frame = test::makeSyntheticFrame({}, 1);
+    p->setCameraInfo(frame.camera_info);
+    for (int k = 0; k < 10; ++k) {
+      const Time t = Time::fromSeconds(1.0 * k);
+      p->addImage(share(frame.rgb, t));
+      p->addLabels(share(frame.labels, t));
+      p->addDepth(share(frame.depth, t + msgs::Duration::fromSeconds(offset)));
+    }
+    return p->stats().synced_sets;
+  };
+  EXPECT_EQ(synced(0.0, 0.0), 10U) << "identical stamps: each set at once";
+  EXPECT_EQ(synced(0.0, 0.001), 0U) << "slop 0: 1 ms apart is no set";
+  EXPECT_EQ(synced(0.1, 0.02), 9U);
+  EXPECT_EQ(synced(0.1, 0.3), 0U);
+  EXPECT_EQ(synced(-1.0, 0.3), 9U) << "unbounded";
+  EXPECT_EQ(synced(PerceptionConfig{}.sync_slop, 0.3), 9U) << "the default is unbounded";
 }
 
 TEST(PerceptionPipeline, MissingCameraInfoIsAClearError) {
