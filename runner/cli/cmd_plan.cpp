@@ -33,6 +33,7 @@ struct PlanOptions {
   long max_iterations = 0;
   std::uint64_t seed = 42;
   const CLI::Option* max_iterations_flag = nullptr;  // given on the command line when count() > 0
+  const CLI::Option* seed_flag = nullptr;
 };
 
 //! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
@@ -90,7 +91,8 @@ int runPlan(const PlanOptions& o) {
   const YamlParams params = YamlParams::loadFile(o.params);
   std::unique_ptr<planner::GlobalPlanner> planner = plannerFromParams(params, o.planner);
   checkBudgetFlags(*planner, budget);
-  planner->setSeed(o.seed);
+  // Without --seed the params file's seed (or the planner's default) stands.
+  if (o.seed_flag->count() > 0) planner->setSeed(o.seed);
   PlanCostmap costmap = buildPlanCostmap(o.map, params, o.node, start);
 
   planner::PlanResult result = planner->plan(costmap.stack.getCostmap(), start, goal, budget);
@@ -152,7 +154,8 @@ void addPlanCommand(CommandRegistry& registry) {
   sub->add_option("--node", o->node, "costmap node in the params file (default global_costmap)");
   o->max_iterations_flag = sub->add_option("--max-iterations", o->max_iterations,
                                            "iteration budget of this request, >= 1 (default: the planner's)");
-  sub->add_option("--seed", o->seed, "seed of a sampling planner (default 42)");
+  o->seed_flag = sub->add_option("--seed", o->seed,
+                                 "seed of a sampling planner (default: the params file's seed, else 42)");
   sub->add_option("--out", o->out, "output folder")->required();
 }
 

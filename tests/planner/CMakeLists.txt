@@ -57,6 +57,25 @@ if(TARGET orchard-bench)
     REGEX "error: --max-iterations: expected >= 1, got 0"
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25 --planner rrtstar --max-iterations 0
             --out ${_bad})
+  # Without --seed the params file's OMPL seed stands: seed 7 from the file = --seed 7, and
+  # differs from the default 42 (the check is not vacuous).
+  add_test(NAME cli.plan.seed_from_params
+           COMMAND sh -c [=[
+set -e; ob=$1; d=$2; shift 2; rm -rf "$d"; mkdir -p "$d"
+sed 's/^    rrtstar:$/    rrtstar:\n      seed: 7/' assets/maps/planner/planner_params.yaml > "$d/seed7.yaml"
+grep -q "seed: 7" "$d/seed7.yaml"
+plan() { out=$1; shift; "$ob" plan --map assets/maps/planner/two_rows.yaml --start 1,0.75 --goal 9,5.25 \
+  --planner rrtstar --out "$d/$out" "$@" >/dev/null; }
+plan file --params "$d/seed7.yaml"
+plan flag --params assets/maps/planner/planner_params.yaml --seed 7
+plan default --params assets/maps/planner/planner_params.yaml
+cmp "$d/file/path.csv" "$d/flag/path.csv"
+if cmp -s "$d/file/path.csv" "$d/default/path.csv"; then echo "seed 7 and 42 gave the same path"; exit 1; fi
+echo "seed from params: ok"
+]=] sh ${_ob} ${CMAKE_CURRENT_BINARY_DIR}/cli_seed
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.plan.seed_from_params PROPERTIES PASS_REGULAR_EXPRESSION "seed from params: ok"
+                                                            FAIL_REGULAR_EXPRESSION "differ")
   ob_planner_cli_test(cli.plan_bench.writes_log RC 0
     REGEX "smac_2d +5/ *5.*wrote .*plan_bench.log"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,NavFn,lazyprmstar --pairs 5
