@@ -69,6 +69,9 @@ std::vector<std::pair<msgs::Pose2D, msgs::Pose2D>> samplePlannerBenchmarkPairs(
 PlannerBenchmarkResult runPlannerBenchmark(const costmap::Costmap2D& costmap,
                                            const std::vector<GlobalPlanner*>& planners,
                                            const PlannerBenchmarkConfig& config) {
+  // A budget some planner cannot honour is the caller's error: thrown before any run, not
+  // recorded as that planner's failures (or a run that never ends).
+  for (const GlobalPlanner* planner : planners) planner->validateBudget(config.budget);
   const auto t0 = std::chrono::steady_clock::now();
   PlannerBenchmarkResult result;
   result.config = config;

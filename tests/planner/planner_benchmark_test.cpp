@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/error.hpp"
 #include "planner/grid_planners.hpp"
 #include "planner/ompl_planner.hpp"
 #include "tests/planner/orchard_map.hpp"
@@ -47,6 +48,26 @@ TEST_F(BenchFixture, TooSmallAMapIsAUserError) {
   PlannerBenchmarkConfig c;
   c.pairs = 1;
   EXPECT_THROW(samplePlannerBenchmarkPairs(tiny, c), UserError);
+}
+
+// A budget one of the planners cannot honour is a UserError before any run, not a column of
+// that planner's failures (PRM* + iterations) or a benchmark that never ends (a limit <= 0).
+TEST_F(BenchFixture, ABudgetAPlannerCannotHonourIsAUserError) {
+  SmacPlanner2D smac;
+  OmplPlannerConfig pc;
+  pc.planner = "prmstar";
+  pc.termination = OmplTermination::kTime;
+  OmplPlanner prmstar(pc);
+  OmplPlanner rrtstar{OmplPlannerConfig{}};
+  PlannerBenchmarkConfig c;
+  c.pairs = 2;
+  c.budget.max_iterations = 50;
+  EXPECT_THROW(runPlannerBenchmark(map, {&smac, &prmstar}, c), UserError);
+  c.budget.max_iterations = 0;
+  EXPECT_THROW(runPlannerBenchmark(map, {&smac, &rrtstar}, c), UserError);
+  c.budget.max_iterations.reset();
+  c.budget.max_planning_time = -1.0;
+  EXPECT_THROW(runPlannerBenchmark(map, {&rrtstar}, c), UserError);
 }
 
 std::string runLog(const costmap::Costmap2D& map, PlannerBenchmarkResult* out = nullptr) {
