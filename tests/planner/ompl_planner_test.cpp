@@ -194,8 +194,9 @@ TEST_F(OrchardProblem, TypedFailures) {
     EXPECT_FALSE(r.hasPath()) << planner;
     EXPECT_TRUE(r.path.poses.empty()) << planner;
     // RRT*'s tree always has a state nearest the goal (BIT* and LazyPRM* report plain TIMEOUT).
-    if (planner == "rrtstar")
+    if (planner == "rrtstar") {
       EXPECT_NE(r.message.find("approximate solution ends"), std::string::npos) << r.message;
+    }
   }
 }
 
