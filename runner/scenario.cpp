@@ -259,13 +259,14 @@ YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
     return fs::absolute(fs::path(p.fileOf(key_path)).parent_path() / v).lexically_normal().string();
   };
   if (out["costmap"] && out["costmap"].IsScalar()) {
-    out["costmap"] = absolute("costmap", out["costmap"]);
+    // A new node, never a scalar assigned into `out`'s: that node shares its data with doc_.
+    out["costmap"] = YAML::Node(absolute("costmap", out["costmap"]));
   }
   if (out["pipeline"] && out["pipeline"].IsMap() && out["pipeline"]["model"] &&
       out["pipeline"]["model"].IsScalar()) {
     YAML::Node pipeline(YAML::NodeType::Map);  // a copy: out shares its nodes with doc_
     for (const auto& kv : out["pipeline"]) pipeline[kv.first.as<std::string>()] = kv.second;
-    pipeline["model"] = absolute("pipeline.model", out["pipeline"]["model"]);
+    pipeline["model"] = YAML::Node(absolute("pipeline.model", out["pipeline"]["model"]));
     out["pipeline"] = pipeline;
   }
   YAML::Node seeds(YAML::NodeType::Sequence);

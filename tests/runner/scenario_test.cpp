@@ -97,6 +97,9 @@ TEST(Scenario, TheResolvedScenarioRunsAgainFromAnywhere) {
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "scenario.yaml").string();
   { std::ofstream(file) << text; }
+  // Resolving changes nothing in the scenario itself (yaml-cpp nodes share their data).
+  EXPECT_EQ(s.params().get<std::string>("costmap", ""), "../params/base_params.yaml");
+  EXPECT_EQ(s.hash(), Scenario::load(kDir + "suite_a/crossing.yaml").hash());
   const auto again = Scenario::load(file);
   EXPECT_EQ(again.seeds(), (std::vector<std::uint64_t>{5}));
   ASSERT_EQ(again.variants().size(), 1U);
