@@ -31,11 +31,13 @@ YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
 
 //! {a: {b: {c: value}}} for a path a.b.c.
 YAML::Node nested(const std::vector<std::string>& path, const YAML::Node& value) {
+  // reset() rebinds the handle: `out = m` would assign through it into `value`'s node, which is
+  // the scenario's own (yaml-cpp handles share their node).
   YAML::Node out = value;
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     YAML::Node m(YAML::NodeType::Map);
     m[*it] = out;
-    out = m;
+    out.reset(m);
   }
   return out;
 }
@@ -128,11 +130,11 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
   root.markUsed("costmap");
   if (costmap.IsScalar()) {
     rc.params_file = scenario.resolvePath("costmap", costmap.Scalar());
-    rc.params_doc =
-        loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap")));
+    rc.params_doc.reset(
+        loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap"))));
   } else if (costmap.IsMap()) {
     rc.params_file = root.fileOf("costmap");
-    rc.params_doc = costmap;
+    rc.params_doc.reset(costmap);
   } else {
     root.fail("costmap", "the path of a Nav2 params file or a mapping of its content");
   }
@@ -150,7 +152,19 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     for (const auto& t : target) prefix += (prefix.empty() ? "" : ".") + t;
     for (const auto& k : section.keys())
       (*rc.params_sources)[prefix + "." + k] = root.fileOf(section.keyPath(k));
-    rc.params_doc = mergeYaml(rc.params_doc, nested(target, section.node()));
+    // A copy of the section's mapping (its values shared), so that what is changed below is ours.
+    YAML::Node content(YAML::NodeType::Map);
+    for (const auto& kv : section.node()) content[kv.first.as<std::string>()] = kv.second;
+    if (std::string(scenario_key) == "pipeline" && section.has("model")) {
+      // A model named in the scenario is relative to the scenario file that names it; the params
+      // file's own paths stay relative to the params file.
+      const fs::path model(section.get<std::string>("model", ""));
+      if (!model.empty() && model.is_relative()) {
+        const fs::path file(root.fileOf(section.keyPath("model")));
+        content["model"] = YAML::Node(fs::absolute(file.parent_path() / model).lexically_normal().string());
+      }
+    }
+    rc.params_doc.reset(mergeYaml(rc.params_doc, nested(target, content)));
   };
   overlay("pipeline", {"perception", "ros__parameters"});
   {
@@ -169,7 +183,7 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
       for (const auto& kk : sub.keys()) {
         (*rc.params_sources)[k + ".ros__parameters." + kk] = root.fileOf(sub.keyPath(kk));
       }
-      rc.params_doc = mergeYaml(rc.params_doc, nested({k, "ros__parameters"}, sub.node()));
+      rc.params_doc.reset(mergeYaml(rc.params_doc, nested({k, "ros__parameters"}, sub.node())));
     }
   }
 
@@ -186,7 +200,8 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
       YAML::Node patch(YAML::NodeType::Map);
       patch["enabled"] = variant.layer;
       if (variant.clearing_policy) patch["clearing_policy"] = *variant.clearing_policy;
-      rc.params_doc = mergeYaml(rc.params_doc, nested({node, node, "ros__parameters", name.Scalar()}, patch));
+      rc.params_doc.reset(
+          mergeYaml(rc.params_doc, nested({node, node, "ros__parameters", name.Scalar()}, patch)));
     }
   }
   if (traversability_layers == 0) {

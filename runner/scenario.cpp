@@ -251,24 +251,6 @@ YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
     const std::string key = kv.first.as<std::string>();
     if (key != "variants" && key != "seeds") out[key] = kv.second;
   }
-  // Paths are relative to the file that set them; the resolved file lives elsewhere.
-  const YamlParams p = paramsOf(out, variant);
-  auto absolute = [&](const std::string& key_path, const YAML::Node& value) {
-    const fs::path v(value.Scalar());
-    if (v.is_absolute()) return v.string();
-    return fs::absolute(fs::path(p.fileOf(key_path)).parent_path() / v).lexically_normal().string();
-  };
-  if (out["costmap"] && out["costmap"].IsScalar()) {
-    // A new node, never a scalar assigned into `out`'s: that node shares its data with doc_.
-    out["costmap"] = YAML::Node(absolute("costmap", out["costmap"]));
-  }
-  if (out["pipeline"] && out["pipeline"].IsMap() && out["pipeline"]["model"] &&
-      out["pipeline"]["model"].IsScalar()) {
-    YAML::Node pipeline(YAML::NodeType::Map);  // a copy: out shares its nodes with doc_
-    for (const auto& kv : out["pipeline"]) pipeline[kv.first.as<std::string>()] = kv.second;
-    pipeline["model"] = YAML::Node(absolute("pipeline.model", out["pipeline"]["model"]));
-    out["pipeline"] = pipeline;
-  }
   YAML::Node seeds(YAML::NodeType::Sequence);
   seeds.push_back(seed);
   out["seeds"] = seeds;
@@ -282,9 +264,34 @@ YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
   return out;
 }
 
+YAML::Node Scenario::withAbsolutePaths(const YAML::Node& resolved, const Variant& variant) const {
+  // Paths are relative to the file that set them; the resolved file lives elsewhere. New nodes
+  // throughout: assigning into a node of `resolved` would change the scenario's own data (yaml-cpp
+  // nodes share it), and the originals keep their line marks for error messages.
+  const YamlParams p = paramsOf(resolved, variant);
+  auto absolute = [&](const std::string& key_path, const YAML::Node& value) {
+    const fs::path v(value.Scalar());
+    if (v.is_absolute()) return YAML::Node(v.string());
+    return YAML::Node(
+        fs::absolute(fs::path(p.fileOf(key_path)).parent_path() / v).lexically_normal().string());
+  };
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : resolved) out[kv.first.as<std::string>()] = kv.second;
+  if (resolved["costmap"] && resolved["costmap"].IsScalar())
+    out["costmap"] = absolute("costmap", resolved["costmap"]);
+  const YAML::Node pipeline = resolved["pipeline"];
+  if (pipeline && pipeline.IsMap() && pipeline["model"] && pipeline["model"].IsScalar()) {
+    YAML::Node copy(YAML::NodeType::Map);
+    for (const auto& kv : pipeline) copy[kv.first.as<std::string>()] = kv.second;
+    copy["model"] = absolute("pipeline.model", pipeline["model"]);
+    out["pipeline"] = copy;
+  }
+  return out;
+}
+
 std::string Scenario::resolvedYaml(std::uint64_t seed, const Variant& variant) const {
   YAML::Emitter e;
-  e << resolve(seed, variant);
+  e << withAbsolutePaths(resolve(seed, variant), variant);
   return std::string(e.c_str()) + "\n";
 }
 
@@ -303,7 +310,7 @@ std::string Scenario::hash() const {
   // must not be mistaken for the same suite on --resume or merge.
   std::set<std::string> files;
   for (const auto& v : variants_) {
-    const YAML::Node r = resolve(0, v);
+    const YAML::Node r = withAbsolutePaths(resolve(0, v), v);
     if (r["costmap"] && r["costmap"].IsScalar()) files.insert(r["costmap"].Scalar());
     if (r["pipeline"] && r["pipeline"].IsMap() && r["pipeline"]["model"] && r["pipeline"]["model"].IsScalar())
       files.insert(r["pipeline"]["model"].Scalar());

@@ -52,11 +52,11 @@ class Scenario {
   //! The merged document (without `include:`) as parameters, with per-key source files.
   YamlParams params() const;
   //! The merged document with a variant's `set:` applied, reduced to that one run: `seeds: [seed]`
-  //! and `variants:` holding only this variant (its `set:` already merged in), with `costmap:` and
-  //! `pipeline.model` made absolute. It is the fully resolved scenario written next to the run's
-  //! results, and `run` accepts it as it is.
+  //! and `variants:` holding only this variant (its `set:` already merged in). Its nodes keep
+  //! their line marks for error messages.
   YAML::Node resolve(std::uint64_t seed, const Variant& variant) const;
-  //! resolve() as YAML text.
+  //! resolve() as YAML text, with `costmap:` and `pipeline.model` made absolute: the fully
+  //! resolved scenario written next to the run's results, which `run` accepts as it is.
   std::string resolvedYaml(std::uint64_t seed, const Variant& variant) const;
   //! Parameters of resolve(seed, variant): keys from the variant's `set:` are attributed to the
   //! file that defines the variant, all others as in params().
@@ -76,6 +76,8 @@ class Scenario {
   void setSeeds(std::vector<std::uint64_t> seeds) { seeds_ = std::move(seeds); }
 
  private:
+  YAML::Node withAbsolutePaths(const YAML::Node& resolved, const Variant& variant) const;
+
   std::string path_;
   std::string name_;
   Mode mode_ = Mode::kClosedLoop;
