@@ -72,3 +72,36 @@ function(ob_version_header)
     BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/common/version_info.hpp
     COMMENT "Git revision for --version and report headers")
 endfunction()
+
+# ob_add_cli_test(NAME RC REGEX [ABSENT PATH] [EMPTY DIR] COMMAND ... [FIXTURES_REQUIRED ...]
+# [FIXTURES_SETUP ...]): a ctest of an orchard-bench command line, run from the source root. The
+# output must match REGEX and the exit code be RC (PASS_REGULAR_EXPRESSION alone would ignore it);
+# RC 2 (bad input) also requires a single line of output. ABSENT: PATH must not exist afterwards;
+# EMPTY: DIR must exist and be empty afterwards (nothing written, nothing staged left behind).
+function(ob_add_cli_test name)
+  cmake_parse_arguments(arg "" "RC;REGEX;ABSENT;EMPTY" "COMMAND;FIXTURES_REQUIRED;FIXTURES_SETUP" ${ARGN})
+  foreach(v ABSENT EMPTY)
+    if(NOT arg_${v})
+      set(arg_${v} "-")
+    endif()
+  endforeach()
+  add_test(NAME ${name}
+           COMMAND sh -c [=[
+want=$1; absent=$2; empty=$3; shift 3
+out=$("$@" 2>&1); rc=$?
+printf '%s\n' "$out"
+if [ "$rc" -ne "$want" ]; then echo "cli check failed: exit code $rc, expected $want"; exit 1; fi
+if [ "$want" -eq 2 ] && [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then
+  echo "cli check failed: bad input must give one line"; exit 1
+fi
+if [ "$absent" != "-" ] && [ -e "$absent" ]; then echo "cli check failed: $absent was written"; exit 1; fi
+if [ "$empty" != "-" ] && { [ ! -d "$empty" ] || [ -n "$(ls -A "$empty")" ]; }; then
+  echo "cli check failed: $empty is not an empty folder:" $(ls -A "$empty"); exit 1
+fi
+]=] sh ${arg_RC} ${arg_ABSENT} ${arg_EMPTY} ${arg_COMMAND}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${arg_REGEX}"
+                                          FAIL_REGULAR_EXPRESSION "cli check failed" LABELS "unit;cli"
+                                          FIXTURES_REQUIRED "${arg_FIXTURES_REQUIRED}"
+                                          FIXTURES_SETUP "${arg_FIXTURES_SETUP}")
+endfunction()

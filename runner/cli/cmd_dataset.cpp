@@ -14,15 +14,6 @@
 namespace ob::cli {
 namespace {
 
-//! CLI11 reads "nan" and "inf" as numbers, and CLI::Range lets NaN through (every comparison is false).
-const CLI::Validator kFiniteNumber(
-    [](std::string& s) -> std::string {
-      double v = 0.0;
-      if (CLI::detail::lexical_cast(s, v) && !std::isfinite(v)) return "expected a finite number, got " + s;
-      return {};
-    },
-    "FINITE");
-
 struct DatasetArgs {
   std::string scenario;
   std::string out;
@@ -60,9 +51,9 @@ void addDatasetCommand(CommandRegistry& registry) {
   cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
   cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
   cmd->add_option("--val", args->options.val_fraction, "Share of images in val/ (default 0.2)")
-      ->check(kFiniteNumber);
+      ->check(finiteNumber());
   cmd->add_option("--test", args->options.test_fraction, "Share of images in test/ (default 0)")
-      ->check(kFiniteNumber);
+      ->check(finiteNumber());
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
 }

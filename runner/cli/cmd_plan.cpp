@@ -36,22 +36,6 @@ struct PlanOptions {
   const CLI::Option* seed_flag = nullptr;
 };
 
-//! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
-long checkedMaxIterations(long n) {
-  if (n < 1) throw UserError("--max-iterations: expected >= 1, got " + std::to_string(n));
-  return n;
-}
-
-//! The budget the flags ask for, checked against a planner before any planning (PRM* takes no
-//! iteration budget): a usage error, not a planner failure.
-void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget) {
-  try {
-    planner.validateBudget(budget);
-  } catch (const UserError& e) {
-    throw UserError(std::string("--max-iterations: ") + e.what());
-  }
-}
-
 //! The PNG of the costmap (RViz palette) with the path (red), start (green) and goal (blue)
 //! drawn in, scaled up by a whole factor to about 800 pixels across so one cell stays visible.
 std::string pathPng(const costmap::Costmap2D& costmap, const planner::Path& path, const msgs::Pose2D& start,

@@ -36,22 +36,6 @@ struct PlanBenchOptions {
   std::string out;
 };
 
-//! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
-long checkedMaxIterations(long n) {
-  if (n < 1) throw UserError("--max-iterations: expected >= 1, got " + std::to_string(n));
-  return n;
-}
-
-//! The budget the flags ask for, checked against a planner before any planning (PRM* takes no
-//! iteration budget): a usage error, not a planner failure.
-void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget) {
-  try {
-    planner.validateBudget(budget);
-  } catch (const UserError& e) {
-    throw UserError(std::string("--max-iterations: ") + e.what());
-  }
-}
-
 std::string cpuInfo() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;

@@ -19,15 +19,6 @@
 namespace ob::cli {
 namespace {
 
-//! CLI11 reads "nan" and "inf" as numbers, and CLI::Range lets NaN through (every comparison is false).
-const CLI::Validator kFiniteNumber(
-    [](std::string& s) -> std::string {
-      double v = 0.0;
-      if (CLI::detail::lexical_cast(s, v) && !std::isfinite(v)) return "expected a finite number, got " + s;
-      return {};
-    },
-    "FINITE");
-
 struct RenderArgs {
   std::string scenario;
   std::string out;
@@ -92,9 +83,9 @@ void addRenderCommand(CommandRegistry& registry) {
   cmd->add_option("--frames", args->frames, "Number of frames, one per camera period")->required();
   cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
   cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
-  cmd->add_option("--speed", args->speed, "Robot forward speed between frames [m/s]")->check(kFiniteNumber);
+  cmd->add_option("--speed", args->speed, "Robot forward speed between frames [m/s]")->check(finiteNumber());
   cmd->add_option("--yaw-rate", args->yaw_rate, "Robot yaw rate between frames [rad/s]")
-      ->check(kFiniteNumber);
+      ->check(finiteNumber());
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
 }

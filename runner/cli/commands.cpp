@@ -1,5 +1,8 @@
 #include "runner/cli/commands.hpp"
 
+#include <CLI/CLI.hpp>
+#include <cmath>
+
 namespace ob::cli {
 
 // One line per subcommand; each lives in its own runner/cli/cmd_<name>.cpp and is declared in
@@ -18,6 +21,17 @@ void registerAllCommands(CommandRegistry& registry) {
   addPlanBenchCommand(registry);
   addSegmentCommand(registry);
   addTrainSegmenterCommand(registry);
+}
+
+const CLI::Validator& finiteNumber() {
+  static const CLI::Validator validator(
+      [](std::string& s) -> std::string {
+        double v = 0.0;
+        if (CLI::detail::lexical_cast(s, v) && !std::isfinite(v)) return "expected a finite number, got " + s;
+        return {};
+      },
+      "FINITE");
+  return validator;
 }
 
 }  // namespace ob::cli

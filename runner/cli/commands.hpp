@@ -4,6 +4,10 @@
 
 #include "runner/cli/command_registry.hpp"
 
+namespace CLI {
+class Validator;
+}
+
 namespace ob::report {
 struct Thresholds;
 }
@@ -28,6 +32,10 @@ void addRunCommand(CommandRegistry& registry);
 std::string selfExe();
 void addSegmentCommand(CommandRegistry& registry);
 void addTrainSegmenterCommand(CommandRegistry& registry);
+
+//! A CLI11 check that a number flag is finite: CLI11 reads "nan" and "inf" as numbers, and
+//! CLI::Range lets NaN through (every comparison with it is false).
+const CLI::Validator& finiteNumber();
 
 //! The command line as parsed (subcommand and its options), recorded in result manifests.
 std::string commandLine(const CLI::App& app);

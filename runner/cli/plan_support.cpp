@@ -62,4 +62,17 @@ PlanCostmap buildPlanCostmap(const std::string& map_yaml, const YamlParams& para
   return out;
 }
 
+long checkedMaxIterations(long n) {
+  if (n < 1) throw UserError("--max-iterations: expected >= 1, got " + std::to_string(n));
+  return n;
+}
+
+void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget) {
+  try {
+    planner.validateBudget(budget);
+  } catch (const UserError& e) {
+    throw UserError(std::string("--max-iterations: ") + e.what());
+  }
+}
+
 }  // namespace ob::cli

@@ -32,4 +32,11 @@ struct PlanCostmap {
 PlanCostmap buildPlanCostmap(const std::string& map_yaml, const YamlParams& params, const std::string& node,
                              const msgs::Pose2D& robot);
 
+//! --max-iterations N: a budget of N >= 1 (an OMPL planner with no limit would never return).
+long checkedMaxIterations(long n);
+
+//! The budget the flags ask for, checked against a planner before any planning (PRM* takes no
+//! iteration budget): a usage error naming --max-iterations, not a planner failure.
+void checkBudgetFlags(const planner::GlobalPlanner& planner, const planner::PlanBudget& budget);
+
 }  // namespace ob::cli

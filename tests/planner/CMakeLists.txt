@@ -10,50 +10,28 @@ if(OB_BUILD_BENCHMARKS)
 endif()
 
 # The plan / plan-bench subcommands on the two-row fixture (assets/maps/planner).
-# ob_planner_cli_test(NAME RC REGEX [ABSENT PATH] COMMAND ...): the output must match REGEX and the
-# exit code be RC; RC 2 (bad input) also requires a single line of output and, with ABSENT, that
-# PATH was not written. (PASS_REGULAR_EXPRESSION alone would ignore the exit code.)
-function(ob_planner_cli_test name)
-  cmake_parse_arguments(arg "" "RC;REGEX;ABSENT" "COMMAND" ${ARGN})
-  if(NOT arg_ABSENT)
-    set(arg_ABSENT "-")
-  endif()
-  add_test(NAME ${name}
-           COMMAND sh -c [=[
-want=$1; absent=$2; shift 2
-out=$("$@" 2>&1); rc=$?
-printf '%s\n' "$out"
-if [ "$rc" -ne "$want" ]; then echo "cli check failed: exit code $rc, expected $want"; exit 1; fi
-if [ "$want" -eq 2 ] && [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then
-  echo "cli check failed: bad input must give one line"; exit 1
-fi
-if [ "$absent" != "-" ] && [ -e "$absent" ]; then echo "cli check failed: $absent was written"; exit 1; fi
-]=] sh ${arg_RC} ${arg_ABSENT} ${arg_COMMAND}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${arg_REGEX}"
-                                          FAIL_REGULAR_EXPRESSION "cli check failed")
-endfunction()
+# The plan / plan-bench CLI tests use ob_add_cli_test (cmake/ObHelpers.cmake).
 
 if(TARGET orchard-bench)
   set(_ob $<TARGET_FILE:orchard-bench>)
   set(_plan_args --map assets/maps/planner/two_rows.yaml --params assets/maps/planner/planner_params.yaml)
   set(_bad ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
-  ob_planner_cli_test(cli.plan.writes_path RC 0
+  ob_add_cli_test(cli.plan.writes_path RC 0
     REGEX "smac_2d: Success, [0-9.]+ m.*wrote .*path.csv, path.json, path.png"
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25,1.57 --planner GridBased
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan)
-  ob_planner_cli_test(cli.plan.unknown_planner RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan.unknown_planner RC 2 ABSENT ${_bad}
     REGEX "error: --planner: expected a planner_server plugin id .* got \"astar\""
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25 --planner astar --out ${_bad})
-  ob_planner_cli_test(cli.plan.bad_pose RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan.bad_pose RC 2 ABSENT ${_bad}
     REGEX "error: --start: expected X,Y or X,Y,YAW"
     COMMAND ${_ob} plan ${_plan_args} --start 1,a --goal 9,5.25 --out ${_bad})
   # A budget a planner cannot honour is a usage error, not a planner failure (exit 1) or a hang.
-  ob_planner_cli_test(cli.plan.prmstar_max_iterations RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan.prmstar_max_iterations RC 2 ABSENT ${_bad}
     REGEX "error: --max-iterations: prmstar: max_iterations: prmstar takes a time budget only"
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25 --planner prmstar --max-iterations 100
             --out ${_bad})
-  ob_planner_cli_test(cli.plan.zero_max_iterations RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan.zero_max_iterations RC 2 ABSENT ${_bad}
     REGEX "error: --max-iterations: expected >= 1, got 0"
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25 --planner rrtstar --max-iterations 0
             --out ${_bad})
@@ -76,21 +54,21 @@ echo "seed from params: ok"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan.seed_from_params PROPERTIES PASS_REGULAR_EXPRESSION "seed from params: ok"
                                                             FAIL_REGULAR_EXPRESSION "differ")
-  ob_planner_cli_test(cli.plan_bench.writes_log RC 0
+  ob_add_cli_test(cli.plan_bench.writes_log RC 0
     REGEX "smac_2d +5/ *5.*wrote .*plan_bench.log"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,NavFn,lazyprmstar --pairs 5
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bench)
-  ob_planner_cli_test(cli.plan_bench.zero_pairs RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan_bench.zero_pairs RC 2 ABSENT ${_bad}
     REGEX "error: --pairs: expected >= 1, got 0"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased --pairs 0 --out ${_bad})
-  ob_planner_cli_test(cli.plan_bench.unknown_planner RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan_bench.unknown_planner RC 2 ABSENT ${_bad}
     REGEX "error: --planner: expected a planner_server plugin id .* got \"astar\""
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,astar --pairs 2 --out ${_bad})
-  ob_planner_cli_test(cli.plan_bench.prmstar_max_iterations RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan_bench.prmstar_max_iterations RC 2 ABSENT ${_bad}
     REGEX "error: --max-iterations: prmstar: max_iterations: prmstar takes a time budget only"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,prmstar --max-iterations 50 --pairs 2
             --out ${_bad})
-  ob_planner_cli_test(cli.plan_bench.negative_max_iterations RC 2 ABSENT ${_bad}
+  ob_add_cli_test(cli.plan_bench.negative_max_iterations RC 2 ABSENT ${_bad}
     REGEX "error: --max-iterations: expected >= 1, got -5"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners rrtstar --max-iterations -5 --pairs 2 --out ${_bad})
 endif()

@@ -27,78 +27,46 @@ if(OB_BUILD_TESTS)
 endif()
 
 # The segment and train-segmenter commands, end to end on a small procedural dataset.
-# ob_perception_cli_test(NAME RC REGEX [ABSENT PATH] [EMPTY DIR] COMMAND ... [FIXTURES_REQUIRED ...]
-# [FIXTURES_SETUP ...]): the
-# output must match REGEX and the exit code be RC (PASS_REGULAR_EXPRESSION alone would ignore it);
-# RC 2 (bad input) also requires a single line of output. ABSENT: PATH must not exist afterwards;
-# EMPTY: DIR must exist and be empty afterwards (nothing written, nothing staged left behind).
-function(ob_perception_cli_test name)
-  cmake_parse_arguments(arg "" "RC;REGEX;ABSENT;EMPTY" "COMMAND;FIXTURES_REQUIRED;FIXTURES_SETUP" ${ARGN})
-  foreach(v ABSENT EMPTY)
-    if(NOT arg_${v})
-      set(arg_${v} "-")
-    endif()
-  endforeach()
-  add_test(NAME ${name}
-           COMMAND sh -c [=[
-want=$1; absent=$2; empty=$3; shift 3
-out=$("$@" 2>&1); rc=$?
-printf '%s\n' "$out"
-if [ "$rc" -ne "$want" ]; then echo "cli check failed: exit code $rc, expected $want"; exit 1; fi
-if [ "$want" -eq 2 ] && [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then
-  echo "cli check failed: bad input must give one line"; exit 1
-fi
-if [ "$absent" != "-" ] && [ -e "$absent" ]; then echo "cli check failed: $absent was written"; exit 1; fi
-if [ "$empty" != "-" ] && { [ ! -d "$empty" ] || [ -n "$(ls -A "$empty")" ]; }; then
-  echo "cli check failed: $empty is not an empty folder:" $(ls -A "$empty"); exit 1
-fi
-]=] sh ${arg_RC} ${arg_ABSENT} ${arg_EMPTY} ${arg_COMMAND}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${arg_REGEX}"
-                                          FAIL_REGULAR_EXPRESSION "cli check failed" LABELS "unit;cli"
-                                          FIXTURES_REQUIRED "${arg_FIXTURES_REQUIRED}"
-                                          FIXTURES_SETUP "${arg_FIXTURES_SETUP}")
-endfunction()
 
 if(OB_BUILD_TESTS)
   set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
   set(ob $<TARGET_FILE:orchard-bench>)
   add_test(NAME perception_cli.make_dataset COMMAND make_synthetic_dataset ${cli_dir}/data 12 4)
   set_tests_properties(perception_cli.make_dataset PROPERTIES FIXTURES_SETUP perception_cli_data LABELS "unit;cli")
-  ob_perception_cli_test(perception_cli.train_segmenter RC 0
+  ob_add_cli_test(perception_cli.train_segmenter RC 0
     REGEX "held-out \\(val\\):.*traversable +[0-9.]+ +[0-9.]+ +[0-9.]+"
     COMMAND ${ob} train-segmenter --data ${cli_dir}/data --out ${cli_dir}/forest.yml
             --metrics-json ${cli_dir}/train_metrics.json
     FIXTURES_REQUIRED perception_cli_data FIXTURES_SETUP perception_cli_model)
-  ob_perception_cli_test(perception_cli.segment_forest RC 0
+  ob_add_cli_test(perception_cli.segment_forest RC 0
     REGEX "4 images with 'forest'.*metrics: .*metrics.json"
     COMMAND ${ob} segment --backend forest --model ${cli_dir}/forest.yml
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_forest
     FIXTURES_REQUIRED perception_cli_data perception_cli_model)
-  ob_perception_cli_test(perception_cli.segment_oracle RC 0
+  ob_add_cli_test(perception_cli.segment_oracle RC 0
     REGEX "traversable +1.000 +1.000 +1.000"
     COMMAND ${ob} segment --backend oracle --seed 3 --images ${cli_dir}/data/images/val
             --out ${cli_dir}/segment_oracle
     FIXTURES_REQUIRED perception_cli_data)
   # With the project's params the truth is region-level (region_closing_px 4), as the runner
   # scores it; the undegraded oracle must match it exactly (the pixel-exact truth gave 0.966).
-  ob_perception_cli_test(perception_cli.segment_oracle_region_truth RC 0
+  ob_add_cli_test(perception_cli.segment_oracle_region_truth RC 0
     REGEX "traversable +1.000 +1.000 +1.000.*obstacle +1.000 +1.000 +1.000.*pixel accuracy 1.000"
     COMMAND ${ob} segment --backend oracle --params scenarios/params/orchard_nav2_params.yaml
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_oracle_region
     FIXTURES_REQUIRED perception_cli_data)
-  ob_perception_cli_test(perception_cli.segment_yolo RC 0
+  ob_add_cli_test(perception_cli.segment_yolo RC 0
     REGEX "4 images with 'yolov8-onnx'"
     COMMAND ${ob} segment --backend yolov8-onnx --model tests/fixtures/perception/yolov8_seg_fixture.onnx
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_yolo
     FIXTURES_REQUIRED perception_cli_data)
   # Bad input: one line on stderr, exit code 2, nothing written.
-  ob_perception_cli_test(perception_cli.segment_bad_model RC 2 ABSENT ${cli_dir}/segment_bad_model
+  ob_add_cli_test(perception_cli.segment_bad_model RC 2 ABSENT ${cli_dir}/segment_bad_model
     REGEX "dynamic_input.onnx"
     COMMAND ${ob} segment --backend forest --model tests/fixtures/perception/dynamic_input.onnx
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_bad_model
     FIXTURES_REQUIRED perception_cli_data)
-  ob_perception_cli_test(perception_cli.segment_opencv46_message RC 2
+  ob_add_cli_test(perception_cli.segment_opencv46_message RC 2
     REGEX "4\\.7\\.0"
     COMMAND ${ob} segment --backend yolov8-onnx --model tests/fixtures/perception/opencv46_yolov8_head.onnx
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_opencv46
@@ -115,7 +83,7 @@ cp "$d/small/masks/val/frame_5000.png" "$d/labels/frame_5001.png"
 ]=] sh ${cli_dir}/midrun ${cli_dir}/data $<TARGET_FILE:make_synthetic_dataset>)
   set_tests_properties(perception_cli.make_midrun_frames PROPERTIES
     FIXTURES_REQUIRED perception_cli_data FIXTURES_SETUP perception_cli_midrun LABELS "unit;cli")
-  ob_perception_cli_test(perception_cli.segment_fails_mid_run RC 2 EMPTY ${cli_dir}/midrun/out_parent
+  ob_add_cli_test(perception_cli.segment_fails_mid_run RC 2 EMPTY ${cli_dir}/midrun/out_parent
     REGEX "labels/frame_5001.png: expected the image's size 160x100, got 80x50"
     COMMAND ${ob} segment --backend oracle --images ${cli_dir}/midrun/images --labels ${cli_dir}/midrun/labels
             --out ${cli_dir}/midrun/out_parent/out
