@@ -158,11 +158,9 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
     if (std::string(scenario_key) == "pipeline" && section.has("model")) {
       // A model named in the scenario is relative to the scenario file that names it; the params
       // file's own paths stay relative to the params file.
-      const fs::path model(section.get<std::string>("model", ""));
-      if (!model.empty() && model.is_relative()) {
-        const fs::path file(root.fileOf(section.keyPath("model")));
-        content["model"] = YAML::Node(fs::absolute(file.parent_path() / model).lexically_normal().string());
-      }
+      const std::string model = section.get<std::string>("model", "");
+      if (!model.empty())
+        content["model"] = YAML::Node(absolutePathNextTo(root.fileOf(section.keyPath("model")), model));
     }
     rc.params_doc.reset(mergeYaml(rc.params_doc, nested(target, content)));
   };

@@ -191,6 +191,12 @@ YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over, const std::
   return out;
 }
 
+std::string absolutePathNextTo(const std::string& file, const std::string& value) {
+  const fs::path v(value);
+  if (v.is_absolute()) return v.lexically_normal().string();
+  return fs::absolute(fs::path(file).parent_path() / v).lexically_normal().string();
+}
+
 std::string hashHex(const std::string& text) {
   std::uint64_t h = 0xCBF29CE484222325ULL;
   for (unsigned char c : text) {
@@ -270,10 +276,7 @@ YAML::Node Scenario::withAbsolutePaths(const YAML::Node& resolved, const Variant
   // nodes share it), and the originals keep their line marks for error messages.
   const YamlParams p = paramsOf(resolved, variant);
   auto absolute = [&](const std::string& key_path, const YAML::Node& value) {
-    const fs::path v(value.Scalar());
-    if (v.is_absolute()) return YAML::Node(v.string());
-    return YAML::Node(
-        fs::absolute(fs::path(p.fileOf(key_path)).parent_path() / v).lexically_normal().string());
+    return YAML::Node(absolutePathNextTo(p.fileOf(key_path), value.Scalar()));
   };
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& kv : resolved) out[kv.first.as<std::string>()] = kv.second;

@@ -94,6 +94,10 @@ class Scenario {
 YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over, const std::string& path = "",
                      YamlParams::SourceMap* sources = nullptr, const std::string& over_file = "");
 
+//! `value` as an absolute, normalised path: as it is when absolute, else relative to the folder of
+//! `file` (the file that named it).
+std::string absolutePathNextTo(const std::string& file, const std::string& value);
+
 //! FNV-1a 64 of a string, as 16 hex digits.
 std::string hashHex(const std::string& text);
 

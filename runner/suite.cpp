@@ -99,6 +99,16 @@ std::string recordSortKey(const GoalRecord& r) {
 }
 
 //! Truncates a runs.jsonl whose last line was cut short by a kill, so appends start clean.
+//! The non-empty lines of a runs.jsonl that end in '\n', as readRunsJsonl reads them: a last
+//! line without one was cut short by a kill.
+std::vector<std::string> completeLines(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    if (end > start) out.push_back(text.substr(start, end - start));
+  }
+  return out;
+}
+
 void dropPartialTail(const std::string& path) {
   bool partial = false;
   readRunsJsonl(path, &partial);
@@ -277,11 +287,8 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
         if (r.outcome == "error") failed.insert(r.run_id);
       }
       if (!failed.empty()) {
-        const std::string text = readFile(jsonl);
         std::string kept;
-        for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos;
-             start = end + 1) {
-          const std::string line = text.substr(start, end - start);
+        for (const auto& line : completeLines(readFile(jsonl))) {
           const auto j = nlohmann::json::parse(line, nullptr, false);
           const bool drop = !j.is_discarded() && j.is_object() && failed.count(j.value("run_id", ""));
           if (!drop) kept += line + "\n";
@@ -471,11 +478,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
         throw UserError("merge: run " + id + " is in both " + it->second + " and " + dir +
                         " (overlapping shards)");
     }
-    // Complete lines only, as readRunsJsonl reads them: a cut last line has no '\n'.
-    const std::string text = readFile(jsonl);
-    for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
-      if (end > start) lines.push_back(text.substr(start, end - start));
-    }
+    for (auto& l : completeLines(readFile(jsonl))) lines.push_back(std::move(l));
   }
   if (static_cast<int>(by_index.size()) != count) {
     std::string missing;
