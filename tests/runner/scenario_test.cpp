@@ -7,20 +7,14 @@
 
 #include "common/error.hpp"
 #include "runner/suite.hpp"
+#include "tests/runner/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {
 
 const std::string kDir = "tests/runner/fixtures/";
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using test::errorOf;
 
 TEST(Scenario, IncludeMergesMapsAndReplacesScalars) {
   const auto s = Scenario::load(kDir + "suite_a/crossing.yaml");
