@@ -41,6 +41,7 @@ find_package(PkgConfig REQUIRED)
 ob_version_header()
 
 add_subdirectory(common)
+add_subdirectory(records)
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(planner)

@@ -8,6 +8,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "records/run_folder.hpp"
 #include "runner/report/artefacts.hpp"
 #include "runner/report/figures.hpp"
 #include "runner/report/format.hpp"
@@ -32,7 +33,9 @@ const PaperRow kPaperRows[] = {
 const Rgb kPlanGreen{25, 255, 0};       // RViz's default Path colour
 const Rgb kDrivenWhite{255, 255, 255};  // reads on the dark costmap background
 
-struct Builder {
+//! Writes the sections of one report (header, method, overview, per-scenario tables and figures)
+//! into a Document, from the analysed suite and the run folders' artefacts.
+struct ReportWriter {
   const ResultSet& rs;
   const SuiteAnalysis& an;
   const ReportOptions& o;
@@ -40,7 +43,8 @@ struct Builder {
   Document doc;
   std::map<std::string, Rgb> colours;  // variant name -> colour, the same in every figure
 
-  Builder(const ResultSet& r, const SuiteAnalysis& a, const ReportOptions& opt, std::vector<std::string>* w)
+  ReportWriter(const ResultSet& r, const SuiteAnalysis& a, const ReportOptions& opt,
+               std::vector<std::string>* w)
       : rs(r), an(a), o(opt), warnings(w) {
     std::size_t next = 0;
     for (const auto& s : an.scenarios) {
@@ -91,7 +95,7 @@ std::string join(const std::vector<std::string>& v, const std::string& sep = ", 
   return out;
 }
 
-void Builder::header() {
+void ReportWriter::header() {
   const auto& m = rs.manifest;
   doc.heading(1, "orchard-bench report: suite " + (m.suite.empty() ? std::string("(unnamed)") : m.suite));
   if (!m.note.empty()) doc.paragraph("**Note:** " + m.note);
@@ -147,7 +151,7 @@ void Builder::header() {
   doc.table(t);
 }
 
-void Builder::method() {
+void ReportWriter::method() {
   doc.heading(2, "How to read this report");
   doc.bullets({
       "Each scenario's variants are compared with its **baseline**: the variant with the layer off (the "
@@ -178,7 +182,7 @@ void Builder::method() {
   });
 }
 
-void Builder::overview() {
+void ReportWriter::overview() {
   doc.heading(2, "Overview");
   Table t;
   t.header = {"scenario",           "variant vs baseline", "pairs",     "goals reached", "McNemar p",
@@ -235,7 +239,7 @@ void Builder::overview() {
        boxChart("Path length / straight line (goals reached)", "path / straight line", boxes, 1.0)});
 }
 
-void Builder::variantTables(const ScenarioAnalysis& sa) {
+void ReportWriter::variantTables(const ScenarioAnalysis& sa) {
   Table a;
   a.header = {"variant",
               "layer",
@@ -286,7 +290,7 @@ void Builder::variantTables(const ScenarioAnalysis& sa) {
   }
 }
 
-void Builder::pairedTable(const ScenarioAnalysis& sa) {
+void ReportWriter::pairedTable(const ScenarioAnalysis& sa) {
   for (const auto& c : sa.comparisons) {
     doc.heading(4, c.second + " vs " + c.first);
     Table t;
@@ -322,7 +326,7 @@ void Builder::pairedTable(const ScenarioAnalysis& sa) {
   }
 }
 
-void Builder::abortTable(const ScenarioAnalysis& sa) {
+void ReportWriter::abortTable(const ScenarioAnalysis& sa) {
   std::set<std::string> reasons;
   for (const auto& v : sa.variants) {
     for (const auto& [r, n] : v.abort_reasons) reasons.insert(r);
@@ -377,7 +381,7 @@ std::vector<WorldPoints> segmentsOf(const std::map<int, WorldPoints>& by_goal) {
   return out;
 }
 
-void Builder::mapFigures(const ScenarioAnalysis& sa) {
+void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
   const auto seeds = commonSeeds(rs, sa);
   const std::string stem = "report_figures/" + fileSafe(sa.name);
   const bool is_static = sa.mode == "static";
@@ -406,22 +410,22 @@ void Builder::mapFigures(const ScenarioAnalysis& sa) {
     markers.push_back({r.goal_x, r.goal_y, std::to_string(r.goal_index + 1)});
   }
   try {
-    const auto map =
-        readGeoImage((fs::path(rs.runDir(sa.name, *seed, sa.baseline)) / "topdown.png").string());
+    const auto map = readGeoImage(
+        (fs::path(rs.runDir(sa.name, *seed, sa.baseline)) / records::run_file::kTopDown).string());
     std::vector<WorldPath> paths;
     std::vector<CostmapPanel> local, global;
     char letter = 'a';
     for (const auto& v : sa.variants) {
       const fs::path dir = rs.runDir(sa.name, *seed, v.variant);
-      const auto driven = readTrajectory((dir / "trajectory.csv").string());
-      const auto plans = readPlans((dir / "plan.csv").string());
+      const auto driven = records::readTrajectory((dir / records::run_file::kTrajectory).string());
+      const auto plans = records::readPlans((dir / records::run_file::kPlan).string());
       if (!driven.empty())
         paths.push_back({v.variant + ": driven", colours[v.variant], segmentsOf(driven), false});
       if (!plans.empty())
         paths.push_back({v.variant + ": first plan", colours[v.variant], segmentsOf(plans), true});
       const std::string title = std::string("(") + letter++ + ") " + v.variant;
-      for (auto [file, panels] :
-           {std::make_pair("costmap_local.png", &local), std::make_pair("costmap_global.png", &global)}) {
+      for (auto [file, panels] : {std::make_pair(records::run_file::kLocalCostmap, &local),
+                                  std::make_pair(records::run_file::kGlobalCostmap, &global)}) {
         if (const auto cm = readGeoImage((dir / file).string())) {
           CostmapPanel panel{title, *cm, {}, markers};
           // The plan is drawn over the driven path, which often runs right beneath it.
@@ -466,7 +470,7 @@ void Builder::mapFigures(const ScenarioAnalysis& sa) {
   }
 }
 
-void Builder::sweep(const ScenarioAnalysis& sa) {
+void ReportWriter::sweep(const ScenarioAnalysis& sa) {
   // A segmenter sweep: at least two variants with the layer on that saw segmented frames and whose
   // resolved `pipeline:` sections differ.
   const auto seeds = commonSeeds(rs, sa);
@@ -478,7 +482,8 @@ void Builder::sweep(const ScenarioAnalysis& sa) {
     std::map<std::string, std::string> flat;
     try {
       flat = flattenYamlSection(
-          (fs::path(rs.runDir(sa.name, seeds.front(), v.variant)) / "scenario.yaml").string(), "pipeline");
+          (fs::path(rs.runDir(sa.name, seeds.front(), v.variant)) / records::run_file::kScenario).string(),
+          "pipeline");
     } catch (const UserError& e) {
       if (warnings) warnings->push_back(e.what());
     }
@@ -530,7 +535,7 @@ void Builder::sweep(const ScenarioAnalysis& sa) {
   }
 }
 
-void Builder::scenario(const ScenarioAnalysis& sa) {
+void ReportWriter::scenario(const ScenarioAnalysis& sa) {
   doc.heading(2, "Scenario " + sa.name);
   doc.paragraph("Mode `" + (sa.mode.empty() ? std::string("?") : sa.mode) + "`, baseline **" + sa.baseline +
                 "**.");
@@ -547,7 +552,7 @@ void Builder::scenario(const ScenarioAnalysis& sa) {
   mapFigures(sa);
 }
 
-void Builder::segmentation() {
+void ReportWriter::segmentation() {
   doc.heading(2, "Segmentation against the paper's Table I");
   Table t;
   t.header = {"source",
@@ -594,7 +599,7 @@ void Builder::segmentation() {
 
 Document buildReport(const ResultSet& results, const SuiteAnalysis& analysis, const ReportOptions& options,
                      std::vector<std::string>* warnings) {
-  Builder b(results, analysis, options, warnings);
+  ReportWriter b(results, analysis, options, warnings);
   b.header();
   b.method();
   if (analysis.scenarios.empty()) {

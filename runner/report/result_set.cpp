@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "records/run_folder.hpp"
 
 namespace ob::report {
 namespace fs = std::filesystem;
@@ -51,7 +52,7 @@ std::size_t rankOf(const std::vector<std::string>& order, const std::string& nam
 
 std::string ResultSet::runDir(const std::string& scenario, std::uint64_t seed,
                               const std::string& variant) const {
-  return (fs::path(dir) / "runs" / scenario / ("seed_" + std::to_string(seed)) / variant).string();
+  return (fs::path(dir) / "runs" / records::runId(scenario, seed, variant)).string();
 }
 
 const ScenarioInfo* ResultSet::scenario(const std::string& name) const {
