@@ -5,6 +5,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 
 target_sources(ob_pipeline PRIVATE
+  frame_sync.cpp
   approximate_time.cpp
   depth_cloud.cpp
   exact_time.cpp

@@ -93,30 +93,9 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& config, std::uniq
   config_.traversable_topic = normaliseTopic(config_.traversable_topic);
   config_.obstacle_topic = normaliseTopic(config_.obstacle_topic);
   config_.scan_topic = normaliseTopic(config_.scan_topic);
-  ApproximateTimeParams sync;
-  sync.queue_size = config_.sync_queue_size;
-  sync.age_penalty = config_.sync_age_penalty;
-  // As message_filters: 0 is a bound (identical stamps only); only an unset slop is unbounded.
-  sync.max_interval =
-      config_.sync_slop >= 0.0 ? msgs::Duration::fromSeconds(config_.sync_slop) : msgs::Duration::max();
-  if (segmenter_->needsLabels()) {
-    sync3_ = std::make_unique<ApproximateTimeSynchronizer<msgs::Image, msgs::Image, msgs::Image>>(sync);
-    sync3_->registerCallback([this](const ImageConstPtr& rgb, const ImageConstPtr& depth,
-                                    const ImageConstPtr& labels) { onSynced(rgb, depth, labels); });
-  } else {
-    sync2_ = std::make_unique<ApproximateTimeSynchronizer<msgs::Image, msgs::Image>>(sync);
-    sync2_->registerCallback(
-        [this](const ImageConstPtr& rgb, const ImageConstPtr& depth) { onSynced(rgb, depth, nullptr); });
-  }
-}
-
-std::unique_ptr<PerceptionPipeline> PerceptionPipeline::fromParams(const YamlParams& root,
-                                                                   const std::string& base_dir,
-                                                                   CostmapSink* sink, std::uint64_t seed) {
-  PerceptionConfig config = PerceptionConfig::fromParams(root, base_dir);
-  config.segmenter.oracle.seed = seed;
-  auto segmenter = makeSegmenter(config.segmenter);
-  return std::make_unique<PerceptionPipeline>(config, std::move(segmenter), sink);
+  sync_ = std::make_unique<FrameSync>(config_, segmenter_->needsLabels());
+  sync_->setCallback([this](const ImageConstPtr& rgb, const ImageConstPtr& depth,
+                            const ImageConstPtr& labels) { addSyncedFrame(rgb, depth, labels); });
 }
 
 PerceptionPipeline::~PerceptionPipeline() = default;
@@ -133,24 +112,15 @@ void PerceptionPipeline::addPose(msgs::Time stamp, const msgs::Pose& base_in_glo
   retryWaiting();
 }
 
-void PerceptionPipeline::addImage(ImageConstPtr rgb) {
-  if (sync3_) {
-    sync3_->add<0>(std::move(rgb));
-  } else {
-    sync2_->add<0>(std::move(rgb));
-  }
-}
+void PerceptionPipeline::addImage(ImageConstPtr rgb) { sync_->addImage(std::move(rgb)); }
+void PerceptionPipeline::addDepth(ImageConstPtr depth) { sync_->addDepth(std::move(depth)); }
+void PerceptionPipeline::addLabels(ImageConstPtr labels) { sync_->addLabels(std::move(labels)); }
 
-void PerceptionPipeline::addDepth(ImageConstPtr depth) {
-  if (sync3_) {
-    sync3_->add<1>(std::move(depth));
-  } else {
-    sync2_->add<1>(std::move(depth));
-  }
-}
-
-void PerceptionPipeline::addLabels(ImageConstPtr labels) {
-  if (sync3_) sync3_->add<2>(std::move(labels));
+PerceptionStats PerceptionPipeline::stats() const {
+  PerceptionStats s = stats_;
+  s.synced_sets = sync_->syncedSets();
+  s.skipped_by_rate = sync_->skippedByRate();
+  return s;
 }
 
 void PerceptionPipeline::addLaserScan(const msgs::LaserScan& scan) {
@@ -185,22 +155,8 @@ bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
   return true;
 }
 
-void PerceptionPipeline::onSynced(const ImageConstPtr& rgb, const ImageConstPtr& depth,
-                                  const ImageConstPtr& labels) {
-  ++stats_.synced_sets;
-  const msgs::Time stamp = rgb->header.stamp;
-  if (config_.segmentation_rate > 0.0 && last_segmented_ &&
-      stamp - *last_segmented_ < msgs::Duration::fromSeconds(1.0 / config_.segmentation_rate)) {
-    ++stats_.skipped_by_rate;
-    return;
-  }
-  last_segmented_ = stamp;
-  if (materializer_) {
-    ImageConstPtr r = rgb, d = depth, l = labels;
-    materializer_(r, d, l);
-    placeAndQueue(processFrame(*r, *d, l.get(), false));
-    return;
-  }
+void PerceptionPipeline::addSyncedFrame(const ImageConstPtr& rgb, const ImageConstPtr& depth,
+                                        const ImageConstPtr& labels) {
   placeAndQueue(processFrame(*rgb, *depth, labels.get(), false));
 }
 

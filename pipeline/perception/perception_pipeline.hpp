@@ -7,19 +7,22 @@
 // costmap applies its plugins in the order of its params (voxel, traversability, inflation).
 //
 //   auto params = ob::YamlParams::loadFile("nav2_params.yaml");
-//   auto pipeline = PerceptionPipeline::fromParams(params, "params/dir", &sink, seed);
-//   pipeline->setCameraInfo(info);
+//   auto config = PerceptionConfig::fromParams(params, "params/dir");
+//   PerceptionPipeline pipeline(config, makeSegmenter(config.segmenter), &sink);
+//   pipeline.setCameraInfo(info);
 //   // each sensor tick, in any order:
-//   pipeline->addOdometry(odom);
-//   pipeline->addImage(rgb);  pipeline->addDepth(depth);  pipeline->addLabels(labels);
-//   pipeline->addLaserScan(scan);
-//   pipeline->spinUntil(now);  // hands over results whose (simulated) latency has passed
+//   pipeline.addOdometry(odom);
+//   pipeline.addImage(rgb);  pipeline.addDepth(depth);  pipeline.addLabels(labels);
+//   pipeline.addLaserScan(scan);
+//   pipeline.spinUntil(now);  // hands over results whose (simulated) latency has passed
+//
+// The input stage (sync + rate gate) is a FrameSync (frame_sync.hpp); a producer that runs its
+// own calls addSyncedFrame() with what comes out of it.
 //
 // Single-threaded and deterministic: same messages + seed = same clouds.
 
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,18 +33,15 @@
 #include "pipeline/msgs/image.hpp"
 #include "pipeline/msgs/laser_scan.hpp"
 #include "pipeline/msgs/point_cloud.hpp"
+#include "pipeline/perception/frame_sync.hpp"
 #include "pipeline/perception/pose_buffer.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
-#include "pipeline/perception/synchronizer.hpp"
 
 namespace ob::perception {
 
-using ImageConstPtr = std::shared_ptr<const msgs::Image>;
-
-//! Where the pipeline's output goes: the sensor input of a costmap::CostmapStack, routed by
-//! topic. CostmapStackSink (costmap_stack_sink.hpp) feeds one or more stacks; tests record.
-//! Clouds are in the global frame.
+//! Where the pipeline's output goes: the sensor input of the costmaps, routed by topic (the
+//! runner's CostmapFanOut feeds both costmap stacks; tests record). Clouds are in the global frame.
 class CostmapSink {
  public:
   virtual ~CostmapSink() = default;
@@ -127,9 +127,6 @@ class PerceptionPipeline {
  public:
   //! `sink` may be null (results are then only kept in lastFrame()); it must outlive the pipeline.
   PerceptionPipeline(const PerceptionConfig& config, std::unique_ptr<Segmenter> segmenter, CostmapSink* sink);
-  //! Reads the config (PerceptionConfig::fromParams), builds its segmenter; `seed` is the oracle's.
-  static std::unique_ptr<PerceptionPipeline> fromParams(const YamlParams& root, const std::string& base_dir,
-                                                        CostmapSink* sink, std::uint64_t seed);
   // The synchroniser's callbacks point at this object: neither copyable nor movable.
   PerceptionPipeline(const PerceptionPipeline&) = delete;
   PerceptionPipeline& operator=(const PerceptionPipeline&) = delete;
@@ -149,15 +146,9 @@ class PerceptionPipeline {
   //! Hands every result whose ready time (stamp + latency) is <= now to the sink.
   void spinUntil(msgs::Time now);
 
-  //! Fills in the pixels of a synchronised set (rgb, depth, labels — labels null without the
-  //! oracle), replacing the pointers it is handed.
-  using FrameMaterializer =
-      std::function<void(ImageConstPtr& rgb, ImageConstPtr& depth, ImageConstPtr& labels)>;
-  //! Lets a producer hand in images with headers and sizes but no pixels: only the sets that pass
-  //! the sync and the rate gate are materialised, just before segmentation. Sync and gate look at
-  //! stamps only, so the results are those of handing in every image in full (the runner uses it
-  //! with the simulator's lazy camera: 2 frames of 10 rendered a second, not 10).
-  void setFrameMaterializer(FrameMaterializer materializer) { materializer_ = std::move(materializer); }
+  //! A set that passed a FrameSync upstream: segmented, placed at its stamp and handed on like
+  //! the sets of the pipeline's own sync (which then sees nothing of it).
+  void addSyncedFrame(const ImageConstPtr& rgb, const ImageConstPtr& depth, const ImageConstPtr& labels);
 
   //! Segments one already synchronised frame and returns what it produced, without the sync,
   //! the rate gate or the sink (tests, benchmarks). Throws
@@ -166,14 +157,14 @@ class PerceptionPipeline {
                                bool place_in_global);
 
   const PerceptionConfig& config() const { return config_; }
-  const PerceptionStats& stats() const { return stats_; }
+  //! The counters; synced_sets and skipped_by_rate are those of the pipeline's own FrameSync.
+  PerceptionStats stats() const;
   const Segmenter& segmenter() const { return *segmenter_; }
   const PoseBuffer& poseBuffer() const { return poses_; }
   //! The last frame handed on (processFrame() results are returned instead), if any.
   const std::optional<PerceptionFrame>& lastFrame() const { return last_frame_; }
 
  private:
-  void onSynced(const ImageConstPtr& rgb, const ImageConstPtr& depth, const ImageConstPtr& labels);
   void placeAndQueue(PerceptionFrame frame);
   bool place(PerceptionFrame& frame);
   void retryWaiting();
@@ -185,15 +176,12 @@ class PerceptionPipeline {
   CostmapSink* sink_;
   std::optional<msgs::CameraInfo> camera_info_;
   PoseBuffer poses_;
-  std::unique_ptr<ApproximateTimeSynchronizer<msgs::Image, msgs::Image>> sync2_;
-  std::unique_ptr<ApproximateTimeSynchronizer<msgs::Image, msgs::Image, msgs::Image>> sync3_;
-  std::optional<msgs::Time> last_segmented_;
+  std::unique_ptr<FrameSync> sync_;
   std::deque<PerceptionFrame> waiting_for_pose_;
   std::deque<msgs::LaserScan> scans_waiting_;
   std::deque<PerceptionFrame> ready_queue_;  // placed, waiting for their ready time
   msgs::Time now_;
   std::optional<PerceptionFrame> last_frame_;
-  FrameMaterializer materializer_;
   PerceptionStats stats_;
 };
 

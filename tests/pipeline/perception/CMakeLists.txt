@@ -17,7 +17,8 @@ if(OB_BUILD_TESTS)
   ob_add_gtest(perception_segmenter_test
     SOURCES forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
             perception_costmap_test.cpp perception_pipeline_test.cpp yolo_segmenter_test.cpp
-    LIBS ob_test_synthetic_scene nlohmann_json::nlohmann_json)
+    # ob_runner: the pipeline into costmap stacks through the runner's CostmapFanOut.
+    LIBS ob_test_synthetic_scene ob_runner nlohmann_json::nlohmann_json)
 endif()
 
 if(OB_BUILD_TESTS)

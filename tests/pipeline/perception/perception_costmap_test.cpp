@@ -10,14 +10,23 @@
 
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
-#include "pipeline/perception/costmap_stack_sink.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "pipeline/perception/rigid_transform.hpp"
+#include "runner/sim_bridge.hpp"
 #include "tests/pipeline/perception/ground_frame.hpp"
 #include "tests/support/ascii_costmap.hpp"
 
 namespace ob::perception {
 namespace {
+
+//! The pipeline of a params file, its oracle seeded with 1, handing on to `sink` — the runner's
+//! CostmapFanOut, the one adapter from the pipeline's output to costmap stacks.
+std::unique_ptr<PerceptionPipeline> makePipeline(const YamlParams& root, const std::string& base_dir,
+                                                 CostmapSink* sink) {
+  PerceptionConfig config = PerceptionConfig::fromParams(root, base_dir);
+  config.segmenter.oracle.seed = 1;
+  return std::make_unique<PerceptionPipeline>(config, makeSegmenter(config.segmenter), sink);
+}
 
 // The local costmap knows nothing (track_unknown_space) except what the traversability layer
 // clears, so the cleared cells are exactly the FREE_SPACE ones.
@@ -92,8 +101,8 @@ void runFrame(costmap::CostmapStack& local, PerceptionPipeline& pipeline, const 
 TEST(PerceptionToCostmap, AFrameOfGrassInFrontOfTheRobotClearsExactlyThoseCells) {
   const auto root = YamlParams::fromString(kParams, "params.yaml");
   costmap::CostmapStack local = costmap::CostmapStack::fromParams(root, "local_costmap");
-  CostmapStackSink sink(local);
-  auto pipeline = PerceptionPipeline::fromParams(root, "", &sink, 1);
+  runner::CostmapFanOut sink({&local});
+  auto pipeline = makePipeline(root, "", &sink);
   msgs::Pose base;
   base.position = {1.0, 2.0, 0.0};
   base.orientation = msgs::Quaternion::fromYaw(0.3);
@@ -119,8 +128,8 @@ TEST(PerceptionToCostmap, WithTheLayerDisabledNothingIsCleared) {
   const auto root = YamlParams::fromString(kParams, "params.yaml");
   costmap::CostmapStack local = costmap::CostmapStack::fromParams(root, "local_costmap");
   ASSERT_TRUE(local.setLayerEnabled("traversability_layer", false));
-  CostmapStackSink sink(local);
-  auto pipeline = PerceptionPipeline::fromParams(root, "", &sink, 1);
+  runner::CostmapFanOut sink({&local});
+  auto pipeline = makePipeline(root, "", &sink);
   msgs::Pose base;
   base.position = {1.0, 2.0, 0.0};
   base.orientation = msgs::Quaternion::fromYaw(0.3);
@@ -142,8 +151,8 @@ TEST(PerceptionToCostmap, TheProjectParamsClearWhatTheLidarMarksInTheGrass) {
     auto local =
         std::make_unique<costmap::CostmapStack>(costmap::CostmapStack::fromParams(root, "local_costmap"));
     local->setLayerEnabled("traversability_layer", with_layer);
-    CostmapStackSink sink(*local);
-    auto pipeline = PerceptionPipeline::fromParams(root, "assets/params", &sink, 1);
+    runner::CostmapFanOut sink({local.get()});
+    auto pipeline = makePipeline(root, "assets/params", &sink);
     const test::GroundFrame g = test::renderGroundFrame(
         compose(base, pipeline->config().cameraOpticalInBase()), 1.5, -1.0, 2.5, 1.0, res);
     if (grass_cells) *grass_cells = g.grass_cells;

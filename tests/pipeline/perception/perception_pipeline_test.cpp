@@ -1,6 +1,6 @@
 // PerceptionPipeline: params, sync and rate gate, waiting for odometry, simulated latency, scans,
-// header-only images with a frame materializer, and end to end: a frame with a patch of grass in front of the
-// robot gives a traversable cloud whose costmap cells are exactly the grass cells.
+// header-only images through an upstream FrameSync, and end to end: a frame with a patch of grass in front of
+// the robot gives a traversable cloud whose costmap cells are exactly the grass cells.
 #include "pipeline/perception/perception_pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -265,7 +265,7 @@ TEST(PerceptionPipeline, ForwardsScansWithTheLaserPoseAtTheirStamp) {
   EXPECT_NEAR(tf.translation.z, 0.3, 1e-9);
 }
 
-// ---- Header-only images and a frame materializer ------------------------------------------------
+// ---- Header-only images through an upstream FrameSync ------------------------------------------------
 
 //! Segments every pixel whose green channel is above its red and blue: a stand-in back-end that
 //! reads the RGB pixels and not the labels (the pipeline then synchronises RGB and depth only).
@@ -291,7 +291,7 @@ class GreenSegmenter : public Segmenter {
   }
 };
 
-//! What one pipeline handed on, and the RGB stamps of the sets its materializer was called for.
+//! What one pipeline handed on, and the RGB stamps of the sets the upstream sync passed on.
 struct Outcome {
   RecordingSink sink;
   PerceptionStats stats;
@@ -300,7 +300,8 @@ struct Outcome {
 
 //! 24 different frames at 10 Hz (depth 20 ms after RGB, labels with the RGB stamp) into a
 //! pipeline with `segmenter`; with `header_only`, the images lose their pixels (sizes, encodings
-//! and headers stay) and a materializer puts the full ones back.
+//! and headers stay) and go through a FrameSync of the producer's, whose sets are handed to
+//! addSyncedFrame() with the full images put back.
 Outcome runFrames(const PerceptionConfig& c, std::unique_ptr<Segmenter> segmenter, bool header_only) {
   Outcome out;
   PerceptionPipeline p(c, std::move(segmenter), &out.sink);
@@ -315,16 +316,16 @@ Outcome runFrames(const PerceptionConfig& c, std::unique_ptr<Segmenter> segmente
     im.step = full->step;
     return std::make_shared<const msgs::Image>(std::move(im));
   };
-  if (header_only) {
-    p.setFrameMaterializer([&](ImageConstPtr& rgb, ImageConstPtr& depth, ImageConstPtr& labels) {
-      out.materialized.push_back(rgb->header.stamp);
-      EXPECT_TRUE(rgb->data.empty() && depth->data.empty()) << "the materializer gets the images handed in";
-      EXPECT_EQ(labels != nullptr, with_labels);
-      rgb = full_rgb.at(rgb->header.stamp.ns);
-      depth = full_depth.at(depth->header.stamp.ns);
-      if (labels) labels = full_labels.at(labels->header.stamp.ns);
-    });
-  }
+  // The producer's own input stage on headers: only the sets it lets through get their pixels.
+  FrameSync upstream(c, with_labels);
+  upstream.setCallback(
+      [&](const ImageConstPtr& rgb, const ImageConstPtr& depth, const ImageConstPtr& labels) {
+        out.materialized.push_back(rgb->header.stamp);
+        EXPECT_TRUE(rgb->data.empty() && depth->data.empty()) << "the sync gets the images handed in";
+        EXPECT_EQ(labels != nullptr, with_labels);
+        p.addSyncedFrame(full_rgb.at(rgb->header.stamp.ns), full_depth.at(depth->header.stamp.ns),
+                         labels ? full_labels.at(labels->header.stamp.ns) : nullptr);
+      });
   for (int k = 0; k <= 30; ++k) p.addPose(Time::fromSeconds(0.1 * k), pose2d(0.1 * k, 0.02 * k, 0.01 * k));
   bool camera_info_set = false;
   for (int k = 0; k < 24; ++k) {
@@ -340,11 +341,22 @@ Outcome runFrames(const PerceptionConfig& c, std::unique_ptr<Segmenter> segmente
     full_rgb[rgb->header.stamp.ns] = rgb;
     full_labels[labels->header.stamp.ns] = labels;
     full_depth[depth->header.stamp.ns] = depth;
-    p.addImage(header_only ? shell(rgb) : rgb);
-    p.addLabels(header_only ? shell(labels) : labels);
-    p.addDepth(header_only ? shell(depth) : depth);
+    if (header_only) {
+      upstream.addImage(shell(rgb));
+      upstream.addLabels(shell(labels));
+      upstream.addDepth(shell(depth));
+    } else {
+      p.addImage(rgb);
+      p.addLabels(labels);
+      p.addDepth(depth);
+    }
   }
   out.stats = p.stats();
+  if (header_only) {
+    EXPECT_EQ(out.stats.synced_sets, 0U) << "the pipeline's own sync saw nothing";
+    out.stats.synced_sets = upstream.syncedSets();
+    out.stats.skipped_by_rate = upstream.skippedByRate();
+  }
   return out;
 }
 
@@ -393,7 +405,7 @@ std::vector<Time> gatedStamps() {
   return out;
 }
 
-TEST(PerceptionPipeline, AMaterializerGivesTheCloudsOfFullImagesAndRunsOnlyPastTheRateGate) {
+TEST(PerceptionPipeline, AnUpstreamSyncOnHeadersGivesTheCloudsOfFullImagesAndPassesOnlyTheGatedSets) {
   PerceptionConfig c = oracleConfig();
   c.segmentation_rate = 3.0;
   c.obstacle_topic = "obstacle_cloud";
@@ -410,7 +422,7 @@ TEST(PerceptionPipeline, AMaterializerGivesTheCloudsOfFullImagesAndRunsOnlyPastT
   EXPECT_TRUE(eager.materialized.empty());
 }
 
-TEST(PerceptionPipeline, AMaterializerWithoutLabelsForABackEndThatReadsThePixels) {
+TEST(PerceptionPipeline, AnUpstreamSyncWithoutLabelsForABackEndThatReadsThePixels) {
   PerceptionConfig c;
   c.segmentation_rate = 3.0;
   const Outcome eager = runFrames(c, std::make_unique<GreenSegmenter>(), false);
