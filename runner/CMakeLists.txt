@@ -11,8 +11,9 @@ ob_add_library(ob_runner
     report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
     report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp
     report/plot.cpp report/figures.cpp
-    results.cpp scenario.cpp suite.cpp run_config.cpp engine.cpp cli/cmd_run.cpp
-  PUBLIC_LIBS ob_planner ob_pipeline ob_sim ob_common spdlog::spdlog
+    results.cpp scenario.cpp suite.cpp run_pool.cpp nav2_params.cpp run_config.cpp run_assembly.cpp run_metrics.cpp
+    sim_bridge.cpp run_artefacts.cpp engine.cpp cli/cmd_run.cpp
+  PUBLIC_LIBS ob_records ob_planner ob_pipeline ob_sim ob_common spdlog::spdlog
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # OpenCV's headers are only included by the two figure translation units and by cmd_plan.cpp
 # (the path drawn over the costmap PNG).

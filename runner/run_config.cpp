@@ -1,46 +1,14 @@
 #include "runner/run_config.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "runner/nav2_params.hpp"
 
 namespace ob::runner {
-namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kTraversabilityType = "orchard_bench::TraversabilityLayer";
-const char* const kCostmapNodes[] = {"local_costmap", "global_costmap"};
-
-YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
-  if (!fs::exists(path)) throw UserError(where + ": costmap: no such Nav2 params file " + path);
-  if (!fs::is_regular_file(path))
-    throw UserError(where + ": costmap: expected a Nav2 params file, got a folder or device: " + path);
-  try {
-    YAML::Node doc = YAML::LoadFile(path);
-    YamlParams::rejectDuplicateKeys(doc, path);
-    return doc;
-  } catch (const YAML::ParserException& e) {
-    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw UserError(path + ": cannot open file");
-  }
-}
-
-//! {a: {b: {c: value}}} for a path a.b.c.
-YAML::Node nested(const std::vector<std::string>& path, const YAML::Node& value) {
-  // reset() rebinds the handle: `out = m` would assign through it into `value`'s node, which is
-  // the scenario's own (yaml-cpp handles share their node).
-  YAML::Node out = value;
-  for (auto it = path.rbegin(); it != path.rend(); ++it) {
-    YAML::Node m(YAML::NodeType::Map);
-    m[*it] = out;
-    out.reset(m);
-  }
-  return out;
-}
 
 msgs::Pose2D readGoal(const YamlParams& g) {
   msgs::Pose2D p;
@@ -105,8 +73,6 @@ void fillYaws(std::vector<msgs::Pose2D>& goals, const sim::WorldConfig& world) {
 
 }  // namespace
 
-YamlParams RunConfig::params() const { return YamlParams(params_doc, params_file, "", params_sources); }
-
 RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Variant& variant) {
   RunConfig rc;
   rc.scenario_name = scenario.name();
@@ -120,94 +86,7 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
 
   rc.sim = sim::readSimScenario(root);
 
-  // --- The Nav2 params document -------------------------------------------------------------
-  if (!root.has("costmap")) {
-    throw UserError(root.fileOf("") +
-                    ":1: costmap: missing key (expected the path of a Nav2 params file, "
-                    "e.g. assets/params/orchard_nav2_params.yaml, or its content as a mapping)");
-  }
-  const YAML::Node costmap = rc.resolved["costmap"];
-  root.markUsed("costmap");
-  if (costmap.IsScalar()) {
-    rc.params_file = scenario.resolvePath("costmap", costmap.Scalar());
-    rc.params_doc.reset(
-        loadParamsFile(rc.params_file, root.fileOf("costmap") + ":" + std::to_string(root.line("costmap"))));
-  } else if (costmap.IsMap()) {
-    rc.params_file = root.fileOf("costmap");
-    rc.params_doc.reset(costmap);
-  } else {
-    root.fail("costmap", "the path of a Nav2 params file or a mapping of its content");
-  }
-  rc.params_dir = fs::path(rc.params_file).parent_path().string();
-  if (!rc.params_doc.IsMap())
-    throw UserError(rc.params_file + ":1: expected a Nav2 params mapping at the top level");
-  rc.params_sources = std::make_shared<YamlParams::SourceMap>();
-  (*rc.params_sources)[""] = rc.params_file;
-
-  // Scenario overrides into the params document; their keys keep pointing at the scenario file.
-  auto overlay = [&](const char* scenario_key, const std::vector<std::string>& target) {
-    if (!root.has(scenario_key)) return;
-    const YamlParams section = root.child(scenario_key);  // a mapping, or an error naming the key
-    std::string prefix;
-    for (const auto& t : target) prefix += (prefix.empty() ? "" : ".") + t;
-    for (const auto& k : section.keys())
-      (*rc.params_sources)[prefix + "." + k] = root.fileOf(section.keyPath(k));
-    // A copy of the section's mapping (its values shared), so that what is changed below is ours.
-    YAML::Node content(YAML::NodeType::Map);
-    for (const auto& kv : section.node()) content[kv.first.as<std::string>()] = kv.second;
-    if (std::string(scenario_key) == "pipeline" && section.has("model")) {
-      // A model named in the scenario is relative to the scenario file that names it; the params
-      // file's own paths stay relative to the params file.
-      const std::string model = section.get<std::string>("model", "");
-      if (!model.empty())
-        content["model"] = YAML::Node(absolutePathNextTo(root.fileOf(section.keyPath("model")), model));
-    }
-    rc.params_doc.reset(mergeYaml(rc.params_doc, nested(target, content)));
-  };
-  overlay("pipeline", {"perception", "ros__parameters"});
-  {
-    std::string planner_id = "GridBased";
-    const YAML::Node ids = rc.params_doc["planner_server"]["ros__parameters"]["planner_plugins"];
-    if (ids && ids.IsSequence() && ids.size() > 0 && ids[0].IsScalar()) planner_id = ids[0].Scalar();
-    overlay("planner", {"planner_server", "ros__parameters", planner_id});
-  }
-  if (root.has("navigator")) {
-    const YamlParams nav = root.child("navigator");
-    for (const auto& k : nav.keys()) {
-      if (k != "controller_server" && k != "behavior_server") {
-        nav.fail(k, "one of: controller_server, behavior_server (mappings of their ros__parameters)");
-      }
-      const YamlParams sub = nav.child(k);
-      for (const auto& kk : sub.keys()) {
-        (*rc.params_sources)[k + ".ros__parameters." + kk] = root.fileOf(sub.keyPath(kk));
-      }
-      rc.params_doc.reset(mergeYaml(rc.params_doc, nested({k, "ros__parameters"}, sub.node())));
-    }
-  }
-
-  // The variant's switch: every TraversabilityLayer of both costmaps.
-  int traversability_layers = 0;
-  for (const char* node : kCostmapNodes) {
-    const YAML::Node ros = rc.params_doc[node][node]["ros__parameters"];
-    if (!ros || !ros["plugins"] || !ros["plugins"].IsSequence()) continue;
-    for (const auto& name : ros["plugins"]) {
-      if (!name.IsScalar()) continue;
-      const YAML::Node layer = ros[name.Scalar()];
-      if (!layer || !layer["plugin"] || layer["plugin"].Scalar() != kTraversabilityType) continue;
-      ++traversability_layers;
-      YAML::Node patch(YAML::NodeType::Map);
-      patch["enabled"] = variant.layer;
-      if (variant.clearing_policy) patch["clearing_policy"] = *variant.clearing_policy;
-      rc.params_doc.reset(
-          mergeYaml(rc.params_doc, nested({node, node, "ros__parameters", name.Scalar()}, patch)));
-    }
-  }
-  if (traversability_layers == 0) {
-    const int line = costmap.IsMap() ? root.line("costmap") : 1;
-    throw UserError(rc.params_file + ":" + std::to_string(line) + ": no " + std::string(kTraversabilityType) +
-                    " in the plugins of local_costmap or global_costmap: the variants' layer switch would "
-                    "compare nothing");
-  }
+  rc.nav2 = composeNav2Params(scenario, root, rc.resolved, variant);
 
   // --- Goals, limits, static mode, the known map ------------------------------------------------
   if (root.has("goals")) {

@@ -12,6 +12,7 @@
 
 #include "common/yaml_params.hpp"
 #include "pipeline/msgs/geometry.hpp"
+#include "runner/nav2_params.hpp"
 #include "runner/scenario.hpp"
 #include "sim/scenario_sections.hpp"
 
@@ -43,27 +44,16 @@ struct RunConfig {
   Mode mode = Mode::kClosedLoop;
   YAML::Node resolved;              //!< the resolved scenario document (written as scenario.yaml)
   sim::SimScenario sim;             //!< world + sensors
-  YAML::Node params_doc;            //!< the Nav2 params document the run uses (written as nav2_params.yaml)
-  std::string params_file;          //!< where it came from ("<inline>" when the scenario holds it)
-  std::string params_dir;           //!< relative paths inside it (maps, models) resolve against this
+  Nav2Params nav2;                  //!< the Nav2 params document the run uses
   std::vector<msgs::Pose2D> goals;  //!< world frame
   Limits limits;
   StaticSettings static_settings;
   KnownMapSettings known_map;
-
-  //! The params document with file/line attribution for messages.
-  YamlParams params() const;
-  std::shared_ptr<YamlParams::SourceMap> params_sources;
 };
 
 //! Reads and validates one run (scenario × seed × variant). Throws UserError naming the file,
 //! line and key of the first problem. Builds nothing heavy: safe to call for every run of a
-//! suite before the first one starts.
+//! suite before the first one starts (run_assembly.hpp: validateScenario builds the rest).
 RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Variant& variant);
-
-//! buildRunConfig() for every seed and variant, plus the parts that only a real setup checks
-//! (costmap plugins, the segmenter and its model, the planner), so a suite stops on bad input
-//! before any run starts.
-void validateScenario(const Scenario& scenario);
 
 }  // namespace ob::runner

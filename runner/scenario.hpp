@@ -12,15 +12,16 @@
 
 namespace ob::runner {
 
-//! How a scenario is run (issue #6): the robot drives its goals, or stays put for N frames and
-//! the planner runs once on the costmap that results (the paper's Fig. 8).
+//! How a scenario is run: the robot drives its goals, or stands at its start for
+//! `static.duration` seconds and the global planner runs once on the costmap that results (the
+//! paper's Fig. 8).
 enum class Mode { kClosedLoop, kStatic };
 
 //! One arm of a paired comparison. Variants of one seed run on the identical world and sensor
 //! noise; they differ only in what is listed here.
 struct Variant {
   std::string name;
-  //! The TraversabilityLayer on or off (its `enabled` parameter in the local costmap).
+  //! Every TraversabilityLayer on or off (its `enabled` parameter, in both costmaps).
   bool layer = true;
   //! Overrides the layer's `clearing_policy` (clear | reduce | respect_obstacles | decay).
   std::optional<std::string> clearing_policy;

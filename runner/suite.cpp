@@ -1,16 +1,11 @@
 #include "runner/suite.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -22,16 +17,15 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "records/run_folder.hpp"
 #include "runner/results.hpp"
+#include "runner/run_pool.hpp"
 
 namespace ob::runner {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
 
 std::string machineDescription() {
   struct utsname u {};
@@ -118,38 +112,6 @@ void dropPartialTail(const std::string& path) {
   fs::resize_file(path, last_nl == std::string::npos ? 0 : last_nl + 1);
 }
 
-struct Child {
-  pid_t pid = -1;
-  RunSpec spec;
-  std::chrono::steady_clock::time_point started;
-};
-
-pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir) {
-  fs::remove_all(run_dir);  // a folder left by a killed run is never trusted
-  fs::create_directories(run_dir);
-  const std::string log = (fs::path(run_dir) / "log.txt").string();
-  const std::string seed = std::to_string(spec.seed);
-  std::vector<std::string> args = {o.self_exe, "run",       spec.scenario_path, "--seed",
-                                   seed,       "--variant", spec.variant,       "--out",
-                                   run_dir,    "--run-id",  spec.id()};
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the suite
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-    }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(o.self_exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
   GoalRecord r;
   r.run_id = spec.id();
@@ -160,6 +122,130 @@ GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
   r.outcome = "error";
   r.error = message;
   return r;
+}
+
+//! The runs of OUT that are finished (every goal recorded), after --resume's checks: OUT holds
+//! the same suite and shard, a line cut short is dropped, and runs that ended in an error are
+//! removed so that they run again. Without --resume, OUT must hold no results.
+std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& manifest) {
+  const fs::path out(o.out_dir);
+  const std::string jsonl = (out / "runs.jsonl").string();
+  std::set<std::string> finished;
+  if (!fs::exists(out / "suite.json")) {
+    if (fs::exists(jsonl))
+      throw UserError(o.out_dir + ": holds a runs.jsonl without suite.json; choose another --out");
+    return finished;
+  }
+  if (!o.resume) {
+    throw UserError(
+        o.out_dir +
+        ": holds results already (suite.json); pass --resume to continue them or choose another --out");
+  }
+  const ordered_json old = readManifest(o.out_dir);
+  if (suiteIdentity(old) != suiteIdentity(manifest) || old.value("shard", "0/1") != o.shard.str()) {
+    throw UserError(o.out_dir +
+                    "/suite.json: these results belong to a different suite or shard (scenario files, "
+                    "seeds, variants or --shard changed); resume needs the same suite, or use another --out");
+  }
+  if (!fs::exists(jsonl)) return finished;
+  dropPartialTail(jsonl);
+  // A run that ended in an error (the child crashed or was killed from outside) is run again:
+  // its line goes, atomically, before anything is appended.
+  std::set<std::string> failed;
+  for (const auto& r : readRunsJsonl(jsonl)) {
+    if (r.outcome == "error") failed.insert(r.run_id);
+  }
+  if (!failed.empty()) {
+    std::string kept;
+    for (const auto& line : completeLines(readFile(jsonl))) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      const bool drop = !j.is_discarded() && j.is_object() && failed.count(j.value("run_id", ""));
+      if (!drop) kept += line + "\n";
+    }
+    writeFileAtomic(jsonl, kept);
+    if (!o.quiet)
+      std::fprintf(stderr, "resume: %zu run(s) that ended in an error are run again\n", failed.size());
+  }
+  std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
+  for (const auto& r : readRunsJsonl(jsonl)) {
+    auto& g = goals[r.run_id];
+    g.first += 1;
+    g.second = r.goal_count;
+  }
+  for (const auto& [id, g] : goals) {
+    if (g.first >= g.second) finished.insert(id);
+  }
+  return finished;
+}
+
+//! The suite's progress on stderr: a bar with elapsed time and ETA on a terminal, one line per
+//! finished run on stdout otherwise (a CI log).
+class Progress {
+ public:
+  Progress(const SuiteOutcome& outcome, std::size_t pending, bool quiet)
+      : outcome_(outcome), pending_(pending), quiet_(quiet), tty_(!quiet && ::isatty(STDERR_FILENO)) {}
+
+  //! After `spec` finished (nullptr: at the start).
+  void update(const RunSpec* spec, const std::string& what, double secs) {
+    if (quiet_) return;
+    if (spec) ++done_now_;
+    const int done = outcome_.done_before + done_now_;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double eta = done_now_ > 0 ? elapsed / done_now_ *
+                                           static_cast<double>(pending_ - static_cast<std::size_t>(done_now_))
+                                     : -1.0;
+    if (tty_) {
+      const int width = 30;
+      const int filled = outcome_.total ? width * done / outcome_.total : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d runs  elapsed %s  ETA %s   ", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, outcome_.total,
+                   formatDuration(elapsed).c_str(), formatDuration(eta).c_str());
+      std::fflush(stderr);
+    } else if (spec) {
+      std::printf("[%d/%d] %s: %s (%.1f s)\n", done, outcome_.total, spec->id().c_str(), what.c_str(), secs);
+      std::fflush(stdout);
+    }
+  }
+  void finish() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  const SuiteOutcome& outcome_;
+  std::size_t pending_;
+  bool quiet_, tty_;
+  int done_now_ = 0;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+//! The records of a child that ended: its records.jsonl, or one error record naming the exit
+//! code or signal and the last line of its log. `what` says it for the progress line.
+std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string& what, bool& failed) {
+  const fs::path records_file = run_dir / records::run_file::kRecords;
+  const int status = f.wait_status;
+  failed = false;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records_file)) {
+    const auto recs = readRunsJsonl(records_file.string());
+    int ok = 0;
+    for (const auto& r : recs) ok += r.outcome == "succeeded";
+    what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
+    return readFile(records_file.string());
+  }
+  std::string why = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                        : "exit code " + std::to_string(WEXITSTATUS(status));
+  // The child's own last line says why (its UserError, for instance).
+  std::string last;
+  try {
+    std::istringstream log(readFile((run_dir / "log.txt").string()));
+    for (std::string l; std::getline(log, l);) {
+      if (!l.empty()) last = l;
+    }
+  } catch (const UserError&) {
+  }
+  const std::string message = why + (last.empty() ? "" : ": " + last);
+  what = "error (" + message + ")";
+  failed = true;
+  return toJsonLine(errorRecord(*f.spec, message)) + "\n";
 }
 
 }  // namespace
@@ -182,7 +268,7 @@ Shard parseShard(const std::string& text, const std::string& flag) {
   return s;
 }
 
-std::string RunSpec::id() const { return scenario_name + "/seed_" + std::to_string(seed) + "/" + variant; }
+std::string RunSpec::id() const { return records::runId(scenario_name, seed, variant); }
 
 std::vector<Scenario> loadSuite(const std::string& name_or_dir, const std::string& scenarios_root) {
   fs::path dir(name_or_dir);
@@ -262,54 +348,8 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   const fs::path out(o.out_dir);
   const std::string jsonl = (out / "runs.jsonl").string();
   const ordered_json manifest = manifestOf(suite, runs, o);
-
   // Never mix results of two suites, and never silently redo or overwrite results.
-  std::set<std::string> finished;
-  if (fs::exists(out / "suite.json")) {
-    if (!o.resume) {
-      throw UserError(
-          o.out_dir +
-          ": holds results already (suite.json); pass --resume to continue them or choose another --out");
-    }
-    const ordered_json old = readManifest(o.out_dir);
-    if (suiteIdentity(old) != suiteIdentity(manifest) || old.value("shard", "0/1") != o.shard.str()) {
-      throw UserError(
-          o.out_dir +
-          "/suite.json: these results belong to a different suite or shard (scenario files, "
-          "seeds, variants or --shard changed); resume needs the same suite, or use another --out");
-    }
-    if (fs::exists(jsonl)) {
-      dropPartialTail(jsonl);
-      // A run that ended in an error (the child crashed or was killed from outside) is run again:
-      // its line goes, atomically, before anything is appended.
-      std::set<std::string> failed;
-      for (const auto& r : readRunsJsonl(jsonl)) {
-        if (r.outcome == "error") failed.insert(r.run_id);
-      }
-      if (!failed.empty()) {
-        std::string kept;
-        for (const auto& line : completeLines(readFile(jsonl))) {
-          const auto j = nlohmann::json::parse(line, nullptr, false);
-          const bool drop = !j.is_discarded() && j.is_object() && failed.count(j.value("run_id", ""));
-          if (!drop) kept += line + "\n";
-        }
-        writeFileAtomic(jsonl, kept);
-        if (!o.quiet)
-          std::fprintf(stderr, "resume: %zu run(s) that ended in an error are run again\n", failed.size());
-      }
-      std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
-      for (const auto& r : readRunsJsonl(jsonl)) {
-        auto& g = goals[r.run_id];
-        g.first += 1;
-        g.second = r.goal_count;
-      }
-      for (const auto& [id, g] : goals) {
-        if (g.first >= g.second) finished.insert(id);
-      }
-    }
-  } else if (fs::exists(jsonl)) {
-    throw UserError(o.out_dir + ": holds a runs.jsonl without suite.json; choose another --out");
-  }
+  const std::set<std::string> finished = finishedRuns(o, manifest);
   createOutputFolder((out / "runs").string());
   writeFileAtomic((out / "suite.json").string(), manifest.dump(2) + "\n");
 
@@ -322,105 +362,22 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
     }
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  ::sigaction(SIGINT, &sa, &old_int);
-  ::sigaction(SIGTERM, &sa, &old_term);
-  g_stop = 0;
-
-  const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  int done_now = 0;
-  auto progress = [&](const RunSpec* spec, const std::string& what, double secs) {
-    if (o.quiet) return;
-    const int done = outcome.done_before + done_now;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta =
-        done_now > 0 ? elapsed / done_now * static_cast<double>(pending.size() - done_now) : -1.0;
-    if (tty) {
-      const int width = 30;
-      const int filled = outcome.total ? width * done / outcome.total : width;
-      std::fprintf(stderr, "\r[%s%s] %d/%d runs  elapsed %s  ETA %s   ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done, outcome.total,
-                   formatDuration(elapsed).c_str(), formatDuration(eta).c_str());
-      std::fflush(stderr);
-    } else if (spec) {
-      std::printf("[%d/%d] %s: %s (%.1f s)\n", done, outcome.total, spec->id().c_str(), what.c_str(), secs);
-      std::fflush(stdout);
-    }
-  };
-  progress(nullptr, "", 0);
-
-  std::vector<Child> running;
-  std::size_t next = 0;
-  const int jobs = std::max(1, o.jobs);
-  while ((next < pending.size() && !g_stop) || !running.empty()) {
-    while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs) {
-      const RunSpec& spec = pending[next++];
-      Child c;
-      c.spec = spec;
-      c.started = std::chrono::steady_clock::now();
-      c.pid = launchRun(o, spec, (out / "runs" / spec.id()).string());
-      running.push_back(c);
-    }
-    if (g_stop) {
-      for (const auto& c : running) ::kill(c.pid, SIGTERM);
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
-    if (it == running.end()) continue;
-    const Child c = *it;
-    running.erase(it);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
-    if (g_stop) continue;  // stopped by us: not recorded, --resume reruns it
-    const fs::path run_dir = out / "runs" / c.spec.id();
-    const fs::path records = run_dir / "records.jsonl";
-    std::string lines, what;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records)) {
-      lines = readFile(records.string());
-      const auto recs = readRunsJsonl(records.string());
-      int ok = 0;
-      for (const auto& r : recs) ok += r.outcome == "succeeded";
-      what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
-    } else {
-      std::string why = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                            : "exit code " + std::to_string(WEXITSTATUS(status));
-      // The child's own last line says why (its UserError, for instance).
-      std::string last;
-      try {
-        std::istringstream log(readFile((run_dir / "log.txt").string()));
-        for (std::string l; std::getline(log, l);) {
-          if (!l.empty()) last = l;
-        }
-      } catch (const UserError&) {
-      }
-      const std::string message = why + (last.empty() ? "" : ": " + last);
-      lines = toJsonLine(errorRecord(c.spec, message)) + "\n";
-      what = "error (" + message + ")";
-      ++outcome.failed;
-    }
+  Progress progress(outcome, pending.size(), o.quiet);
+  progress.update(nullptr, "", 0);
+  outcome.interrupted = runPool(pending, o, [&](const FinishedRun& f) {
+    std::string what;
+    bool failed = false;
+    std::string lines = recordsOf(f, out / "runs" / f.spec->id(), what, failed);
+    if (failed) ++outcome.failed;
     if (!lines.empty() && lines.back() == '\n') lines.pop_back();
     appendLineAtomic(jsonl, lines);  // all goals of the run in one write
     ++outcome.ran;
-    ++done_now;
-    progress(&c.spec, what, secs);
-  }
-  if (tty) std::fprintf(stderr, "\n");
-
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
+    progress.update(f.spec, what, f.seconds);
+  });
+  progress.finish();
 
   std::vector<RunSpec> not_run;
-  if (g_stop) {
-    outcome.interrupted = true;
+  if (outcome.interrupted) {
     std::set<std::string> recorded;
     for (const auto& r : readRunsJsonl(jsonl)) recorded.insert(r.run_id);
     for (const auto& r : runs) {

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "runner/cli/commands.hpp"
 #include "runner/engine.hpp"
+#include "runner/run_assembly.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {

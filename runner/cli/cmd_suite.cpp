@@ -11,6 +11,7 @@
 #include "runner/cli/commands.hpp"
 #include "runner/engine.hpp"
 #include "runner/report/check.hpp"
+#include "runner/run_assembly.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {

@@ -29,11 +29,11 @@ TEST(RunConfig, BuildingARunLeavesTheScenarioAsItWas) {
   EXPECT_EQ(s.hash(), hash);
   const Scenario fresh_scenario = Scenario::load(file);
   const RunConfig fresh = buildRunConfig(fresh_scenario, 0, fresh_scenario.variants()[1]);
-  EXPECT_EQ(emit(second.params_doc), emit(fresh.params_doc));
+  EXPECT_EQ(emit(second.nav2.doc), emit(fresh.nav2.doc));
   EXPECT_EQ(emit(second.resolved), emit(fresh.resolved));
   // The scenario's pipeline section lands in the perception parameters, its model made absolute
   // against the scenario file (not the params file).
-  const YAML::Node perception = second.params_doc["perception"]["ros__parameters"];
+  const YAML::Node perception = second.nav2.doc["perception"]["ros__parameters"];
   EXPECT_EQ(perception["segmenter"].as<std::string>(), "forest");
   const std::filesystem::path model(perception["model"].as<std::string>());
   EXPECT_TRUE(model.is_absolute()) << model;

@@ -1,6 +1,6 @@
 #pragma once
 
-// Synthetic result folders for the report, compare, check and scale-out tests (issue #7). The
+// Synthetic result folders for the report, compare, check and scale-out tests. The
 // engine that really runs scenarios lands later; until then these write exactly the folder layout
 // it will write (docs/report.md, "Result folder"), from records the tests choose or from a small
 // made-up model whose numbers are known in direction (the layer shortens paths, a hidden rock is

@@ -1,0 +1,71 @@
+#pragma once
+// The engine's side of the run folder (records/run_folder.hpp has its format): the logs a run
+// accumulates while it runs — events.jsonl, trajectory.csv, plan.csv — and the writers of the
+// files that need the simulator or the costmaps (top-down map, costmap PNGs, perception.json).
+
+#include <string>
+#include <vector>
+
+#include "pipeline/costmap/costmap_2d.hpp"
+#include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/msgs/geometry.hpp"
+#include "pipeline/msgs/time.hpp"
+#include "pipeline/perception/perception_pipeline.hpp"
+#include "planner/nav_events.hpp"
+#include "planner/path.hpp"
+#include "records/run_folder.hpp"
+#include "runner/results.hpp"
+#include "sim/polygon.hpp"
+
+namespace ob::sim {
+class Simulator;
+}
+
+namespace ob::runner {
+
+//! events.jsonl, trajectory.csv and plan.csv as they grow. Every event — the navigator's and the
+//! simulator's collisions — is written by event(), one JSON object per line with the goal index.
+class RunLog {
+ public:
+  //! A navigator event (navEventToJson) of goal `goal_index`.
+  void event(const planner::NavEvent& e, int goal_index);
+  //! A contact with a SOLID object, at `stamp` (sim clock).
+  void collision(const CollisionEvent& c, msgs::Time stamp, int goal_index);
+  //! The robot's ground-truth pose at `t`: a trajectory row and a point of the driven path.
+  void sample(msgs::Time t, const msgs::Pose2D& pose, int goal_index);
+  //! The first plan of a goal.
+  void plan(const planner::Path& path, int goal_index);
+
+  const std::string& events() const { return events_; }
+  const std::string& trajectory() const { return trajectory_; }
+  const std::string& plans() const { return plans_; }
+  //! The sampled positions, as in trajectory.csv [m], world frame.
+  const std::vector<sim::Vec2>& driven() const { return driven_; }
+
+ private:
+  std::string events_;
+  std::string trajectory_ = records::kTrajectoryHeader;
+  std::string plans_ = records::kPlanHeader;
+  std::vector<sim::Vec2> driven_;
+};
+
+//! A costmap as an RGBA PNG (costmap::encodeCostmapPng) with its geometry .json beside it.
+void writeCostmapImage(const costmap::Costmap2D& map, const std::string& frame, const std::string& png_path);
+
+//! What a finished run leaves besides scenario.yaml, written into `dir` in this order:
+//! nav2_params.yaml, events.jsonl, trajectory.csv, plan.csv, topdown.png (+ topdown_path.png),
+//! topdown.json, the final costmaps, perception.json, and records.jsonl last.
+struct RunArtefacts {
+  std::string nav2_params_yaml;
+  const RunLog* log = nullptr;
+  sim::Simulator* sim = nullptr;                      //!< the world and the robot's final pose
+  const std::vector<sim::Vec2>* footprint = nullptr;  //!< [m] robot frame, drawn at the final pose
+  const costmap::CostmapStack* local = nullptr;
+  const costmap::CostmapStack* global = nullptr;
+  std::string segmenter;                   //!< the segmenter's name
+  perception::PerceptionStats perception;  //!< the pipeline's counters (sync: the camera feed's)
+  const std::vector<GoalRecord>* records = nullptr;
+};
+void writeRunArtefacts(const std::string& dir, const RunArtefacts& a);
+
+}  // namespace ob::runner

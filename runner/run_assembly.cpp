@@ -1,0 +1,112 @@
+#include "runner/run_assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/random.hpp"
+#include "pipeline/costmap/inflation_layer.hpp"
+#include "pipeline/costmap/static_layer.hpp"
+#include "planner/planner_factory.hpp"
+#include "sim/ground_truth.hpp"
+
+namespace ob::runner {
+
+namespace {
+
+//! The global planner the params name (planner_server's first plugin), smac_2d by default.
+std::unique_ptr<planner::GlobalPlanner> makePlanner(const YamlParams& params) {
+  const YamlParams server = params.child("planner_server").child("ros__parameters");
+  if (!server.has("planner_plugins") && !server.has("GridBased")) return planner::createPlanner("smac_2d");
+  const auto ids = server.getList<std::string>("planner_plugins", {"GridBased"});
+  if (ids.empty()) server.fail("planner_plugins", "at least one planner id");
+  return planner::createPlannerFromPlugin(server.requireChild(ids.front()));
+}
+
+perception::SensorMount mountOf(const sim::MountPose& m) {
+  perception::SensorMount s;
+  s.x = m.x;
+  s.y = m.y;
+  s.z = m.z;
+  s.roll = m.roll;
+  s.pitch = m.pitch;
+  s.yaw = m.yaw;
+  return s;
+}
+
+}  // namespace
+
+RunParts assembleRun(const RunConfig& rc) {
+  const YamlParams params = rc.nav2.params();
+  RunParts parts{costmap::CostmapStack::fromParams(params, kLocalCostmap),
+                 costmap::CostmapStack::fromParams(params, kGlobalCostmap),
+                 perception::PerceptionConfig::fromParams(params, rc.nav2.dir),
+                 nullptr,
+                 nullptr,
+                 {}};
+  parts.perception.camera_mount = mountOf(rc.sim.sensors.camera.mount);
+  parts.perception.laser_mount = mountOf(rc.sim.sensors.lidar.mount);
+  parts.perception.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
+  parts.perception.validate();
+  parts.segmenter = perception::makeSegmenter(parts.perception.segmenter);
+  parts.planner = makePlanner(params);
+  parts.planner->setSeed(deriveSeed(rc.seed, "planner"));
+  parts.navigator = planner::NavigatorConfig::fromNav2Params(params);
+  parts.navigator.max_navigation_time = rc.limits.goal_timeout;
+  return parts;
+}
+
+void validateScenario(const Scenario& scenario) {
+  for (const auto& variant : scenario.variants()) {
+    assembleRun(buildRunConfig(scenario, scenario.seeds().front(), variant));
+  }
+}
+
+costmap::OccupancyGrid solidGrid(const sim::GroundTruth& truth, double resolution,
+                                 const std::vector<std::string>& kinds) {
+  const auto& b = truth.bounds();
+  const unsigned sx = static_cast<unsigned>(std::ceil((b.max.x - b.min.x) / resolution));
+  const unsigned sy = static_cast<unsigned>(std::ceil((b.max.y - b.min.y) / resolution));
+  const sim::SolidRaster raster = truth.rasterizeSolids(b.min.x, b.min.y, sx, sy, resolution, true);
+  std::vector<bool> wanted(truth.objects().size() + 1, kinds.empty());
+  if (!kinds.empty()) {
+    for (const auto& o : truth.objects()) {
+      wanted[o.id] = std::find(kinds.begin(), kinds.end(), sim::toString(o.kind)) != kinds.end();
+    }
+  }
+  costmap::OccupancyGrid grid;
+  grid.header.frame_id = msgs::frames::kMap;
+  grid.resolution = static_cast<float>(resolution);
+  grid.width = sx;
+  grid.height = sy;
+  grid.origin.position = {b.min.x, b.min.y, 0.0};
+  grid.data.assign(static_cast<std::size_t>(sx) * sy, costmap::OCC_GRID_FREE);
+  for (std::size_t i = 0; i < raster.cells.size(); ++i) {
+    const std::uint32_t id = raster.cells[i];
+    if (id != 0 && id < wanted.size() && wanted[id]) grid.data[i] = costmap::OCC_GRID_OCCUPIED;
+  }
+  return grid;
+}
+
+costmap::CostmapStack makeTruthCostmap(const costmap::CostmapStack& global, const sim::GroundTruth& truth,
+                                       double resolution) {
+  costmap::CostmapStackConfig config;
+  config.global_frame = msgs::frames::kMap;
+  config.rolling_window = false;
+  config.resolution = resolution;
+  config.track_unknown_space = false;
+  config.footprint = global.config().footprint;
+  config.robot_radius = global.config().robot_radius;
+  config.footprint_padding = global.config().footprint_padding;
+  config.plugins = {"static_layer"};
+  const auto* inflation = global.findLayerOfType<costmap::InflationLayer>();
+  if (inflation != nullptr) config.plugins.push_back("inflation_layer");
+  costmap::CostmapStack stack(config, "truth_costmap");
+  stack.addLayer("static_layer", std::make_unique<costmap::StaticLayer>());
+  if (inflation != nullptr)
+    stack.addLayer("inflation_layer", std::make_unique<costmap::InflationLayer>(inflation->config()));
+  stack.setMap(solidGrid(truth, resolution, {}));
+  stack.updateMap({0, 0, 0}, msgs::Time{});
+  return stack;
+}
+
+}  // namespace ob::runner

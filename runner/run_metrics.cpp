@@ -1,0 +1,102 @@
+#include "runner/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/costmap/traversability_layer.hpp"
+
+namespace ob::runner {
+
+FalseClearCounter::FalseClearCounter(const sim::GroundTruth& truth, double costmap_resolution) {
+  const auto& b = truth.bounds();
+  res_ = costmap_resolution / 2.0;
+  ox_ = b.min.x;
+  oy_ = b.min.y;
+  sx_ = static_cast<unsigned>(std::ceil((b.max.x - b.min.x) / res_));
+  sy_ = static_cast<unsigned>(std::ceil((b.max.y - b.min.y) / res_));
+  raster_ = truth.rasterizeSolids(ox_, oy_, sx_, sy_, res_, true);
+}
+
+void FalseClearCounter::count(const costmap::CostmapStack& stack,
+                              std::unordered_set<std::uint64_t>& cells) const {
+  const auto& master = stack.getCostmap();
+  const double res = master.getResolution();
+  const double q = res / 4.0;
+  for (const auto& plugin : stack.layered().getPlugins()) {
+    const auto* layer = dynamic_cast<const costmap::TraversabilityLayer*>(plugin.get());
+    if (layer == nullptr || !layer->isEnabled()) continue;
+    for (const unsigned idx : layer->lastModifiedCells()) {
+      unsigned mx = 0, my = 0;
+      master.indexToCells(idx, mx, my);
+      const auto c = master.mapToWorld(mx, my);
+      bool solid = false;
+      for (const double dx : {-q, q}) {
+        for (const double dy : {-q, q}) {
+          const double fx = (c.x + dx - ox_) / res_, fy = (c.y + dy - oy_) / res_;
+          if (fx < 0 || fy < 0 || fx >= sx_ || fy >= sy_) continue;
+          solid = solid || raster_.at(static_cast<unsigned>(fx), static_cast<unsigned>(fy)) != 0;
+        }
+      }
+      if (!solid) continue;
+      const auto kx = static_cast<std::uint64_t>(std::floor((c.x - ox_) / res));
+      const auto ky = static_cast<std::uint64_t>(std::floor((c.y - oy_) / res));
+      cells.insert(ky * 1000003ULL + kx);
+    }
+  }
+}
+
+void SegmentationTally::rememberLabels(const std::shared_ptr<const msgs::Image>& labels) {
+  labels_[labels->header.stamp.ns] = labels;
+  while (labels_.size() > 64) labels_.erase(labels_.begin());
+}
+
+void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
+  const auto& st = pipeline.stats();
+  const std::uint64_t delivered = st.traversable_clouds + st.empty_masks;
+  if (delivered == delivered_) return;
+  delivered_ = delivered;
+  const auto& frame = pipeline.lastFrame();
+  if (!frame) return;
+  const auto it = labels_.find(frame->segmentation.header.stamp.ns);
+  if (it == labels_.end()) return;
+  perception::ConfusionMatrix m;
+  m.addFrameClasses(frame->segmentation.classes, perception::regionSegClasses(*it->second, closing_px_));
+  total_ += m;
+  ++frames_;
+}
+
+SegmentationCounts SegmentationTally::counts() const {
+  SegmentationCounts c;
+  c.frames = frames_;
+  const msgs::SegClass cls[2] = {msgs::SegClass::kObstacle, msgs::SegClass::kTraversable};
+  for (int k = 0; k < 2; ++k) {
+    const auto mk = total_.metrics(cls[k]);
+    c.tp[k] = mk.true_positives;
+    c.fp[k] = mk.false_positives;
+    c.fn[k] = mk.false_negatives;
+  }
+  return c;
+}
+
+void SegmentationTally::resetGoal() {
+  total_ = {};
+  frames_ = 0;
+}
+
+void fillGoalMetrics(GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
+                     double sim_time, double wall_time) {
+  r.driven_length = tally.driven;
+  r.collisions = tally.collisions;
+  r.hidden_rock_contacts = static_cast<int>(std::count_if(tally.collisions.begin(), tally.collisions.end(),
+                                                          [](const CollisionEvent& c) { return c.hidden; }));
+  r.false_clears = static_cast<int>(tally.false_clear_cells.size());
+  if (std::isfinite(tally.min_clearance)) r.min_clearance = tally.min_clearance;
+  r.planned_length = tally.planned_length;
+  r.segmentation = segmentation.counts();
+  r.sim_time = sim_time;
+  r.time_to_goal = r.sim_time;
+  r.wall_time = wall_time;
+  r.rtf = wall_time > 0 ? r.sim_time / wall_time : 0.0;
+}
+
+}  // namespace ob::runner

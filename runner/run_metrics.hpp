@@ -1,0 +1,78 @@
+#pragma once
+// What a run measures of each goal, against the simulator's ground truth: distance driven,
+// clearance, collisions, the cells the TraversabilityLayer cleared over SOLID objects (false
+// clears) and the segmentation's confusion counts. Ground truth is used here only, never to
+// navigate.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+#include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/msgs/image.hpp"
+#include "pipeline/perception/perception_pipeline.hpp"
+#include "pipeline/perception/segmentation_metrics.hpp"
+#include "runner/results.hpp"
+#include "sim/ground_truth.hpp"
+
+namespace ob::runner {
+
+//! What the run loop measures of one goal.
+struct GoalTally {
+  double driven = 0.0;                                             //!< [m] ground-truth path length
+  double min_clearance = std::numeric_limits<double>::infinity();  //!< [m] footprint to a SOLID object
+  std::vector<CollisionEvent> collisions;
+  std::unordered_set<std::uint64_t> false_clear_cells;  //!< FalseClearCounter's cell keys
+  std::optional<double> planned_length;                 //!< [m] the first successful plan
+};
+
+//! Counts the cells a stack's TraversabilityLayers lowered in its last update that hold a SOLID
+//! object in the ground truth. The truth raster is at half the costmap resolution and a costmap
+//! cell counts when any of its four sub-cells holds an object, so a thin post is not missed.
+class FalseClearCounter {
+ public:
+  FalseClearCounter(const sim::GroundTruth& truth, double costmap_resolution);
+
+  //! Adds to `cells` the costmap cells (keyed by their centre on a world-aligned grid of the
+  //! costmap's resolution) that the stack's enabled TraversabilityLayers lowered in its last update
+  //! and that hold a SOLID object.
+  void count(const costmap::CostmapStack& stack, std::unordered_set<std::uint64_t>& cells) const;
+
+ private:
+  sim::SolidRaster raster_;
+  double res_ = 0.025, ox_ = 0, oy_ = 0;  // [m/cell], [m] world frame
+  unsigned sx_ = 0, sy_ = 0;
+};
+
+//! Segmentation metrics of the frames the pipeline handed on: the predicted classes against the
+//! ground-truth labels of the same RGB stamp.
+class SegmentationTally {
+ public:
+  //! `region_closing_px`: the truth is regionSegClasses() of the labels (the oracle's truth).
+  explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
+  void setRegionClosing(int px) { closing_px_ = px; }
+  //! Keeps the labels of a rendered frame (the newest 64) until the pipeline hands it on.
+  void rememberLabels(const std::shared_ptr<const msgs::Image>& labels);
+  //! Call after spinUntil(); measures the newest handed-on frame when one was added.
+  void update(const perception::PerceptionPipeline& pipeline);
+  SegmentationCounts counts() const;
+  void resetGoal();
+
+ private:
+  std::map<std::int64_t, std::shared_ptr<const msgs::Image>> labels_;  // by stamp [ns]
+  int closing_px_ = 0;
+  std::uint64_t delivered_ = 0;
+  std::uint64_t frames_ = 0;
+  perception::ConfusionMatrix total_;
+};
+
+//! Fills the record's measured fields from a goal's tallies; `sim_time` [s] is the goal's sim
+//! time, `wall_time` [s] what it took.
+void fillGoalMetrics(GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
+                     double sim_time, double wall_time);
+
+}  // namespace ob::runner

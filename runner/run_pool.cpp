@@ -1,0 +1,117 @@
+#include "runner/run_pool.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <stdexcept>
+
+namespace ob::runner {
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+//! SIGINT and SIGTERM set g_stop while it lives; the previous handlers come back after.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+    g_stop = 0;
+  }
+  ~StopOnSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+struct Child {
+  pid_t pid = -1;
+  const RunSpec* spec = nullptr;
+  std::chrono::steady_clock::time_point started;
+};
+
+pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir) {
+  fs::remove_all(run_dir);  // a folder left by a killed run is never trusted
+  fs::create_directories(run_dir);
+  const std::string log = (fs::path(run_dir) / "log.txt").string();
+  const std::string seed = std::to_string(spec.seed);
+  std::vector<std::string> args = {o.self_exe, "run",       spec.scenario_path, "--seed",
+                                   seed,       "--variant", spec.variant,       "--out",
+                                   run_dir,    "--run-id",  spec.id()};
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the suite
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(o.self_exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
+             const std::function<void(const FinishedRun&)>& on_finished) {
+  const StopOnSignals signals;
+  const fs::path runs = fs::path(o.out_dir) / "runs";
+  std::vector<Child> running;
+  std::size_t next = 0;
+  const int jobs = std::max(1, o.jobs);
+  while ((next < pending.size() && !g_stop) || !running.empty()) {
+    while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const RunSpec& spec = pending[next++];
+      Child c;
+      c.spec = &spec;
+      c.started = std::chrono::steady_clock::now();
+      c.pid = launchRun(o, spec, (runs / spec.id()).string());
+      running.push_back(c);
+    }
+    if (g_stop) {
+      for (const auto& c : running) ::kill(c.pid, SIGTERM);
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
+    if (it == running.end()) continue;
+    const Child c = *it;
+    running.erase(it);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
+    if (g_stop) continue;  // stopped by us: not reported, --resume reruns it
+    on_finished({c.spec, status, secs});
+  }
+  return g_stop != 0;
+}
+
+}  // namespace ob::runner

@@ -1,0 +1,112 @@
+#pragma once
+// Where the simulator meets the production code, as a robot's drivers and ROS topics would
+// connect them: the Husky as the navigator's robot, the costmap stacks as its costmaps, the
+// pipeline's output fanned out to both stacks, and the camera's frames into the pipeline.
+//
+// Localisation is perfect (docs/runner.md): the robot's pose is the ground truth and map ≡ odom.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/msgs/geometry.hpp"
+#include "pipeline/perception/frame_sync.hpp"
+#include "pipeline/perception/perception_pipeline.hpp"
+#include "planner/nav_interfaces.hpp"
+#include "sim/camera.hpp"
+
+namespace ob::sim {
+class Simulator;
+}
+
+namespace ob::runner {
+
+class SegmentationTally;
+
+//! The simulated Husky as the navigator sees it: ground-truth pose (perfect localisation), the
+//! simulator's body velocity, commands held until the next one.
+class SimRobot : public planner::RobotInterface {
+ public:
+  explicit SimRobot(sim::Simulator& sim) : sim_(sim) {}
+  msgs::Pose2D pose() const override;
+  msgs::Twist velocity() const override;
+  void command(const msgs::Twist& cmd) override;
+
+ private:
+  sim::Simulator& sim_;
+};
+
+//! A CostmapStack as the navigator's costmap (Costmap2DROS: the grid, clear_entirely, the
+//! footprint, track_unknown_space).
+class NavCostmap : public planner::CostmapInterface {
+ public:
+  explicit NavCostmap(costmap::CostmapStack& stack) : stack_(stack) {}
+  const costmap::Costmap2D& costmap() const override { return stack_.getCostmap(); }
+  void clearEntirely() override { stack_.resetLayers(); }
+  costmap::Footprint footprint() const override { return stack_.getRobotFootprint(); }
+  bool isTrackingUnknown() const override { return stack_.config().track_unknown_space; }
+
+ private:
+  costmap::CostmapStack& stack_;
+};
+
+//! Hands the pipeline's output to every stack, as two ROS subscribers of the same topics would
+//! get it; each stack keeps what its layers subscribe to. The pipeline publishes in its global
+//! frame (odom); with perfect localisation map ≡ odom, so the frame is relabelled for a stack
+//! whose global frame is another. The stacks must outlive the fan-out.
+class CostmapFanOut : public perception::CostmapSink {
+ public:
+  explicit CostmapFanOut(std::vector<costmap::CostmapStack*> stacks) : stacks_(std::move(stacks)) {}
+  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+                     const msgs::Point& origin) override;
+  void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+                    const msgs::TransformStamped& laser_in_global) override;
+
+ private:
+  std::vector<costmap::CostmapStack*> stacks_;
+};
+
+//! The camera's frames into the pipeline, through a FrameSync of the pipeline's own parameters.
+//! Frames the simulator delivered without pixels (its lazy camera) go into the sync as headers
+//! and are rendered only when a set of them comes out, so 2 frames of 10 a second are rendered,
+//! not 10; sync and gate look at stamps only, so the pipeline sees what an eager camera gives.
+class CameraFeed {
+ public:
+  //! `tally` gets the labels of every frame that is rendered (the segmentation's ground truth).
+  CameraFeed(sim::Simulator& sim, perception::PerceptionPipeline& pipeline, SegmentationTally& tally);
+
+  //! One frame of the simulator (its camera info to the pipeline, its images to the sync).
+  void add(sim::CameraFrame frame);
+  //! The sync's counters (the pipeline's own sync sees no frame).
+  std::uint64_t syncedSets() const { return sync_.syncedSets(); }
+  std::uint64_t skippedByRate() const { return sync_.skippedByRate(); }
+
+ private:
+  //! A frame delivered without pixels, waiting for the sync. Its images are looked up by their
+  //! own stamps — the sync may pair the RGB of one frame with the depth of another after a drop —
+  //! and moved out once used (the sync uses each message once).
+  struct Unrendered {
+    sim::CameraFrame frame;
+    msgs::Time rgb_stamp, depth_stamp;
+  };
+  static constexpr std::size_t kUnrenderedKept = 64;  // frames waiting for the sync (~6 s at 10 Hz)
+
+  void onSynced(const perception::ImageConstPtr& rgb, const perception::ImageConstPtr& depth,
+                const perception::ImageConstPtr& labels);
+  Unrendered& renderedWith(msgs::Time stamp, bool is_depth);
+
+  sim::Simulator& sim_;
+  perception::PerceptionPipeline& pipeline_;
+  SegmentationTally& tally_;
+  perception::FrameSync sync_;
+  std::deque<Unrendered> unrendered_;
+};
+
+//! A planar pose as a 3-D one (z = 0, yaw only).
+msgs::Pose pose3(const msgs::Pose2D& p);
+
+}  // namespace ob::runner
