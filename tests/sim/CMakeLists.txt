@@ -14,6 +14,7 @@ if(OB_BUILD_TESTS)
       dataset_test.cpp
       camera_model_test.cpp
       lazy_camera_test.cpp
+      simulator_test.cpp
       lsan_suppressions.cpp
     LIBS ob_sim
     LABELS sim)
