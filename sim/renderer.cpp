@@ -305,29 +305,23 @@ struct Renderer::Impl {
     if (!OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 16, 16))
       throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
   }
+  void buildGeometry(const Scene& scene, std::vector<GlVertex>& vertices,
+                     std::vector<std::uint32_t>& indices);
+  void uploadGeometry(const std::vector<GlVertex>& vertices, const std::vector<std::uint32_t>& indices);
+  void createMainFramebuffer(int w, int h);
+  void renderShadowMap(const Eigen::Vector3d& to_sun, int shadow_map_size, GLsizei index_count);
+  void bakeGroundLightmap(const Scene& scene, const SunConfig& sun, const Eigen::Vector3d& to_sun,
+                          GLuint bake_prog);
+  void setStaticUniforms(const Scene& scene, const SunConfig& sun, const Eigen::Vector3d& to_sun);
 };
 
-Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
-    : impl_(std::make_unique<Impl>()), settings_(settings) {
-  // llvmpipe reads LP_NUM_THREADS when its screen is created (first context of the process).
-  setenv("LP_NUM_THREADS", std::to_string(settings.threads).c_str(), /*overwrite=*/0);
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         0,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!impl_->ctx) throw std::runtime_error("renderer: OSMesaCreateContextAttribs (GL 3.3 core) failed");
-  impl_->makeCurrent();
-  Impl& g = *impl_;
+// The constructor's steps, in the order it runs them (each leaves the context current).
 
-  // --- Geometry: every object's triangles, binned into ground tiles for frustum culling.
+//! Every object's triangles, binned into ground tiles (kChunkSize) per pass for frustum culling:
+//! one vertex/index array with a Chunk per bin.
+void Renderer::Impl::buildGeometry(const Scene& scene, std::vector<GlVertex>& vertices,
+                                   std::vector<std::uint32_t>& indices) {
+  Impl& g = *this;
   using Key = std::tuple<long, long, int>;  // tile x, tile y, Pass
   std::map<Key, std::pair<std::vector<GlVertex>, std::vector<std::uint32_t>>> bins;
   for (const SceneObject& o : scene.objects()) {
@@ -373,8 +367,6 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       }
     }
   }
-  std::vector<GlVertex> vertices;
-  std::vector<std::uint32_t> indices;
   for (auto& [key, bin] : bins) {
     Chunk c;
     c.pass = static_cast<Pass>(std::get<2>(key));
@@ -392,7 +384,12 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     for (std::uint32_t i : bin.second) indices.push_back(base + i);
     g.chunks.push_back(c);
   }
+}
 
+//! The vertex and index buffers and their attribute layout (GlVertex).
+void Renderer::Impl::uploadGeometry(const std::vector<GlVertex>& vertices,
+                                    const std::vector<std::uint32_t>& indices) {
+  Impl& g = *this;
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
   glGenBuffers(1, &g.vbo);
@@ -416,14 +413,11 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
                          reinterpret_cast<void*>(offsetof(GlVertex, id)));
   checkGl("vertex buffers");
+}
 
-  g.object_prog = link(kObjectVs, kObjectFs);
-  g.ground_prog = link(kGroundVs, kGroundFs);
-  g.shadow_prog = link(kShadowVs, kShadowFs);
-  const GLuint bake_prog = link(kBakeVs, kBakeFs);
-
-  // --- Main framebuffer: colour (RGBA8), depth [m] (R32F), id (R32UI), z-buffer.
-  const int w = settings.intrinsics.width, h = settings.intrinsics.height;
+//! The main framebuffer of `w` × `h` px: colour (RGBA8), depth [m] (R32F), id (R32UI), z-buffer.
+void Renderer::Impl::createMainFramebuffer(int w, int h) {
+  Impl& g = *this;
   glGenFramebuffers(1, &g.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   auto attach = [&](GLuint& rb, GLenum format, GLenum attachment) {
@@ -440,11 +434,13 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glDrawBuffers(3, bufs);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("renderer: main framebuffer incomplete");
+}
 
-  // --- Shadow map: orthographic from the sun over the whole scene, rendered once.
-  const SunConfig& sun = settings.sun;
-  const Eigen::Vector3d to_sun(std::cos(sun.elevation) * std::cos(sun.azimuth),
-                               std::cos(sun.elevation) * std::sin(sun.azimuth), std::sin(sun.elevation));
+//! The shadow map: orthographic from the sun (direction `to_sun`) over the whole scene, rendered
+//! once into a `shadow_map_size`² depth texture; sets light_vp and shadow_bias.
+void Renderer::Impl::renderShadowMap(const Eigen::Vector3d& to_sun, int shadow_map_size,
+                                     GLsizei index_count) {
+  Impl& g = *this;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
   Eigen::Vector3f hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
   for (const Chunk& c : g.chunks) {
@@ -476,7 +472,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   g.light_vp = ortho * light_view;
   g.shadow_bias = 0.02F / (far - near);  // 2 cm along the light direction
 
-  const int s = settings.shadow_map_size;
+  const int s = shadow_map_size;
   glGenTextures(1, &g.shadow_tex);
   glBindTexture(GL_TEXTURE_2D, g.shadow_tex);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, s, s, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
@@ -502,11 +498,16 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glUseProgram(g.shadow_prog);
   glUniformMatrix4fv(glGetUniformLocation(g.shadow_prog, "u_light_view_proj"), 1, GL_FALSE,
                      g.light_vp.data());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
   checkGl("shadow pass");
+}
 
-  // --- Ground light map: the ground drawn top-down into a texture, a few cm per texel.
+//! The ground light map: the ground drawn top-down into a texture, a few cm per texel, lit by
+//! the sun with the shadow map (the bake program is deleted after).
+void Renderer::Impl::bakeGroundLightmap(const Scene& scene, const SunConfig& sun,
+                                        const Eigen::Vector3d& to_sun, GLuint bake_prog) {
+  Impl& g = *this;
   const GroundPlane& gp = scene.ground();
   const float gx = static_cast<float>(gp.max.x - gp.min.x), gy = static_cast<float>(gp.max.y - gp.min.y);
   const int lw = std::clamp(static_cast<int>(std::ceil(gx / kLightmapTexel)), 16, 4096);
@@ -564,7 +565,15 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glDeleteFramebuffers(1, &bake_fbo);
   glDeleteTextures(1, &noise_tex);
   glDeleteProgram(bake_prog);
+}
 
+//! The uniforms of the object and ground programs that stay the same for every frame.
+void Renderer::Impl::setStaticUniforms(const Scene& scene, const SunConfig& sun,
+                                       const Eigen::Vector3d& to_sun) {
+  Impl& g = *this;
+  const GroundPlane& gp = scene.ground();
+  const float gx = static_cast<float>(gp.max.x - gp.min.x), gy = static_cast<float>(gp.max.y - gp.min.y);
+  const Eigen::Vector3f sun_dir = to_sun.cast<float>();
   glUseProgram(g.object_prog);
   glUniform1i(glGetUniformLocation(g.object_prog, "u_shadow"), 0);
   glUniformMatrix4fv(glGetUniformLocation(g.object_prog, "u_light_view_proj"), 1, GL_FALSE,
@@ -578,6 +587,44 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
               static_cast<float>(gp.min.y));
   glUniform2f(glGetUniformLocation(g.ground_prog, "u_ground_size"), gx, gy);
   checkGl("uniforms");
+}
+
+Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
+    : impl_(std::make_unique<Impl>()), settings_(settings) {
+  // llvmpipe reads LP_NUM_THREADS when its screen is created (first context of the process).
+  setenv("LP_NUM_THREADS", std::to_string(settings.threads).c_str(), /*overwrite=*/0);
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->ctx) throw std::runtime_error("renderer: OSMesaCreateContextAttribs (GL 3.3 core) failed");
+  impl_->makeCurrent();
+  Impl& g = *impl_;
+
+  std::vector<GlVertex> vertices;
+  std::vector<std::uint32_t> indices;
+  g.buildGeometry(scene, vertices, indices);
+  g.uploadGeometry(vertices, indices);
+  g.object_prog = link(kObjectVs, kObjectFs);
+  g.ground_prog = link(kGroundVs, kGroundFs);
+  g.shadow_prog = link(kShadowVs, kShadowFs);
+  const GLuint bake_prog = link(kBakeVs, kBakeFs);
+
+  g.createMainFramebuffer(settings.intrinsics.width, settings.intrinsics.height);
+  const SunConfig& sun = settings.sun;
+  const Eigen::Vector3d to_sun(std::cos(sun.elevation) * std::cos(sun.azimuth),
+                               std::cos(sun.elevation) * std::sin(sun.azimuth), std::sin(sun.elevation));
+  g.renderShadowMap(to_sun, settings.shadow_map_size, static_cast<GLsizei>(indices.size()));
+  g.bakeGroundLightmap(scene, sun, to_sun, bake_prog);
+  g.setStaticUniforms(scene, sun, to_sun);
 }
 
 Renderer::~Renderer() {
