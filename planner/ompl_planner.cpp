@@ -297,6 +297,100 @@ void OmplPlanner::validateBudget(const PlanBudget& budget) const {
   }
 }
 
+namespace {
+
+//! The state space (R² or SE(2)) over the costmap's extent, with the costmap as validity checker,
+//! motions checked every costmap cell.
+ob_::SpaceInformationPtr makeSpaceInformation(const costmap::Costmap2D& costmap,
+                                              const OmplPlannerConfig& config, bool se2) {
+  ob_::StateSpacePtr space;
+  ob_::RealVectorBounds bounds(2);
+  bounds.setLow(0, costmap.getOriginX());
+  bounds.setLow(1, costmap.getOriginY());
+  bounds.setHigh(0, costmap.getOriginX() + costmap.getSizeInCellsX() * costmap.getResolution());
+  bounds.setHigh(1, costmap.getOriginY() + costmap.getSizeInCellsY() * costmap.getResolution());
+  if (se2) {
+    auto s = std::make_shared<ob_::SE2StateSpace>();
+    s->setBounds(bounds);
+    space = s;
+  } else {
+    auto s = std::make_shared<ob_::RealVectorStateSpace>(2);
+    s->setBounds(bounds);
+    space = s;
+  }
+  auto si = std::make_shared<ob_::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<CostmapValidityChecker>(si, costmap, config, se2));
+  // Motions are checked every costmap cell: the resolution as a fraction of the space's extent.
+  si->setStateValidityCheckingResolution(std::min(1.0, costmap.getResolution() / space->getMaximumExtent()));
+  si->setup();
+  return si;
+}
+
+//! The configured OMPL planner, and in `iterations` how to read its iteration count (tree
+//! iterations for RRT*/BIT*, roadmap milestones for the PRMs).
+ob_::PlannerPtr makeOmplPlanner(const ob_::SpaceInformationPtr& si, const OmplPlannerConfig& config,
+                                std::function<long()>& iterations) {
+  if (config.planner == "rrtstar" || config.planner == "informed_rrtstar") {
+    std::shared_ptr<og::RRTstar> p;
+    if (config.planner == "rrtstar") {
+      p = std::make_shared<og::RRTstar>(si);
+    } else {
+      p = std::make_shared<og::InformedRRTstar>(si);
+    }
+    if (config.range > 0.0) p->setRange(config.range);
+    iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
+    return p;
+  }
+  if (config.planner == "bitstar") {
+    auto p = std::make_shared<og::BITstar>(si, "kBITstar");  // 1.5.2 default: k-nearest BIT*
+    iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
+    return p;
+  }
+  if (config.planner == "lazyprmstar") {
+    auto p = std::make_shared<og::LazyPRMstar>(si);
+    iterations = [raw = p.get()] { return static_cast<long>(raw->milestoneCount()); };
+    return p;
+  }
+  auto p = std::make_shared<og::PRMstar>(si);
+  // Only read after solve() returned: PRM's second thread is gone by then.
+  iterations = [raw = p.get()] { return static_cast<long>(raw->milestoneCount()); };
+  return p;
+}
+
+//! When solve() ends: the request's budget where given, else the configured mode; with
+//! stop_on_first_solution also at the first solution (`found_solution`, set by the callback).
+ob_::PlannerTerminationCondition terminationOf(const PlanBudget& budget, const OmplPlannerConfig& config,
+                                               const std::function<long()>& iterations,
+                                               const ob_::ProblemDefinitionPtr& pdef,
+                                               const std::shared_ptr<bool>& found_solution) {
+  std::optional<long> max_iterations = budget.max_iterations;
+  std::optional<double> max_time = budget.max_planning_time;
+  if (!max_iterations && !max_time) {
+    if (config.termination == OmplTermination::kIterations) {
+      max_iterations = config.max_iterations;
+    } else {
+      max_time = config.max_planning_time;
+    }
+  }
+  // validateBudget() and validate() leave at least one limit, each > 0: the request ends.
+  ob_::PlannerTerminationCondition ptc = ob_::plannerNonTerminatingCondition();
+  if (max_iterations) {
+    const long n = *max_iterations;
+    ptc = ob_::PlannerTerminationCondition([iterations, n] { return iterations() >= n; });
+  }
+  if (max_time) {
+    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::timedPlannerTerminationCondition(*max_time));
+  }
+  if (config.stop_on_first_solution) {
+    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::PlannerTerminationCondition([pdef, found_solution] {
+                                               return *found_solution || pdef->hasExactSolution();
+                                             }));
+  }
+  return ptc;
+}
+
+}  // namespace
+
 PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
                              const msgs::Pose2D& goal, const PlanBudget& budget) {
   validateBudget(budget);
@@ -319,26 +413,8 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   ompl::RNG::setSeed(omplSeed(config_.seed));
 
   const bool se2 = config_.state_space == "se2";
-  ob_::StateSpacePtr space;
-  ob_::RealVectorBounds bounds(2);
-  bounds.setLow(0, costmap.getOriginX());
-  bounds.setLow(1, costmap.getOriginY());
-  bounds.setHigh(0, costmap.getOriginX() + costmap.getSizeInCellsX() * costmap.getResolution());
-  bounds.setHigh(1, costmap.getOriginY() + costmap.getSizeInCellsY() * costmap.getResolution());
-  if (se2) {
-    auto s = std::make_shared<ob_::SE2StateSpace>();
-    s->setBounds(bounds);
-    space = s;
-  } else {
-    auto s = std::make_shared<ob_::RealVectorStateSpace>(2);
-    s->setBounds(bounds);
-    space = s;
-  }
-  auto si = std::make_shared<ob_::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<CostmapValidityChecker>(si, costmap, config_, se2));
-  // Motions are checked every costmap cell: the resolution as a fraction of the space's extent.
-  si->setStateValidityCheckingResolution(std::min(1.0, costmap.getResolution() / space->getMaximumExtent()));
-  si->setup();
+  const ob_::SpaceInformationPtr si = makeSpaceInformation(costmap, config_, se2);
+  const ob_::StateSpacePtr& space = si->getStateSpace();
 
   ob_::ScopedState<> s_start(space), s_goal(space);
   if (se2) {
@@ -379,59 +455,13 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
     }
   });
 
-  ob_::PlannerPtr planner;
   std::function<long()> iterations = [] { return 0L; };
-  if (config_.planner == "rrtstar" || config_.planner == "informed_rrtstar") {
-    std::shared_ptr<og::RRTstar> p;
-    if (config_.planner == "rrtstar") {
-      p = std::make_shared<og::RRTstar>(si);
-    } else {
-      p = std::make_shared<og::InformedRRTstar>(si);
-    }
-    if (config_.range > 0.0) p->setRange(config_.range);
-    iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
-    planner = p;
-  } else if (config_.planner == "bitstar") {
-    auto p = std::make_shared<og::BITstar>(si, "kBITstar");  // 1.5.2 default: k-nearest BIT*
-    iterations = [raw = p.get()] { return static_cast<long>(raw->numIterations()); };
-    planner = p;
-  } else if (config_.planner == "lazyprmstar") {
-    auto p = std::make_shared<og::LazyPRMstar>(si);
-    iterations = [raw = p.get()] { return static_cast<long>(raw->milestoneCount()); };
-    planner = p;
-  } else {
-    auto p = std::make_shared<og::PRMstar>(si);
-    // Only read after solve() returned: PRM's second thread is gone by then.
-    iterations = [raw = p.get()] { return static_cast<long>(raw->milestoneCount()); };
-    planner = p;
-  }
+  const ob_::PlannerPtr planner = makeOmplPlanner(si, config_, iterations);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  // Termination: the request's budget where given, else the configured mode.
-  std::optional<long> max_iterations = budget.max_iterations;
-  std::optional<double> max_time = budget.max_planning_time;
-  if (!max_iterations && !max_time) {
-    if (config_.termination == OmplTermination::kIterations) {
-      max_iterations = config_.max_iterations;
-    } else {
-      max_time = config_.max_planning_time;
-    }
-  }
-  // validateBudget() and validate() leave at least one limit, each > 0: the request ends.
-  ob_::PlannerTerminationCondition ptc = ob_::plannerNonTerminatingCondition();
-  if (max_iterations) {
-    const long n = *max_iterations;
-    ptc = ob_::PlannerTerminationCondition([iterations, n] { return iterations() >= n; });
-  }
-  if (max_time) {
-    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::timedPlannerTerminationCondition(*max_time));
-  }
-  if (config_.stop_on_first_solution) {
-    ptc = ob_::plannerOrTerminationCondition(ptc, ob_::PlannerTerminationCondition([pdef, found_solution] {
-                                               return *found_solution || pdef->hasExactSolution();
-                                             }));
-  }
+  const ob_::PlannerTerminationCondition ptc =
+      terminationOf(budget, config_, iterations, pdef, found_solution);
 
   const ob_::PlannerStatus status = planner->solve(ptc);
   // OMPL 1.5.2's LazyPRM frees its roadmap's states in clear(), not in its destructor: clear every
