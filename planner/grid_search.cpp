@@ -115,6 +115,9 @@ GridSearch::QueueEntry GridSearch::heapPop() {
   return top;
 }
 
+// One function on purpose (~170 lines): like Smac's AStarAlgorithm::createPath it is the search
+// loop with its start/goal checks, tolerance bookkeeping and back-tracking in one place, and the
+// loop is the planner's hot path, where the locals stay in registers.
 GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap::MapLocation start,
                                     costmap::MapLocation goal, const GridSearchParams& params) {
   using Clock = std::chrono::steady_clock;
