@@ -3,7 +3,7 @@ project(orchard-bench VERSION 0.1.0 LANGUAGES C CXX)
 
 # orchard-bench: a simulation-backed benchmark for Nav2-style costmaps in orchards.
 # Folders are the architecture (see README.md): common/ <- pipeline/ <- planner/ <- runner/,
-# sim/ uses pipeline/msgs only. tests/arch enforces the include direction.
+# sim/ uses msgs/ only. tests/arch enforces the include direction.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,6 +41,7 @@ find_package(PkgConfig REQUIRED)
 ob_version_header()
 
 add_subdirectory(common)
+add_subdirectory(msgs)
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(planner)

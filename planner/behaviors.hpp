@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
 #include "planner/nav_interfaces.hpp"
 
 namespace ob::planner {

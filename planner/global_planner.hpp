@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "msgs/geometry.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
-#include "pipeline/msgs/geometry.hpp"
 #include "planner/path.hpp"
 
 namespace ob::planner {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::planner {
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
 #include "planner/global_planner.hpp"
 
 namespace ob::planner {

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "msgs/geometry.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
-#include "pipeline/msgs/geometry.hpp"
 
 namespace ob::planner {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 
 namespace ob::planner {
 

@@ -2,8 +2,8 @@
 
 #include <vector>
 
+#include "msgs/geometry.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
-#include "pipeline/msgs/geometry.hpp"
 
 namespace ob::planner {
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "common/yaml_params.hpp"
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "planner/nav_interfaces.hpp"
 #include "planner/path.hpp"
 

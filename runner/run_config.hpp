@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "runner/scenario.hpp"
 #include "sim/scenario_sections.hpp"
 

@@ -1,5 +1,5 @@
 # ob_sim: the orchard world (Bullet), its rendering (OSMesa) and synthetic sensors. Uses
-# pipeline/msgs only (header-only value types), so it links nothing from ob_pipeline.
+# msgs/ only (the value types), so it links nothing from ob_pipeline.
 #
 # Bullet: Debian ships a float build (libLinearMath.so, BulletConfig.cmake) and a float64 build
 # (libLinearMath-float64.so, BulletConfig-float64.cmake, which needs -DBT_USE_DOUBLE_PRECISION).
@@ -35,6 +35,6 @@ ob_add_library(ob_sim
     top_down_map.cpp
     vegetation_model.cpp
     world_config.cpp
-  PUBLIC_LIBS ob_common Eigen3::Eigen
+  PUBLIC_LIBS ob_msgs ob_common Eigen3::Eigen
   PRIVATE_LIBS ${BULLET_LIBRARIES} PkgConfig::OSMESA ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_include_directories(ob_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/image.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/image.hpp"
 #include "sim/camera_model.hpp"
 #include "sim/renderer.hpp"
 

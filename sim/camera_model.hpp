@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 #include "sim/sensor_config.hpp"
 
 namespace ob::sim {

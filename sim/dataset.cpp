@@ -8,7 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 #include "sim/sensor_io.hpp"
 
 namespace ob::sim {

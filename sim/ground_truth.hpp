@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "sim/polygon.hpp"
 #include "sim/scene.hpp"
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "common/random.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/sensor_config.hpp"
 #include "sim/vegetation_model.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/random.hpp"
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/scene.hpp"
 #include "sim/world_config.hpp"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/labels.hpp"
 #include "sim/mesh.hpp"
 #include "sim/world_config.hpp"
 

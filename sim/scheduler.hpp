@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "common/random.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 #include "sim/sensor_config.hpp"
 
 namespace ob::sim {

@@ -11,7 +11,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 
 namespace ob::sim {
 namespace {

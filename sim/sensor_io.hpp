@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/image.hpp"
+#include "msgs/laser_scan.hpp"
 
 namespace ob::sim {
 

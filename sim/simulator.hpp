@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
 #include "sim/camera.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/ground_truth.hpp"

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 
 namespace ob::sim {
 

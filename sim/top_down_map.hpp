@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/image.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/image.hpp"
 #include "sim/scene.hpp"
 
 namespace ob::sim {

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "sim/sensor_config.hpp"
 
 namespace ob::sim {

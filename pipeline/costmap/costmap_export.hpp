@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <string>
 
+#include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/map_io.hpp"
 #include "pipeline/costmap/occupancy_grid.hpp"
-#include "pipeline/msgs/time.hpp"
 
 namespace ob::costmap {
 

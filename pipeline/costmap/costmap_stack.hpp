@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
+#include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
 #include "pipeline/costmap/layer.hpp"
 #include "pipeline/costmap/layered_costmap.hpp"
 #include "pipeline/costmap/occupancy_grid.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
-#include "pipeline/msgs/time.hpp"
 
 namespace ob::costmap {
 

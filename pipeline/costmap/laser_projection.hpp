@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
 
 namespace ob::costmap {
 

@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
+#include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
 #include "pipeline/costmap/occupancy_grid.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
-#include "pipeline/msgs/time.hpp"
 
 namespace ob::costmap {
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
 #include "pipeline/costmap/layer.hpp"
-#include "pipeline/msgs/time.hpp"
 
 namespace ob::costmap {
 

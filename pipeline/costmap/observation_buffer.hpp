@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/point_cloud.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::costmap {
 

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::costmap {
 

@@ -3,8 +3,8 @@
 #include <optional>
 #include <string>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
 
 namespace ob::costmap {
 

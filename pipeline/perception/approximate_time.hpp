@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 #include "pipeline/perception/sync_entry.hpp"
 
 namespace ob::perception {

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/image.hpp"
+#include "msgs/point_cloud.hpp"
 
 namespace ob::perception {
 

@@ -9,7 +9,7 @@
 #include <map>
 #include <vector>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 #include "pipeline/perception/sync_entry.hpp"
 
 namespace ob::perception {

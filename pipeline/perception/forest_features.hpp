@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 
 namespace ob::perception {
 

@@ -10,7 +10,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/random.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 #include "pipeline/perception/image_cv.hpp"
 
 namespace ob::perception {

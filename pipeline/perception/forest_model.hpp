@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 #include "pipeline/perception/forest_features.hpp"
 
 namespace ob::perception {

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 
 namespace ob::perception {
 

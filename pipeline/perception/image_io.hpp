@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 
 namespace ob::perception {
 

@@ -6,7 +6,7 @@
 
 #include <cstddef>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 
 namespace ob::perception {
 

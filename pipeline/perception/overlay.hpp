@@ -1,6 +1,6 @@
 #pragma once
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 #include "pipeline/perception/segmentation.hpp"
 
 namespace ob::perception {

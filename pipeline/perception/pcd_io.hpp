@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/point_cloud.hpp"
 
 namespace ob::perception {
 

@@ -26,10 +26,10 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/image.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
 #include "pipeline/perception/pose_buffer.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::perception {
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 
 namespace ob::perception {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/labels.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/image.hpp"
+#include "msgs/labels.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::perception {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 #include "pipeline/perception/forest_model.hpp"
 
 namespace ob::perception {

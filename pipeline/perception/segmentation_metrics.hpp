@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/image.hpp"
+#include "msgs/labels.hpp"
 
 namespace ob::perception {
 

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::perception {
 

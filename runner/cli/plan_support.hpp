@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common/yaml_params.hpp"
+#include "msgs/geometry.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
-#include "pipeline/msgs/geometry.hpp"
 #include "planner/global_planner.hpp"
 
 namespace ob::cli {

@@ -4,10 +4,10 @@
 # #include "..." of every C++ file under ROOT, and on every #include <...> that names a project
 # folder (every library has the repository root on its include path, so <sim/world.hpp> compiles):
 #   common/          -> common/
-#   pipeline/msgs/   -> pipeline/msgs/
-#   pipeline/        -> common/, pipeline/
-#   sim/             -> common/, pipeline/msgs/, sim/
-#   planner/         -> common/, pipeline/costmap/, pipeline/msgs/, planner/
+#   msgs/            -> msgs/
+#   pipeline/        -> common/, msgs/, pipeline/
+#   sim/             -> common/, msgs/, sim/
+#   planner/         -> common/, msgs/, pipeline/costmap/, planner/
 #   runner/, apps/, tests/ -> anything
 # and the rule that keeps heavy third-party headers out of shared headers: a .hpp under
 # pipeline/, planner/ or sim/ may not include OpenCV, OMPL, Bullet or GL headers unless it is an
@@ -18,13 +18,14 @@ if(NOT ROOT)
 endif()
 
 set(allowed_common "common/")
-set(allowed_pipeline_msgs "pipeline/msgs/")
-set(allowed_pipeline "common/;pipeline/")
-set(allowed_sim "common/;pipeline/msgs/;sim/")
-set(allowed_planner "common/;pipeline/costmap/;pipeline/msgs/;planner/")
+set(allowed_msgs "msgs/")
+set(allowed_pipeline "common/;msgs/;pipeline/")
+set(allowed_sim "common/;msgs/;sim/")
+set(allowed_planner "common/;msgs/;pipeline/costmap/;planner/")
 
 file(GLOB_RECURSE files RELATIVE ${ROOT}
      ${ROOT}/common/*.hpp ${ROOT}/common/*.cpp
+     ${ROOT}/msgs/*.hpp ${ROOT}/msgs/*.cpp
      ${ROOT}/pipeline/*.hpp ${ROOT}/pipeline/*.cpp
      ${ROOT}/sim/*.hpp ${ROOT}/sim/*.cpp
      ${ROOT}/planner/*.hpp ${ROOT}/planner/*.cpp)
@@ -45,8 +46,8 @@ function(check_folder f inc allowed shown)
 endfunction()
 
 foreach(f ${files})
-  if(f MATCHES "^pipeline/msgs/")
-    set(allowed ${allowed_pipeline_msgs})
+  if(f MATCHES "^msgs/")
+    set(allowed ${allowed_msgs})
   elseif(f MATCHES "^common/")
     set(allowed ${allowed_common})
   elseif(f MATCHES "^pipeline/")
@@ -62,7 +63,7 @@ foreach(f ${files})
     if(line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
       set(inc ${CMAKE_MATCH_1})
       # Project includes name their folder; a bare "x.hpp" would be resolved relative to the file.
-      if(inc MATCHES "^(common|pipeline|sim|planner|runner|apps|tests)/")
+      if(inc MATCHES "^(common|msgs|pipeline|sim|planner|runner|apps|tests)/")
         check_folder("${f}" "${inc}" "${allowed}" "\"${inc}\"")
       elseif(NOT inc MATCHES "version_info\\.hpp$")
         message("${f}: includes \"${inc}\": name the folder (\"common/...\", \"pipeline/...\")")
@@ -70,7 +71,7 @@ foreach(f ${files})
       endif()
     elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
       set(inc ${CMAKE_MATCH_1})
-      if(inc MATCHES "^(common|pipeline|sim|planner|runner|apps|tests)/")
+      if(inc MATCHES "^(common|msgs|pipeline|sim|planner|runner|apps|tests)/")
         check_folder("${f}" "${inc}" "${allowed}" "<${inc}>")
       endif()
       set(shared_header FALSE)

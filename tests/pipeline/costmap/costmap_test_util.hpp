@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/point_cloud.hpp"
 #include "pipeline/costmap/costmap_layer.hpp"
 #include "pipeline/costmap/layered_costmap.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/laser_scan.hpp"
-#include "pipeline/msgs/point_cloud.hpp"
 #include "tests/support/ascii_costmap.hpp"
 
 namespace ob::test {

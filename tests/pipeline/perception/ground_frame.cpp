@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/labels.hpp"
 #include "pipeline/perception/rigid_transform.hpp"
 
 namespace ob::test {

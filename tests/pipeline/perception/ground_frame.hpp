@@ -6,7 +6,7 @@
 #include <set>
 #include <utility>
 
-#include "pipeline/msgs/geometry.hpp"
+#include "msgs/geometry.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
 
 namespace ob::test {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/image.hpp"
+#include "msgs/labels.hpp"
 
 namespace ob::test {
 

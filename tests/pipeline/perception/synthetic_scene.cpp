@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "common/random.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/labels.hpp"
+#include "msgs/geometry.hpp"
+#include "msgs/labels.hpp"
 
 namespace ob::test {
 namespace {

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/msgs/image.hpp"
+#include "msgs/image.hpp"
 
 namespace ob::test {
 

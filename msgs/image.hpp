@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::msgs {
 

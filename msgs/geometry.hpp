@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::msgs {
 

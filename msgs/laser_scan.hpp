@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "pipeline/msgs/time.hpp"
+#include "msgs/time.hpp"
 
 namespace ob::msgs {
 
