@@ -18,6 +18,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/random.hpp"
+#include "msgs/image_png.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
@@ -26,7 +27,6 @@
 #include "pipeline/perception/segmentation_metrics.hpp"
 #include "planner/navigator.hpp"
 #include "planner/planner_factory.hpp"
-#include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
 #include "sim/top_down_map.hpp"
 
@@ -736,10 +736,10 @@ class Run {
     const msgs::Pose2D pose = sim_.robot().pose();
     msgs::Image top = sim::renderTopDownMap(sim_.scene(), &pose, footprint_, res);
     const auto& b = sim_.groundTruth().bounds();
-    writeFileAtomic((dir / "topdown.png").string(), sim::encodePng(top));  // the report draws on it
+    writeFileAtomic((dir / "topdown.png").string(), msgs::encodePng(top));  // the report draws on it
     if (!driven_.empty()) {
       drawPath(top, driven_, b.min.x, b.max.y, res);
-      writeFileAtomic((dir / "topdown_path.png").string(), sim::encodePng(top));
+      writeFileAtomic((dir / "topdown_path.png").string(), msgs::encodePng(top));
     }
     writeFileAtomic((dir / "topdown.json").string(),
                     geometryJson(b.min.x, b.min.y, res, top.width, top.height, msgs::frames::kMap));

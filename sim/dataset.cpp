@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "msgs/image_png.hpp"
 #include "msgs/labels.hpp"
 #include "sim/sensor_io.hpp"
 
@@ -116,9 +117,9 @@ DatasetSummary writeYoloDataset(Simulator& sim, const std::string& out_dir, cons
     CameraFrame f = sim.captureCamera(pose, stamp, deriveSeed(seed, "dataset.frame." + std::to_string(i)));
     char name[16];
     std::snprintf(name, sizeof(name), "%06d", i);
-    writePng(dir.file("images/" + split + "/" + name + ".png"), f.rgb);
-    writePng(dir.file("masks/" + split + "/" + name + ".png"), f.labels);
-    writePng(dir.file("depth/" + split + "/" + name + ".png"), depthInMillimetres(f.depth));
+    msgs::writePng(dir.file("images/" + split + "/" + name + ".png"), f.rgb);
+    msgs::writePng(dir.file("masks/" + split + "/" + name + ".png"), f.labels);
+    msgs::writePng(dir.file("depth/" + split + "/" + name + ".png"), depthInMillimetres(f.depth));
     const auto rows =
         yoloRows(f.objects, std::vector<std::uint8_t>(f.labels.data.begin(), f.labels.data.end()),
                  static_cast<int>(f.rgb.width), static_cast<int>(f.rgb.height), opt);

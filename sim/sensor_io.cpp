@@ -3,13 +3,9 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <stdexcept>
 
-#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/labels.hpp"
 
@@ -28,69 +24,6 @@ nlohmann::json headerJson(const msgs::Header& h) {
 }
 
 }  // namespace
-
-std::string encodePng(const msgs::Image& im) {
-  const int w = static_cast<int>(im.width), h = static_cast<int>(im.height);
-  cv::Mat mat;
-  if (im.encoding == msgs::encodings::kRgb8 || im.encoding == msgs::encodings::kBgr8) {
-    const cv::Mat src(h, w, CV_8UC3, const_cast<std::uint8_t*>(im.data.data()), im.step);
-    if (im.encoding == msgs::encodings::kRgb8) {
-      mat.create(h, w, CV_8UC3);
-      for (int v = 0; v < h; ++v) {
-        const auto* s = src.ptr<std::uint8_t>(v);
-        auto* d = mat.ptr<std::uint8_t>(v);
-        for (int u = 0; u < w; ++u) {
-          d[3 * u] = s[3 * u + 2];
-          d[3 * u + 1] = s[3 * u + 1];
-          d[3 * u + 2] = s[3 * u];
-        }
-      }
-    } else {
-      mat = src;
-    }
-  } else if (im.encoding == msgs::encodings::kMono8 || im.encoding == msgs::encodings::k8UC1) {
-    mat = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(im.data.data()), im.step);
-  } else if (im.encoding == msgs::encodings::kMono16 || im.encoding == msgs::encodings::k16UC1) {
-    mat = cv::Mat(h, w, CV_16UC1, const_cast<std::uint8_t*>(im.data.data()), im.step);
-  } else {
-    throw std::invalid_argument("encodePng: unsupported encoding " + im.encoding);
-  }
-  std::vector<std::uint8_t> buf;
-  // Fixed compression level: same pixels give the same bytes.
-  if (!cv::imencode(".png", mat, buf, {cv::IMWRITE_PNG_COMPRESSION, 3}))
-    throw std::runtime_error("encodePng: OpenCV could not encode the image");
-  return std::string(buf.begin(), buf.end());
-}
-
-msgs::Image decodePng(const std::string& bytes) {
-  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
-  const cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw std::runtime_error("decodePng: not a PNG");
-  msgs::Image im;
-  if (m.type() == CV_8UC3) {
-    im = msgs::Image::make(static_cast<std::uint32_t>(m.cols), static_cast<std::uint32_t>(m.rows),
-                           msgs::encodings::kRgb8);
-    for (int v = 0; v < m.rows; ++v) {
-      const auto* s = m.ptr<std::uint8_t>(v);
-      auto* d = im.row<std::uint8_t>(static_cast<std::uint32_t>(v));
-      for (int u = 0; u < m.cols; ++u) {
-        d[3 * u] = s[3 * u + 2];
-        d[3 * u + 1] = s[3 * u + 1];
-        d[3 * u + 2] = s[3 * u];
-      }
-    }
-  } else if (m.type() == CV_8UC1 || m.type() == CV_16UC1) {
-    im = msgs::Image::make(static_cast<std::uint32_t>(m.cols), static_cast<std::uint32_t>(m.rows),
-                           m.type() == CV_8UC1 ? msgs::encodings::kMono8 : msgs::encodings::kMono16);
-    for (int v = 0; v < m.rows; ++v)
-      std::memcpy(im.row<std::uint8_t>(static_cast<std::uint32_t>(v)), m.ptr(v), im.step);
-  } else {
-    throw std::runtime_error("decodePng: unsupported PNG type");
-  }
-  return im;
-}
-
-void writePng(const std::string& path, const msgs::Image& image) { writeFileAtomic(path, encodePng(image)); }
 
 msgs::Image colouriseLabels(const msgs::Image& labels) {
   msgs::Image out = msgs::Image::make(labels.width, labels.height, msgs::encodings::kRgb8, labels.header);

@@ -1,6 +1,6 @@
 #pragma once
-// Files the CLI writes: PNG images (8-bit RGB / grey, 16-bit depth), JSON for CameraInfo,
-// LaserScan and poses, and an output folder that appears whole or not at all.
+// Files the CLI writes besides the PNG images (msgs/image_png.hpp): the colourised label image,
+// JSON for CameraInfo, LaserScan and poses, and an output folder that appears whole or not at all.
 
 #include <string>
 
@@ -9,14 +9,6 @@
 #include "msgs/laser_scan.hpp"
 
 namespace ob::sim {
-
-//! PNG bytes of an rgb8, bgr8, mono8/8UC1 or mono16/16UC1 image (16-bit PNGs are big-endian, as
-//! the format says; the image is host order). Throws std::invalid_argument for other encodings.
-std::string encodePng(const msgs::Image& image);
-//! Decodes a PNG into rgb8, mono8 or mono16 (tests, tools).
-msgs::Image decodePng(const std::string& bytes);
-//! encodePng() written atomically to `path`.
-void writePng(const std::string& path, const msgs::Image& image);
 
 //! An 8UC1 label image painted with the display colours of msgs::kLabelTable (rgb8).
 msgs::Image colouriseLabels(const msgs::Image& labels);

@@ -53,18 +53,4 @@ msgs::Image readImage(const std::string& path, ImageKind kind) {
   return {};
 }
 
-void writePng(const std::string& path, const msgs::Image& image) {
-  cv::Mat mat = toCvMat(image);
-  if (image.encoding == msgs::encodings::kRgb8) {
-    cv::Mat bgr;
-    cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
-    mat = bgr;
-  } else if (image.encoding == msgs::encodings::k32FC1) {
-    throw std::invalid_argument("writePng: 32FC1 images have no PNG form");
-  }
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", mat, png)) throw std::runtime_error("writePng: cannot encode " + path);
-  writeFileAtomic(path, std::string(png.begin(), png.end()));
-}
-
 }  // namespace ob::perception

@@ -1,6 +1,7 @@
 #pragma once
-// Image files <-> msgs::Image (PNG through OpenCV's imgcodecs), with the checks a user's dataset
-// needs: a wrong kind of file is a UserError naming the file and what was expected.
+// Image files -> msgs::Image (PNG through OpenCV's imgcodecs), with the checks a user's dataset
+// needs: a wrong kind of file is a UserError naming the file and what was expected. Writing a PNG
+// is msgs/image_png.hpp's.
 
 #include <string>
 
@@ -15,7 +16,5 @@ enum class ImageKind {
 };
 
 msgs::Image readImage(const std::string& path, ImageKind kind);
-//! Writes rgb8/bgr8/8UC1/mono8/16UC1 images as PNG, atomically.
-void writePng(const std::string& path, const msgs::Image& image);
 
 }  // namespace ob::perception

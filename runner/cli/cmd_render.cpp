@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "msgs/image_png.hpp"
 #include "runner/cli/commands.hpp"
 #include "sim/camera_model.hpp"
 #include "sim/scenario_sections.hpp"
@@ -55,15 +56,15 @@ int runRender(const RenderArgs& a) {
     char n[16];
     std::snprintf(n, sizeof(n), "%04d", i);
     const std::string s(n);
-    sim::writePng(dir.file("rgb_" + s + ".png"), f.rgb);
-    sim::writePng(dir.file("depth_" + s + ".png"), sim::depthInMillimetres(f.depth));
-    sim::writePng(dir.file("labels_" + s + ".png"), f.labels);
-    sim::writePng(dir.file("labels_color_" + s + ".png"), sim::colouriseLabels(f.labels));
+    msgs::writePng(dir.file("rgb_" + s + ".png"), f.rgb);
+    msgs::writePng(dir.file("depth_" + s + ".png"), sim::depthInMillimetres(f.depth));
+    msgs::writePng(dir.file("labels_" + s + ".png"), f.labels);
+    msgs::writePng(dir.file("labels_color_" + s + ".png"), sim::colouriseLabels(f.labels));
     writeFileAtomic(dir.file("camera_info_" + s + ".json"), sim::toJson(f.info));
     writeFileAtomic(dir.file("camera_pose_" + s + ".json"), sim::toJson(f.camera_pose));
     writeFileAtomic(dir.file("scan_" + s + ".json"), sim::toJson(scan));
     const std::vector<sim::Vec2> fp = sim.robot().footprint();
-    sim::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
+    msgs::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
   }
   dir.commit();
   std::printf("render: %d frame(s) of %s (seed %llu) in %s\n", a.frames, a.scenario.c_str(),

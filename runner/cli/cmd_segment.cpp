@@ -11,6 +11,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
+#include "msgs/image_png.hpp"
 #include "pipeline/perception/image_io.hpp"
 #include "pipeline/perception/overlay.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
@@ -183,8 +184,11 @@ int runSegment(const SegmentOptions& o) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     total_ms += ms;
-    writePng((staged.dir() / (stem + "_overlay.png")).string(), renderOverlay(rgb, seg));
-    writePng((staged.dir() / (stem + "_classes.png")).string(), seg.classes);
+    // OpenCV's default PNG settings, as segment has always written them.
+    msgs::writePng((staged.dir() / (stem + "_overlay.png")).string(), renderOverlay(rgb, seg),
+                   msgs::PngCompression::kOpenCvDefault);
+    msgs::writePng((staged.dir() / (stem + "_classes.png")).string(), seg.classes,
+                   msgs::PngCompression::kOpenCvDefault);
     nlohmann::json f = {{"image", stem}, {"segment_ms", ms}, {"instances", seg.instances.size()}};
     if (have_truth) {
       ConfusionMatrix cm;

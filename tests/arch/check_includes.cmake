@@ -4,7 +4,7 @@
 # #include "..." of every C++ file under ROOT, and on every #include <...> that names a project
 # folder (every library has the repository root on its include path, so <sim/world.hpp> compiles):
 #   common/          -> common/
-#   msgs/            -> msgs/
+#   msgs/            -> common/, msgs/
 #   pipeline/        -> common/, msgs/, pipeline/
 #   sim/             -> common/, msgs/, sim/
 #   planner/         -> common/, msgs/, pipeline/costmap/, planner/
@@ -18,7 +18,7 @@ if(NOT ROOT)
 endif()
 
 set(allowed_common "common/")
-set(allowed_msgs "msgs/")
+set(allowed_msgs "common/;msgs/")
 set(allowed_pipeline "common/;msgs/;pipeline/")
 set(allowed_sim "common/;msgs/;sim/")
 set(allowed_planner "common/;msgs/;pipeline/costmap/;planner/")

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
-#include "sim/sensor_io.hpp"
+#include "msgs/image_png.hpp"
 #include "tests/sim/test_worlds.hpp"
 
 namespace ob::sim {
@@ -95,8 +95,8 @@ TEST(Dataset, WritesTheUltralyticsLayout) {
   EXPECT_EQ(rows, sum.rows);
   EXPECT_GT(rows, 0U);
   // The depth PNG is 16-bit millimetres, the mask 8-bit label ids.
-  EXPECT_EQ(decodePng(readFile(dir + "/depth/val/000003.png")).encoding, msgs::encodings::kMono16);
-  EXPECT_EQ(decodePng(readFile(dir + "/masks/val/000003.png")).encoding, msgs::encodings::kMono8);
+  EXPECT_EQ(msgs::decodePng(readFile(dir + "/depth/val/000003.png")).encoding, msgs::encodings::kMono16);
+  EXPECT_EQ(msgs::decodePng(readFile(dir + "/masks/val/000003.png")).encoding, msgs::encodings::kMono8);
   // A second run into the same, now non-empty, folder is refused and leaves it alone.
   EXPECT_THROW(writeYoloDataset(sim, dir, opt, 2), UserError);
   EXPECT_TRUE(fs::exists(dir + "/data.yaml"));

@@ -2,6 +2,7 @@
 // independent simulators; a different seed changes them.
 #include <gtest/gtest.h>
 
+#include "msgs/image_png.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
@@ -26,9 +27,9 @@ Bytes runFor(std::uint64_t seed) {
   for (int i = 0; i < 30; ++i) {  // 0.6 s: ~9 camera frames, ~15 scans
     SimOutput out = sim.step(msgs::Duration::fromSeconds(0.02));
     for (const auto& f : out.camera) {
-      b.rgb.push_back(encodePng(f.rgb));
-      b.depth.push_back(encodePng(f.depth));
-      b.labels.push_back(encodePng(f.labels));
+      b.rgb.push_back(msgs::encodePng(f.rgb));
+      b.depth.push_back(msgs::encodePng(f.depth));
+      b.labels.push_back(msgs::encodePng(f.labels));
     }
     for (const auto& s : out.scans) b.scans.push_back(toJson(s));
   }
