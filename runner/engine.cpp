@@ -113,17 +113,6 @@ msgs::Pose pose3(const msgs::Pose2D& p) {
   return out;
 }
 
-perception::SensorMount mountOf(const sim::MountPose& m) {
-  perception::SensorMount s;
-  s.x = m.x;
-  s.y = m.y;
-  s.z = m.z;
-  s.roll = m.roll;
-  s.pitch = m.pitch;
-  s.yaw = m.yaw;
-  return s;
-}
-
 std::string geometryJson(double origin_x, double origin_y, double resolution, unsigned width, unsigned height,
                          const std::string& frame) {
   nlohmann::ordered_json j;
@@ -417,8 +406,8 @@ class Run {
         false_clears_(sim_.groundTruth(), local_.getCostmap().getResolution()) {
     // The sensors' mounting as the robot description (TF) would give it: the simulator's.
     perception::PerceptionConfig pc = perception::PerceptionConfig::fromParams(params_, rc.params_dir);
-    pc.camera_mount = mountOf(rc.sim.sensors.camera.mount);
-    pc.laser_mount = mountOf(rc.sim.sensors.lidar.mount);
+    pc.camera_mount = rc.sim.sensors.camera.mount;
+    pc.laser_mount = rc.sim.sensors.lidar.mount;
     pc.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
     pc.validate();
     segmentation_.setRegionClosing(pc.segmenter.oracle.region_closing_px);

@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-MountPose parseMount(const YamlParams& p, MountPose m) {
+msgs::SensorMount parseMount(const YamlParams& p, msgs::SensorMount m) {
   m.x = p.get("x", m.x);
   m.y = p.get("y", m.y);
   m.z = p.get("z", m.z);

@@ -7,15 +7,9 @@
 #include <string>
 
 #include "common/yaml_params.hpp"
+#include "msgs/sensor_mount.hpp"
 
 namespace ob::sim {
-
-//! A sensor's mount pose on base_link: translation [m] and roll/pitch/yaw [rad] (ZYX, REP 103:
-//! x forward, y left, z up; a positive pitch tilts the sensor's x axis down).
-struct MountPose {
-  double x = 0.0, y = 0.0, z = 0.0;
-  double roll = 0.0, pitch = 0.0, yaw = 0.0;
-};
 
 //! When a sensor samples and when its message arrives, on the sim clock.
 struct SensorTiming {
@@ -36,7 +30,7 @@ struct CameraConfig {
   int width = 640;                   // [px]
   int height = 400;                  // [px]
   double hfov = 1.2566370614359172;  // [rad] horizontal field of view (72°, OAK-D stereo)
-  MountPose mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
+  msgs::SensorMount mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
   SensorTiming timing{15.0, 0.05, 0.001, 0.0};
   double depth_stamp_offset = 0.003;     // [s] depth stamp minus RGB stamp (different sensors)
   double depth_stamp_jitter = 0.001;     // [s] std dev of that offset per frame
@@ -56,7 +50,7 @@ struct CameraConfig {
 
 struct LidarConfig {
   bool enabled = true;
-  MountPose mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};
+  msgs::SensorMount mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};
   SensorTiming timing{25.0, 0.01, 0.0005, 0.0};
   double fov = 4.71238898038469;             // [rad] 270°, centred on the sensor's x axis
   double resolution = 0.008726646259971648;  // [rad] 0.5°: 541 beams
@@ -71,7 +65,7 @@ struct LidarConfig {
 //! A spinning multi-ring LiDAR (Velodyne VLP-16-like defaults).
 struct Lidar3dConfig {
   bool enabled = false;
-  MountPose mount{0.0, 0.0, 0.75, 0.0, 0.0, 0.0};
+  msgs::SensorMount mount{0.0, 0.0, 0.75, 0.0, 0.0, 0.0};
   SensorTiming timing{10.0, 0.05, 0.0005, 0.0};
   int rings = 16;
   double vfov_min = -0.2617993877991494;     // [rad] -15°

@@ -10,7 +10,7 @@
 namespace ob::sim {
 
 //! Pose of a sensor link in base_link from its mount (roll, pitch, yaw applied as ZYX).
-inline Eigen::Isometry3d mountTransform(const MountPose& m) {
+inline Eigen::Isometry3d mountTransform(const msgs::SensorMount& m) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(m.x, m.y, m.z);
   t.linear() = (Eigen::AngleAxisd(m.yaw, Eigen::Vector3d::UnitZ()) *

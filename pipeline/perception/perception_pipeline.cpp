@@ -10,7 +10,7 @@
 namespace ob::perception {
 namespace {
 
-SensorMount readMount(const YamlParams& p, const std::string& key, const SensorMount& fallback) {
+msgs::SensorMount readMount(const YamlParams& p, const std::string& key, const msgs::SensorMount& fallback) {
   if (!p.has(key)) return fallback;
   const std::vector<double> v = p.getList<double>(key, {});
   if (v.size() != 6) p.fail(key, "[x, y, z, roll, pitch, yaw] ([m], [rad]), six numbers");
@@ -23,13 +23,6 @@ std::string normaliseTopic(std::string topic) {
 }
 
 }  // namespace
-
-msgs::Pose SensorMount::pose() const {
-  msgs::Pose p;
-  p.position = {x, y, z};
-  p.orientation = msgs::Quaternion::fromRPY(roll, pitch, yaw);
-  return p;
-}
 
 msgs::Pose PerceptionConfig::cameraOpticalInBase() const {
   msgs::Pose optical_in_link;

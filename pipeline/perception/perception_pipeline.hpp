@@ -30,6 +30,7 @@
 #include "msgs/image.hpp"
 #include "msgs/laser_scan.hpp"
 #include "msgs/point_cloud.hpp"
+#include "msgs/sensor_mount.hpp"
 #include "pipeline/perception/pose_buffer.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
@@ -49,14 +50,6 @@ class CostmapSink {
                              const msgs::Point& sensor_origin_in_global) = 0;
   virtual void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                             const msgs::TransformStamped& laser_in_global) = 0;
-};
-
-//! A sensor's mounting on the robot: the pose of its frame in base_link, as x y z [m] and roll
-//! pitch yaw [rad] (REP 103: x forward, y left, z up).
-struct SensorMount {
-  double x = 0.0, y = 0.0, z = 0.0;           // [m], base_link
-  double roll = 0.0, pitch = 0.0, yaw = 0.0;  // [rad]
-  msgs::Pose pose() const;
 };
 
 //! The `perception: ros__parameters:` section of the params file (docs/perception.md).
@@ -83,10 +76,10 @@ struct PerceptionConfig {
   //! camera_link in base_link [x y z roll pitch yaw]; the optical frame (z forward, x right,
   //! y down) is derived from it, as camera drivers publish it. Defaults: the simulator's Husky
   //! (OAK-D 0.62 m up, pitched down 0.25 rad; LMS111 0.40 m up).
-  SensorMount camera_mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
-  SensorMount laser_mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};  // laser frame in base_link
-  double pose_buffer_length = 10.0;                         // [s] of odometry kept (tf2's default buffer)
-  std::uint32_t transform_queue_size = 5;                   // frames waiting for a pose at their stamp
+  msgs::SensorMount camera_mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
+  msgs::SensorMount laser_mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};  // laser frame in base_link
+  double pose_buffer_length = 10.0;        // [s] of odometry kept (tf2's default buffer)
+  std::uint32_t transform_queue_size = 5;  // frames waiting for a pose at their stamp
 
   //! Reads `perception: ros__parameters:` of a params file; absent keys keep their defaults,
   //! wrong ones are UserErrors `FILE:LINE: KEY: expected ...`. `base_dir` resolves `model`.

@@ -149,7 +149,7 @@ TEST(PerceptionToCostmap, TheProjectParamsClearWhatTheLidarMarksInTheGrass) {
     if (grass_cells) *grass_cells = g.grass_cells;
     // A horizontal scan from the laser mount: returns where the beam meets the patch's front
     // (x = 1.52 m, inside the first row of grass cells), nothing elsewhere.
-    const SensorMount& laser = pipeline->config().laser_mount;
+    const msgs::SensorMount& laser = pipeline->config().laser_mount;
     msgs::LaserScan scan;
     scan.header.stamp = msgs::Time::fromSeconds(1.0);
     scan.header.frame_id = "laser";
