@@ -1,8 +1,5 @@
-# ob_pipeline: the production code a robot would run — costmap (Nav2
-# semantics), perception (sync, segmentation, depth -> cloud). Never includes sim/, planner/ or
-# runner/ (tests/arch checks it). Each subfolder adds its sources with target_sources.
-ob_add_library(ob_pipeline
-  SOURCES costmap/costmap_2d.cpp costmap/footprint.cpp
-  PUBLIC_LIBS ob_msgs ob_common)
+# The production code a robot would run: costmap/ (ob_costmap, Nav2 semantics) and perception/
+# (ob_perception: sync, segmentation, depth -> cloud). Neither includes sim/, planner/ or runner/,
+# nor each other (tests/arch checks it); both use msgs/ and common/.
 add_subdirectory(costmap)
 add_subdirectory(perception)

@@ -18,6 +18,6 @@ ob_add_library(ob_planner
     nav_events.cpp
     navigator.cpp
     planner_benchmark.cpp
-  PUBLIC_LIBS ob_pipeline ob_common
+  PUBLIC_LIBS ob_costmap ob_msgs ob_common
   PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(ob_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,5 +1,5 @@
 # ob_sim: the orchard world (Bullet), its rendering (OSMesa) and synthetic sensors. Uses
-# msgs/ only (the value types), so it links nothing from ob_pipeline.
+# msgs/ only (the value types), so it links neither ob_costmap nor ob_perception.
 #
 # Bullet: Debian ships a float build (libLinearMath.so, BulletConfig.cmake) and a float64 build
 # (libLinearMath-float64.so, BulletConfig-float64.cmake, which needs -DBT_USE_DOUBLE_PRECISION).

@@ -1,30 +1,34 @@
-# Perception: sync (message_filters semantics), pose buffer, segmenters (oracle, forest, YOLOv8-seg
-# ONNX), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and the
-# PerceptionPipeline that feeds the costmap. OpenCV stays PRIVATE: no public header includes it
-# (adapters are named *_cv.hpp and only .cpp files include them).
+# ob_perception: sync (message_filters semantics), pose buffer, segmenters (oracle, forest,
+# YOLOv8-seg ONNX), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and
+# the PerceptionPipeline that feeds a costmap through CostmapSink. OpenCV (with dnn and ml) stays
+# PRIVATE: no public header includes it (adapters are named *_cv.hpp and only .cpp files include
+# them). costmap_stack_sink.hpp (header-only) is the one file here that includes pipeline/costmap;
+# ob_perception does not link ob_costmap, whoever includes that header links both.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 
-target_sources(ob_pipeline PRIVATE
-  approximate_time.cpp
-  depth_cloud.cpp
-  exact_time.cpp
-  forest_features.cpp
-  forest_model.cpp
-  forest_segmenter.cpp
-  image_cv.cpp
-  image_io.cpp
-  masked_depth.cpp
-  onnx_model_info.cpp
-  oracle_segmenter.cpp
-  overlay.cpp
-  pcd_io.cpp
-  perception_pipeline.cpp
-  pose_buffer.cpp
-  segmentation.cpp
-  segmentation_dataset.cpp
-  segmentation_metrics.cpp
-  segmenter_factory.cpp
-  yolo_decode.cpp
-  yolo_segmenter.cpp)
-target_link_libraries(ob_pipeline PRIVATE ${OpenCV_LIBS} spdlog::spdlog)
-target_include_directories(ob_pipeline SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+ob_add_library(ob_perception
+  SOURCES
+    approximate_time.cpp
+    depth_cloud.cpp
+    exact_time.cpp
+    forest_features.cpp
+    forest_model.cpp
+    forest_segmenter.cpp
+    image_cv.cpp
+    image_io.cpp
+    masked_depth.cpp
+    onnx_model_info.cpp
+    oracle_segmenter.cpp
+    overlay.cpp
+    pcd_io.cpp
+    perception_pipeline.cpp
+    pose_buffer.cpp
+    segmentation.cpp
+    segmentation_dataset.cpp
+    segmentation_metrics.cpp
+    segmenter_factory.cpp
+    yolo_decode.cpp
+    yolo_segmenter.cpp
+  PUBLIC_LIBS ob_msgs ob_common
+  PRIVATE_LIBS ${OpenCV_LIBS} spdlog::spdlog)
+target_include_directories(ob_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

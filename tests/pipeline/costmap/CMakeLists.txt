@@ -6,7 +6,7 @@ if(OB_BUILD_TESTS)
             voxel_layer_test.cpp inflation_layer_test.cpp static_layer_test.cpp map_io_test.cpp
             traversability_layer_test.cpp costmap_stack_test.cpp costmap_export_test.cpp scan_file_test.cpp
             grid_shift_test.cpp denoise_layer_test.cpp
-    LIBS ob_pipeline ${OpenCV_LIBS} spdlog::spdlog)
+    LIBS ob_costmap ${OpenCV_LIBS} spdlog::spdlog)
   target_include_directories(costmap_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_compile_definitions(costmap_test PRIVATE OB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
@@ -18,6 +18,6 @@ add_test(NAME cli.costmap
 set_tests_properties(cli.costmap PROPERTIES LABELS "cli" TIMEOUT 120)
 
 if(OB_BUILD_BENCHMARKS)
-  ob_add_benchmark(bench_costmap SOURCES bench_costmap.cpp LIBS ob_pipeline)
+  ob_add_benchmark(bench_costmap SOURCES bench_costmap.cpp LIBS ob_costmap)
   target_compile_definitions(bench_costmap PRIVATE OB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

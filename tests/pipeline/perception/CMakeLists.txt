@@ -4,7 +4,7 @@ if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
   add_library(ob_test_synthetic_scene STATIC synthetic_scene.cpp ground_frame.cpp)
   target_include_directories(ob_test_synthetic_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(ob_test_synthetic_scene SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(ob_test_synthetic_scene PUBLIC ob_pipeline PRIVATE ${OpenCV_LIBS})
+  target_link_libraries(ob_test_synthetic_scene PUBLIC ob_perception PRIVATE ${OpenCV_LIBS})
   ob_set_warnings(ob_test_synthetic_scene)
 endif()
 
@@ -12,12 +12,14 @@ if(OB_BUILD_TESTS)
   ob_add_gtest(perception_test
     SOURCES approximate_time_test.cpp depth_cloud_test.cpp exact_time_test.cpp pcd_io_test.cpp
             pose_buffer_test.cpp
-    LIBS ob_pipeline)
+    LIBS ob_perception)
   # The segmenters train and run models: their own binary, so the fast tests stay fast.
+  # perception_costmap_test feeds costmaps through pipeline/perception/costmap_stack_sink.hpp,
+  # hence ob_costmap (ob_perception does not link it).
   ob_add_gtest(perception_segmenter_test
     SOURCES forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
             perception_costmap_test.cpp perception_pipeline_test.cpp yolo_segmenter_test.cpp
-    LIBS ob_test_synthetic_scene nlohmann_json::nlohmann_json)
+    LIBS ob_test_synthetic_scene ob_costmap nlohmann_json::nlohmann_json)
 endif()
 
 if(OB_BUILD_TESTS)
