@@ -45,6 +45,7 @@ add_subdirectory(msgs)
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(planner)
+add_subdirectory(navigation)
 add_subdirectory(runner)
 add_subdirectory(apps)
 

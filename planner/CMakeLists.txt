@@ -1,5 +1,5 @@
-# ob_planner: global planners (grid A*, OMPL), Regulated Pure Pursuit and the navigator, on a
-# pipeline/costmap Costmap2D. OMPL's headers are used by ompl_planner.cpp only.
+# ob_planner: global planners (grid A* / Dijkstra, OMPL) and the planner benchmark, on a
+# pipeline/costmap Costmap2D. OMPL's headers are used by ompl_planner.cpp only (PRIVATE).
 find_package(ompl REQUIRED)
 
 ob_add_library(ob_planner
@@ -11,13 +11,7 @@ ob_add_library(ob_planner
     footprint_cost.cpp
     ompl_planner.cpp
     planner_factory.cpp
-    nav_interfaces.cpp
-    regulated_pure_pursuit.cpp
-    nav_checkers.cpp
-    behaviors.cpp
-    nav_events.cpp
-    navigator.cpp
     planner_benchmark.cpp
   PUBLIC_LIBS ob_costmap ob_msgs ob_common
-  PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS ${OMPL_LIBRARIES} spdlog::spdlog)
 target_include_directories(ob_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -19,13 +19,13 @@
 #include "common/error.hpp"
 #include "common/random.hpp"
 #include "msgs/image_png.hpp"
+#include "navigation/navigator.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
-#include "planner/navigator.hpp"
 #include "planner/planner_factory.hpp"
 #include "sim/simulator.hpp"
 #include "sim/top_down_map.hpp"
@@ -43,7 +43,7 @@ constexpr const char* kGlobal = "global_costmap";
 
 //! The simulated Husky as the navigator sees it. Localisation is perfect: the pose is the ground
 //! truth, and map ≡ odom (docs/runner.md).
-class SimRobot : public planner::RobotInterface {
+class SimRobot : public navigation::RobotInterface {
  public:
   explicit SimRobot(sim::Simulator& sim) : sim_(sim) {}
   msgs::Pose2D pose() const override { return sim_.robot().pose(); }
@@ -59,7 +59,7 @@ class SimRobot : public planner::RobotInterface {
   sim::Simulator& sim_;
 };
 
-class StackCostmap : public planner::CostmapInterface {
+class StackCostmap : public navigation::CostmapInterface {
  public:
   explicit StackCostmap(CostmapStack& stack) : stack_(stack) {}
   const costmap::Costmap2D& costmap() const override { return stack_.getCostmap(); }
@@ -420,9 +420,9 @@ class Run {
     global_.setMap(solidGrid(sim_.groundTruth(), rc.known_map.resolution, rc.known_map.kinds));
     planner_ = makePlanner(params_);
     planner_->setSeed(deriveSeed(rc.seed, "planner"));
-    planner::NavigatorConfig nc = planner::NavigatorConfig::fromNav2Params(params_);
+    navigation::NavigatorConfig nc = navigation::NavigatorConfig::fromNav2Params(params_);
     nc.max_navigation_time = rc.limits.goal_timeout;
-    navigator_ = std::make_unique<planner::Navigator>(nc, *planner_, robot_, global_if_, local_if_);
+    navigator_ = std::make_unique<navigation::Navigator>(nc, *planner_, robot_, global_if_, local_if_);
     truth_costmap_ = std::make_unique<CostmapStack>(
         makeTruthCostmap(rc, sim_.groundTruth(), global_.getCostmap().getResolution()));
     optimal_planner_ = planner::createPlanner("smac_2d");
@@ -631,9 +631,9 @@ class Run {
     navigator_->setGoal(goal, sim_.now());
     std::size_t events_seen = 0;
     bool first_plan_recorded = false;
-    planner::NavState state = planner::NavState::kNavigating;
+    navigation::NavState state = navigation::NavState::kNavigating;
     sample(tally, goal_index);
-    while (state == planner::NavState::kNavigating) {
+    while (state == navigation::NavState::kNavigating) {
       for (int i = 0; i < control_steps_; ++i) simStep(tally, goal_index);
       updateCostmaps(false, &tally);
       state = navigator_->step(sim_.now());
@@ -642,10 +642,10 @@ class Run {
       const auto& ev = navigator_->events();
       for (; events_seen < ev.size(); ++events_seen) {
         const auto& e = ev[events_seen];
-        nlohmann::ordered_json j = nlohmann::ordered_json::parse(planner::navEventToJson(e));
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(navigation::navEventToJson(e));
         j["goal_index"] = goal_index;
         events_ += j.dump() + "\n";
-        if (e.type == planner::NavEventType::kPlanSucceeded && !first_plan_recorded) {
+        if (e.type == navigation::NavEventType::kPlanSucceeded && !first_plan_recorded) {
           first_plan_recorded = true;
           tally.planned_length = e.value;
           for (const auto& p : navigator_->currentPath().poses) {
@@ -658,13 +658,13 @@ class Run {
     const auto& stats = navigator_->stats();
     r.recoveries = stats.clearing_recoveries + stats.spins + stats.waits + stats.backups;
     r.replans = stats.plans;
-    if (state == planner::NavState::kSucceeded) {
+    if (state == navigation::NavState::kSucceeded) {
       r.outcome = "succeeded";
     } else {
       r.outcome = "aborted";
       const auto reason = navigator_->abortReason();
-      r.abort_reason = std::string(planner::abortReasonName(reason));
-      if (reason == planner::AbortReason::kPlannerFailed) {
+      r.abort_reason = std::string(navigation::abortReasonName(reason));
+      if (reason == navigation::AbortReason::kPlannerFailed) {
         r.abort_reason += std::string(":") + planner::planStatusName(navigator_->lastPlanStatus());
       }
     }
@@ -705,8 +705,8 @@ class Run {
       for (const auto& p : plan.path.poses) plans_ += csvRow({0.0, p.x, p.y});
     } else {
       r.outcome = "aborted";
-      r.abort_reason = std::string(planner::abortReasonName(planner::AbortReason::kPlannerFailed)) + ":" +
-                       planner::planStatusName(plan.status);
+      r.abort_reason = std::string(navigation::abortReasonName(navigation::AbortReason::kPlannerFailed)) +
+                       ":" + planner::planStatusName(plan.status);
     }
     r.replans = 1;
     finish(r, tally, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -764,7 +764,7 @@ class Run {
   FalseClearCounter false_clears_;
   std::unique_ptr<perception::PerceptionPipeline> pipeline_;
   std::unique_ptr<planner::GlobalPlanner> planner_;
-  std::unique_ptr<planner::Navigator> navigator_;
+  std::unique_ptr<navigation::Navigator> navigator_;
   std::unique_ptr<CostmapStack> truth_costmap_;
   std::unique_ptr<planner::GlobalPlanner> optimal_planner_;
   std::vector<sim::Vec2> footprint_;
@@ -789,7 +789,7 @@ void validateScenario(const Scenario& scenario) {
     pc.validate();
     perception::makeSegmenter(pc.segmenter);
     makePlanner(params);
-    planner::NavigatorConfig::fromNav2Params(params);
+    navigation::NavigatorConfig::fromNav2Params(params);
   }
 }
 

@@ -1,10 +1,10 @@
-#include "planner/nav_checkers.hpp"
+#include "navigation/nav_checkers.hpp"
 
 #include <cmath>
 
 #include "planner/path.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 bool SimpleProgressChecker::check(const msgs::Pose2D& pose, msgs::Time now) {
   if (!baseline_set_ ||
@@ -23,7 +23,7 @@ bool SimpleGoalChecker::isGoalReached(const msgs::Pose2D& pose, const msgs::Pose
     if (dx * dx + dy * dy > config_.xy_goal_tolerance * config_.xy_goal_tolerance) return false;
     if (config_.stateful) check_xy_ = false;
   }
-  return std::abs(shortestAngularDistance(pose.theta, goal.theta)) <= config_.yaw_goal_tolerance;
+  return std::abs(planner::shortestAngularDistance(pose.theta, goal.theta)) <= config_.yaw_goal_tolerance;
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,4 +1,4 @@
-#include "planner/regulated_pure_pursuit.hpp"
+#include "navigation/regulated_pure_pursuit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include "common/error.hpp"
 #include "planner/footprint_cost.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
 double distance(const msgs::Pose2D& a, const msgs::Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -15,7 +15,7 @@ double distance(const msgs::Pose2D& a, const msgs::Pose2D& b) { return std::hypo
 msgs::Pose2D toRobotFrame(const msgs::Pose2D& p, const msgs::Pose2D& robot) {
   const double c = std::cos(robot.theta), s = std::sin(robot.theta);
   const double dx = p.x - robot.x, dy = p.y - robot.y;
-  return {c * dx + s * dy, -s * dx + c * dy, normalizeAngle(p.theta - robot.theta)};
+  return {c * dx + s * dy, -s * dx + c * dy, planner::normalizeAngle(p.theta - robot.theta)};
 }
 
 //! Intersection of the segment p1-p2 with the circle of radius r about the origin, p1 inside and
@@ -100,7 +100,7 @@ RegulatedPurePursuit::RegulatedPurePursuit(RegulatedPurePursuitConfig config, do
     config_.use_cost_regulated_linear_velocity_scaling = false;
 }
 
-void RegulatedPurePursuit::setPlan(const Path& path) { global_plan_ = path; }
+void RegulatedPurePursuit::setPlan(const planner::Path& path) { global_plan_ = path; }
 
 ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& pose,
                                                             const msgs::Twist& speed,
@@ -208,7 +208,7 @@ ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& 
     linear_vel = std::min(cost_vel, curvature_vel);
     linear_vel = std::max(linear_vel, config_.regulated_linear_scaling_min_speed);
     // Approach: scale by the remaining distance over the last approach_velocity_scaling_dist.
-    if (pathLength(plan) < config_.approach_velocity_scaling_dist) {
+    if (planner::pathLength(plan) < config_.approach_velocity_scaling_dist) {
       const double scaling =
           std::hypot(plan.back().x, plan.back().y) / config_.approach_velocity_scaling_dist;
       double approach_vel = linear_vel;
@@ -270,9 +270,9 @@ bool RegulatedPurePursuit::inCollision(double x, double y, double theta,
   const costmap::Costmap2D& costmap = local.costmap();
   unsigned int mx = 0, my = 0;
   if (!costmap.worldToMap(x, y, mx, my)) return false;  // beyond the local costmap: unknown, proceed
-  const double cost = footprintCostAtPose(costmap, x, y, theta, local.footprint());
+  const double cost = planner::footprintCostAtPose(costmap, x, y, theta, local.footprint());
   if (cost == costmap::NO_INFORMATION && local.isTrackingUnknown()) return false;
   return cost >= costmap::LETHAL_OBSTACLE;
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

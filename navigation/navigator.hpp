@@ -5,14 +5,14 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
-#include "planner/behaviors.hpp"
+#include "navigation/behaviors.hpp"
+#include "navigation/nav_checkers.hpp"
+#include "navigation/nav_events.hpp"
+#include "navigation/nav_interfaces.hpp"
+#include "navigation/regulated_pure_pursuit.hpp"
 #include "planner/global_planner.hpp"
-#include "planner/nav_checkers.hpp"
-#include "planner/nav_events.hpp"
-#include "planner/nav_interfaces.hpp"
-#include "planner/regulated_pure_pursuit.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! Rates, retries and the plugins' parameters of the default navigate_to_pose behaviour tree
 //! (navigate_to_pose_w_replanning_and_recovery.xml) and of the servers it calls.
@@ -75,7 +75,7 @@ struct NavigatorStats {
 //! calls step(now) at any rate of at least controller_frequency.
 class Navigator {
  public:
-  Navigator(NavigatorConfig config, GlobalPlanner& planner, RobotInterface& robot,
+  Navigator(NavigatorConfig config, planner::GlobalPlanner& planner, RobotInterface& robot,
             CostmapInterface& global_costmap, CostmapInterface& local_costmap);
 
   //! Starts NavigateToPose towards `goal` (global frame); resets counters, log and state.
@@ -86,11 +86,11 @@ class Navigator {
   NavState state() const { return state_; }
   AbortReason abortReason() const { return abort_reason_; }
   //! The planner failure behind an abort with kPlannerFailed (else the last plan's status).
-  PlanStatus lastPlanStatus() const { return last_plan_status_; }
+  planner::PlanStatus lastPlanStatus() const { return last_plan_status_; }
   const std::vector<NavEvent>& events() const { return events_; }
   const NavigatorStats& stats() const { return stats_; }
   //! The path the controller follows now (global frame).
-  const Path& currentPath() const { return path_; }
+  const planner::Path& currentPath() const { return path_; }
   const NavigatorConfig& config() const { return config_; }
 
  private:
@@ -112,7 +112,7 @@ class Navigator {
   void stopRobot();
 
   NavigatorConfig config_;
-  GlobalPlanner& planner_;
+  planner::GlobalPlanner& planner_;
   RobotInterface& robot_;
   CostmapInterface& global_;
   CostmapInterface& local_;
@@ -140,7 +140,7 @@ class Navigator {
   bool follow_active_ = false;
   bool follow_restart_pending_ = false;
   int follow_retries_ = 0;
-  Path path_;
+  planner::Path path_;
   // Outer RecoveryNode and RoundRobin.
   int recovery_count_ = 0;
   int round_robin_index_ = 0;
@@ -149,9 +149,9 @@ class Navigator {
   AbortReason last_failure_ = AbortReason::kNone;
 
   AbortReason abort_reason_ = AbortReason::kNone;
-  PlanStatus last_plan_status_ = PlanStatus::kSuccess;
+  planner::PlanStatus last_plan_status_ = planner::PlanStatus::kSuccess;
   std::vector<NavEvent> events_;
   NavigatorStats stats_;
 };
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -3,7 +3,7 @@
 #include "msgs/geometry.hpp"
 #include "msgs/time.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! nav2_controller::SimpleProgressChecker: the robot must move required_movement_radius from
 //! where it last was "moving enough" within movement_time_allowance.
@@ -46,4 +46,4 @@ class SimpleGoalChecker {
   bool check_xy_ = true;
 };
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

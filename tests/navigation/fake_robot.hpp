@@ -5,12 +5,12 @@
 #include <cmath>
 #include <functional>
 
-#include "planner/nav_interfaces.hpp"
+#include "navigation/nav_interfaces.hpp"
 #include "planner/path.hpp"
 
 namespace ob::test {
 
-class FakeRobot : public planner::RobotInterface {
+class FakeRobot : public navigation::RobotInterface {
  public:
   explicit FakeRobot(msgs::Pose2D pose) : pose_(pose) {}
   msgs::Pose2D pose() const override { return pose_; }
@@ -44,7 +44,7 @@ class FakeRobot : public planner::RobotInterface {
   msgs::Twist cmd_;
 };
 
-class FakeCostmap : public planner::CostmapInterface {
+class FakeCostmap : public navigation::CostmapInterface {
  public:
   FakeCostmap(costmap::Costmap2D map, double robot_radius)
       : map_(std::move(map)), footprint_(costmap::makeFootprintFromRadius(robot_radius)) {}

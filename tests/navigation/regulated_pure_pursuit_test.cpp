@@ -1,25 +1,25 @@
 // Regulated Pure Pursuit on a perfect unicycle: convergence on straight and curved paths, the
 // regulations, rotate-to-heading and the collision look-ahead.
-#include "planner/regulated_pure_pursuit.hpp"
+#include "navigation/regulated_pure_pursuit.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tests/planner/fake_robot.hpp"
+#include "tests/navigation/fake_robot.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
-Path straightPath(double x0, double x1, double y, double step = 0.05) {
-  Path p;
+planner::Path straightPath(double x0, double x1, double y, double step = 0.05) {
+  planner::Path p;
   for (double x = x0; x <= x1 + 1e-9; x += step) p.poses.push_back({x, y, 0.0});
   return p;
 }
 
-Path arcPath(double radius, double angle, double step = 0.05) {
+planner::Path arcPath(double radius, double angle, double step = 0.05) {
   // Counter-clockwise arc from (0, 0) heading +x, centre (0, radius).
-  Path p;
+  planner::Path p;
   const int n = static_cast<int>(radius * angle / step);
   for (int i = 0; i <= n; ++i) {
     const double a = angle * i / n;
@@ -29,7 +29,7 @@ Path arcPath(double radius, double angle, double step = 0.05) {
 }
 
 //! Distance from a point to the polyline [m].
-double crossTrack(const Path& path, double x, double y) {
+double crossTrack(const planner::Path& path, double x, double y) {
   double best = 1e9;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const auto& a = path.poses[i - 1];
@@ -49,7 +49,7 @@ struct FollowRun {
   int steps = 0;
 };
 
-FollowRun follow(const Path& path, msgs::Pose2D start, const test::FakeCostmap& local,
+FollowRun follow(const planner::Path& path, msgs::Pose2D start, const test::FakeCostmap& local,
                  RegulatedPurePursuitConfig c = {}, double settle_from = 0.0) {
   RegulatedPurePursuit rpp(c, 20.0);
   rpp.setPlan(path);
@@ -59,7 +59,7 @@ FollowRun follow(const Path& path, msgs::Pose2D start, const test::FakeCostmap& 
   for (int i = 0; i < 20 * 120; ++i) {
     const auto pose = robot.pose();
     if (std::hypot(pose.x - end.x, pose.y - end.y) < 0.25 &&
-        std::abs(shortestAngularDistance(pose.theta, end.theta)) < 0.25) {
+        std::abs(planner::shortestAngularDistance(pose.theta, end.theta)) < 0.25) {
       run.reached = true;
       break;
     }
@@ -87,7 +87,7 @@ test::FakeCostmap freeLocalCostmap() {
 
 TEST(RegulatedPurePursuit, ConvergesOntoAStraightPathFromAnOffset) {
   const auto local = freeLocalCostmap();
-  const Path path = straightPath(0.0, 6.0, 0.0);
+  const planner::Path path = straightPath(0.0, 6.0, 0.0);
   const FollowRun r = follow(path, {0.0, 0.2, 0.0}, local, {}, 2.0);
   EXPECT_TRUE(r.reached);
   EXPECT_LT(r.max_cross_track, 0.02) << "after the first 2 m";
@@ -97,7 +97,7 @@ TEST(RegulatedPurePursuit, ConvergesOntoAStraightPathFromAnOffset) {
 
 TEST(RegulatedPurePursuit, FollowsACurveWithoutRegulationAboveTheMinRadius) {
   const auto local = freeLocalCostmap();
-  const Path path = arcPath(2.0, M_PI / 2);
+  const planner::Path path = arcPath(2.0, M_PI / 2);
   const FollowRun r = follow(path, {0.0, 0.0, 0.0}, local);
   EXPECT_TRUE(r.reached);
   // Pure pursuit cuts the corner by about L^2 / (8 R) = 0.0225 m with L = 0.6, R = 2.
@@ -107,7 +107,7 @@ TEST(RegulatedPurePursuit, FollowsACurveWithoutRegulationAboveTheMinRadius) {
 
 TEST(RegulatedPurePursuit, CurvatureRegulationSlowsOnATightArc) {
   const auto local = freeLocalCostmap();
-  const Path path = arcPath(0.5, M_PI);
+  const planner::Path path = arcPath(0.5, M_PI);
   const FollowRun r = follow(path, {0.0, 0.0, 0.0}, local);
   EXPECT_TRUE(r.reached);
   // radius ~0.5 < 0.9: v = 0.5 * (1 - 0.4 / 0.9) ~ 0.28, never below the 0.25 floor.
@@ -200,4 +200,4 @@ TEST(RegulatedPurePursuitConfig, ReadsNav2NamesAndRejectsReversing) {
 }
 
 }  // namespace
-}  // namespace ob::planner
+}  // namespace ob::navigation

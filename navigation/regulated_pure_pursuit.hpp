@@ -4,10 +4,10 @@
 
 #include "common/yaml_params.hpp"
 #include "msgs/geometry.hpp"
-#include "planner/nav_interfaces.hpp"
+#include "navigation/nav_interfaces.hpp"
 #include "planner/path.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! nav2_regulated_pure_pursuit_controller parameters, Nav2 (humble) names and defaults.
 struct RegulatedPurePursuitConfig {
@@ -61,8 +61,8 @@ class RegulatedPurePursuit {
   explicit RegulatedPurePursuit(RegulatedPurePursuitConfig config = {}, double controller_frequency = 20.0);
 
   //! The global plan to follow (same frame as the poses given to computeVelocityCommands).
-  void setPlan(const Path& path);
-  const Path& plan() const { return global_plan_; }
+  void setPlan(const planner::Path& path);
+  const planner::Path& plan() const { return global_plan_; }
 
   //! One control step: robot pose (global frame), its body-frame speed, the local costmap, and the
   //! goal checker's xy tolerance [m] (Nav2 reads it from the goal checker).
@@ -78,7 +78,7 @@ class RegulatedPurePursuit {
 
   RegulatedPurePursuitConfig config_;
   double control_duration_;  // [s]
-  Path global_plan_;
+  planner::Path global_plan_;
 };
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,8 +1,8 @@
-#include "planner/navigator.hpp"
+#include "navigation/navigator.hpp"
 
 #include "common/error.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
 constexpr int kRoundRobinChildren = 4;  // clearing, spin, wait, backup
@@ -65,7 +65,7 @@ void NavigatorConfig::validate() const {
   }
 }
 
-Navigator::Navigator(NavigatorConfig config, GlobalPlanner& planner, RobotInterface& robot,
+Navigator::Navigator(NavigatorConfig config, planner::GlobalPlanner& planner, RobotInterface& robot,
                      CostmapInterface& global_costmap, CostmapInterface& local_costmap)
     : config_(config),
       planner_(planner),
@@ -98,7 +98,7 @@ void Navigator::setGoal(const msgs::Pose2D& goal, msgs::Time now) {
   active_behavior_ = nullptr;
   last_failure_ = AbortReason::kNone;
   abort_reason_ = AbortReason::kNone;
-  last_plan_status_ = PlanStatus::kSuccess;
+  last_plan_status_ = planner::PlanStatus::kSuccess;
   events_.clear();
   stats_ = {};
   log(NavEventType::kGoalAccepted, now);
@@ -155,7 +155,7 @@ void Navigator::tick(msgs::Time now) {
 
 void Navigator::computePath(msgs::Time now) {
   plan_retry_pending_ = false;
-  const PlanResult r = planner_.plan(global_.costmap(), robot_.pose(), goal_);
+  const planner::PlanResult r = planner_.plan(global_.costmap(), robot_.pose(), goal_);
   ++stats_.plans;
   last_plan_status_ = r.status;
   if (r.hasPath()) {
@@ -327,4 +327,4 @@ void Navigator::abort(AbortReason reason, msgs::Time now) {
   events_.back().plan_status = last_plan_status_;
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

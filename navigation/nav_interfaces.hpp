@@ -4,7 +4,7 @@
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! What the navigator and the controller need of a robot; the runner implements it with the
 //! simulator's diff-drive (tests with a scripted fake). All poses are in the frame of the
@@ -38,4 +38,4 @@ class CostmapInterface {
   virtual bool isTrackingUnknown() const { return false; }
 };
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,4 +1,4 @@
-#include "planner/behaviors.hpp"
+#include "navigation/behaviors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,12 +6,13 @@
 #include "planner/footprint_cost.hpp"
 #include "planner/path.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
 //! CostmapTopicCollisionChecker::isCollisionFree: the footprint at the pose below LETHAL and on the map.
 bool footprintFree(const CostmapInterface& local, double x, double y, double theta) {
-  return footprintCostAtPose(local.costmap(), x, y, theta, local.footprint()) < costmap::LETHAL_OBSTACLE;
+  return planner::footprintCostAtPose(local.costmap(), x, y, theta, local.footprint()) <
+         costmap::LETHAL_OBSTACLE;
 }
 
 }  // namespace
@@ -104,4 +105,4 @@ BehaviorStatus Wait::update(RobotInterface& robot, const CostmapInterface& local
   return BehaviorStatus::kRunning;
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,6 +1,6 @@
-#include "planner/nav_interfaces.hpp"
+#include "navigation/nav_interfaces.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 double CostmapInterface::inscribedRadius() const {
   double inscribed = 0.0, circumscribed = 0.0;
@@ -14,4 +14,4 @@ double CostmapInterface::circumscribedRadius() const {
   return circumscribed;
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,5 +1,5 @@
 // The navigator's behaviour tree semantics with a scripted fake robot and costmaps.
-#include "planner/navigator.hpp"
+#include "navigation/navigator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 
 #include "planner/grid_planners.hpp"
 #include "planner/ompl_planner.hpp"
-#include "tests/planner/fake_robot.hpp"
+#include "tests/navigation/fake_robot.hpp"
 #include "tests/planner/planner_test_support.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
 using costmap::Costmap2D;
@@ -45,8 +45,8 @@ struct Scenario {
   test::FakeRobot robot{{1.0, 1.5, 0.0}};
   test::FakeCostmap global{corridor(), 0.2};
   test::FakeCostmap local{corridor(), 0.2};
-  SmacPlanner2D planner;
-  GlobalPlanner* other_planner = nullptr;  // used instead of `planner` when set
+  planner::SmacPlanner2D planner;
+  planner::GlobalPlanner* other_planner = nullptr;  // used instead of `planner` when set
   NavigatorConfig config;
   std::unique_ptr<Navigator> nav;
   double t = 0.0;
@@ -84,7 +84,7 @@ TEST(Navigator, ReachesAGoalInAnOpenCorridor) {
   ASSERT_EQ(s.run(goal), NavState::kSucceeded) << s.eventLog();
   const auto pose = s.robot.pose();
   EXPECT_LT(std::hypot(pose.x - goal.x, pose.y - goal.y), 0.25);
-  EXPECT_LT(std::abs(shortestAngularDistance(pose.theta, goal.theta)), 0.25);
+  EXPECT_LT(std::abs(planner::shortestAngularDistance(pose.theta, goal.theta)), 0.25);
   EXPECT_EQ(s.nav->stats().recoveries, 0);
   EXPECT_EQ(s.nav->stats().plan_failures, 0);
   // Replanning at 1 Hz: one plan per second of the ~15 s drive (7 m at <= 0.5 m/s).
@@ -102,7 +102,7 @@ TEST(Navigator, BlockedCorridorAbortsAfterTheRecoverySequence) {
   const NavigatorStats& st = s.nav->stats();
   EXPECT_EQ(s.nav->abortReason(), AbortReason::kPlannerFailed) << s.eventLog();
   if (std::getenv("OB_PRINT_LOG")) std::cout << s.eventLog();  // to read the sequence
-  EXPECT_EQ(s.nav->lastPlanStatus(), PlanStatus::kNoValidPath);
+  EXPECT_EQ(s.nav->lastPlanStatus(), planner::PlanStatus::kNoValidPath);
   // 7 pipeline failures (the 6 retries + the last), each two planning attempts with a global
   // clear between them; 6 recoveries round-robin: clear, spin, wait, backup, clear, spin.
   EXPECT_EQ(st.plans, 14) << s.eventLog();
@@ -139,14 +139,14 @@ TEST(Navigator, OmplPlannerOnABlockedCorridorAborts) {
   Scenario s;
   addCrossWall(s.global.map());
   addCrossWall(s.local.map());
-  OmplPlannerConfig c;
+  planner::OmplPlannerConfig c;
   c.planner = "rrtstar";
   c.max_iterations = 300;
-  OmplPlanner rrtstar(c);
+  planner::OmplPlanner rrtstar(c);
   s.other_planner = &rrtstar;
   ASSERT_EQ(s.run({8.0, 1.5, 0.0}), NavState::kAborted) << s.eventLog();
   EXPECT_EQ(s.nav->abortReason(), AbortReason::kPlannerFailed) << s.eventLog();
-  EXPECT_EQ(s.nav->lastPlanStatus(), PlanStatus::kTimeout);
+  EXPECT_EQ(s.nav->lastPlanStatus(), planner::PlanStatus::kTimeout);
   EXPECT_EQ(s.count(NavEventType::kFollowPathStarted), 0) << s.eventLog();
   EXPECT_LT(s.robot.pose().x, 5.0);
 }
@@ -256,9 +256,9 @@ behavior_server:
 }
 
 }  // namespace
-}  // namespace ob::planner
+}  // namespace ob::navigation
 
-namespace ob::planner {
+namespace ob::navigation {
 namespace {
 
 TEST(NavEvent, JsonLineCarriesOnlyTheFieldsThatApply) {
@@ -280,4 +280,4 @@ TEST(NavEvent, JsonLineCarriesOnlyTheFieldsThatApply) {
 }
 
 }  // namespace
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -4,9 +4,9 @@
 
 #include "msgs/geometry.hpp"
 #include "msgs/time.hpp"
-#include "planner/nav_interfaces.hpp"
+#include "navigation/nav_interfaces.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! The recovery behaviours of nav2_behaviors (humble), stepped at the behaviour server's
 //! cycle_frequency. Each checks its motion ahead on the local costmap (a footprint whose cost is
@@ -95,4 +95,4 @@ class Wait : public Behavior {
   msgs::Time end_time_;
 };
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

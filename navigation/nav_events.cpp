@@ -1,8 +1,8 @@
-#include "planner/nav_events.hpp"
+#include "navigation/nav_events.hpp"
 
 #include <nlohmann/json.hpp>
 
-namespace ob::planner {
+namespace ob::navigation {
 
 const char* navEventTypeName(NavEventType type) {
   switch (type) {
@@ -61,7 +61,7 @@ std::string navEventToJson(const NavEvent& e) {
   if (!e.detail.empty()) j["detail"] = e.detail;
   if (e.type == NavEventType::kPlanSucceeded || e.type == NavEventType::kPlanFailed ||
       (e.type == NavEventType::kAborted && e.reason == AbortReason::kPlannerFailed)) {
-    j["plan_status"] = planStatusName(e.plan_status);
+    j["plan_status"] = planner::planStatusName(e.plan_status);
   }
   if (e.type == NavEventType::kPlanSucceeded) j["path_length"] = e.value;
   if (e.reason != AbortReason::kNone) j["reason"] = abortReasonName(e.reason);
@@ -72,4 +72,4 @@ std::string navEventToJson(const NavEvent& e) {
   return j.dump();
 }
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -7,7 +7,7 @@
 #include "msgs/time.hpp"
 #include "planner/global_planner.hpp"
 
-namespace ob::planner {
+namespace ob::navigation {
 
 //! What the navigator did, in the order it did it. The runner writes these out as JSONL
 //! (navEventToJson), one object per event.
@@ -43,14 +43,15 @@ struct NavEvent {
   msgs::Time stamp;
   NavEventType type = NavEventType::kGoalAccepted;
   std::string detail;
-  PlanStatus plan_status = PlanStatus::kSuccess;  // kPlanSucceeded / kPlanFailed / kAborted(planner)
-  AbortReason reason = AbortReason::kNone;        // kControllerFailed / kAborted
-  double value = 0.0;                             // kPlanSucceeded: path length [m]
-  int retry = 0;                                  // the outer RecoveryNode's count at the event
-  msgs::Pose2D pose;                              // robot pose at the event, global frame
+  planner::PlanStatus plan_status =
+      planner::PlanStatus::kSuccess;        // kPlanSucceeded / kPlanFailed / kAborted(planner)
+  AbortReason reason = AbortReason::kNone;  // kControllerFailed / kAborted
+  double value = 0.0;                       // kPlanSucceeded: path length [m]
+  int retry = 0;                            // the outer RecoveryNode's count at the event
+  msgs::Pose2D pose;                        // robot pose at the event, global frame
 };
 
 //! One line of JSON: {"t": seconds, "event": "...", ...} (fields that apply only).
 std::string navEventToJson(const NavEvent& event);
 
-}  // namespace ob::planner
+}  // namespace ob::navigation

@@ -1,0 +1,6 @@
+# Tests of navigation/: the controller and the navigator on fake robots and costmaps.
+if(OB_BUILD_TESTS)
+  ob_add_gtest(navigation_test
+    SOURCES regulated_pure_pursuit_test.cpp navigator_test.cpp
+    LIBS ob_navigation ob_planner)
+endif()
