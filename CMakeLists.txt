@@ -46,6 +46,7 @@ add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(navigation)
+add_subdirectory(records)
 add_subdirectory(runner)
 add_subdirectory(apps)
 

@@ -11,8 +11,8 @@ ob_add_library(ob_runner
     report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
     report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp
     report/plot.cpp report/figures.cpp
-    results.cpp scenario.cpp suite.cpp run_config.cpp engine.cpp cli/cmd_run.cpp
-  PUBLIC_LIBS ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common spdlog::spdlog
+    scenario.cpp suite.cpp run_config.cpp engine.cpp cli/cmd_run.cpp
+  PUBLIC_LIBS ob_records ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common spdlog::spdlog
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # OpenCV's headers are only included by the two figure translation units and by cmd_plan.cpp
 # (the path drawn over the costmap PNG).

@@ -33,6 +33,10 @@
 namespace ob::runner {
 namespace fs = std::filesystem;
 using costmap::CostmapStack;
+using records::CollisionEvent;
+using records::GoalRecord;
+using records::SegmentationCounts;
+using records::toJsonLine;
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/results.hpp"
+#include "records/results.hpp"
 #include "runner/run_config.hpp"
 #include "runner/scenario.hpp"
 
@@ -33,6 +33,6 @@ struct RunRequest {
 //! costmap_local.png/.json, costmap_global.png/.json, perception.json, and records.jsonl last,
 //! so a folder without records.jsonl is a run that did not finish. Bad input throws UserError
 //! before anything is written.
-std::vector<GoalRecord> executeRun(const RunRequest& request);
+std::vector<records::GoalRecord> executeRun(const RunRequest& request);
 
 }  // namespace ob::runner

@@ -22,7 +22,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
-#include "runner/results.hpp"
+#include "records/results.hpp"
 
 namespace ob::runner {
 namespace fs = std::filesystem;
@@ -92,7 +92,7 @@ ordered_json readManifest(const std::string& dir) {
   }
 }
 
-std::string recordSortKey(const GoalRecord& r) {
+std::string recordSortKey(const records::GoalRecord& r) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%020llu/%08d", static_cast<unsigned long long>(r.seed), r.goal_index);
   return r.scenario + "/" + buf + "/" + r.variant;
@@ -111,7 +111,7 @@ std::vector<std::string> completeLines(const std::string& text) {
 
 void dropPartialTail(const std::string& path) {
   bool partial = false;
-  readRunsJsonl(path, &partial);
+  records::readRunsJsonl(path, &partial);
   if (!partial) return;
   const std::string text = readFile(path);
   const auto last_nl = text.rfind('\n');
@@ -150,8 +150,8 @@ pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& r
   return pid;
 }
 
-GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
-  GoalRecord r;
+records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
+  records::GoalRecord r;
   r.run_id = spec.id();
   r.scenario = spec.scenario_name;
   r.scenario_hash = spec.scenario_hash;
@@ -237,9 +237,10 @@ std::vector<RunSpec> enumerateRuns(const std::vector<Scenario>& suite, Shard sha
 
 void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not_run) {
   const std::string jsonl = (fs::path(out_dir) / "runs.jsonl").string();
-  std::vector<GoalRecord> records = fs::exists(jsonl) ? readRunsJsonl(jsonl) : std::vector<GoalRecord>{};
+  std::vector<records::GoalRecord> records =
+      fs::exists(jsonl) ? records::readRunsJsonl(jsonl) : std::vector<records::GoalRecord>{};
   for (const auto& spec : not_run) {
-    GoalRecord r;
+    records::GoalRecord r;
     r.run_id = spec.id();
     r.scenario = spec.scenario_name;
     r.seed = spec.seed;
@@ -247,11 +248,12 @@ void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not
     r.outcome = "not_run";
     records.push_back(r);
   }
-  std::stable_sort(records.begin(), records.end(), [](const GoalRecord& a, const GoalRecord& b) {
-    return recordSortKey(a) < recordSortKey(b);
-  });
-  std::string csv = summaryCsvHeader();
-  for (const auto& r : records) csv += summaryCsvRow(r);
+  std::stable_sort(records.begin(), records.end(),
+                   [](const records::GoalRecord& a, const records::GoalRecord& b) {
+                     return recordSortKey(a) < recordSortKey(b);
+                   });
+  std::string csv = records::summaryCsvHeader();
+  for (const auto& r : records) csv += records::summaryCsvRow(r);
   writeFileAtomic((fs::path(out_dir) / "summary.csv").string(), csv);
 }
 
@@ -283,7 +285,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
       // A run that ended in an error (the child crashed or was killed from outside) is run again:
       // its line goes, atomically, before anything is appended.
       std::set<std::string> failed;
-      for (const auto& r : readRunsJsonl(jsonl)) {
+      for (const auto& r : records::readRunsJsonl(jsonl)) {
         if (r.outcome == "error") failed.insert(r.run_id);
       }
       if (!failed.empty()) {
@@ -298,7 +300,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
           std::fprintf(stderr, "resume: %zu run(s) that ended in an error are run again\n", failed.size());
       }
       std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
-      for (const auto& r : readRunsJsonl(jsonl)) {
+      for (const auto& r : records::readRunsJsonl(jsonl)) {
         auto& g = goals[r.run_id];
         g.first += 1;
         g.second = r.goal_count;
@@ -386,7 +388,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
     std::string lines, what;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records)) {
       lines = readFile(records.string());
-      const auto recs = readRunsJsonl(records.string());
+      const auto recs = records::readRunsJsonl(records.string());
       int ok = 0;
       for (const auto& r : recs) ok += r.outcome == "succeeded";
       what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
@@ -403,7 +405,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
       } catch (const UserError&) {
       }
       const std::string message = why + (last.empty() ? "" : ": " + last);
-      lines = toJsonLine(errorRecord(c.spec, message)) + "\n";
+      lines = records::toJsonLine(errorRecord(c.spec, message)) + "\n";
       what = "error (" + message + ")";
       ++outcome.failed;
     }
@@ -422,7 +424,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   if (g_stop) {
     outcome.interrupted = true;
     std::set<std::string> recorded;
-    for (const auto& r : readRunsJsonl(jsonl)) recorded.insert(r.run_id);
+    for (const auto& r : records::readRunsJsonl(jsonl)) recorded.insert(r.run_id);
     for (const auto& r : runs) {
       if (!recorded.count(r.id())) not_run.push_back(r);
     }
@@ -461,7 +463,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
     if (!fs::exists(jsonl)) continue;
     std::set<std::string> ids_here;
     bool cut = false;
-    for (const auto& r : readRunsJsonl(jsonl, &cut)) ids_here.insert(r.run_id);
+    for (const auto& r : records::readRunsJsonl(jsonl, &cut)) ids_here.insert(r.run_id);
     if (cut) {
       std::fprintf(stderr, "merge: warning: %s ends in a line cut short (a killed run); it is left out\n",
                    jsonl.c_str());

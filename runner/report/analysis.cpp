@@ -11,7 +11,7 @@
 namespace ob::report {
 namespace {
 
-using runner::GoalRecord;
+using records::GoalRecord;
 
 std::string count(int n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
@@ -93,7 +93,7 @@ const std::vector<MetricDef>& pairedMetrics() {
   return defs;
 }
 
-SegmentationScores segmentationScores(const runner::SegmentationCounts& c) {
+SegmentationScores segmentationScores(const records::SegmentationCounts& c) {
   SegmentationScores s;
   s.frames = c.frames;
   for (int k = 0; k < 2; ++k) {

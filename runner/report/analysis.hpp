@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "records/results.hpp"
 #include "runner/report/result_set.hpp"
 #include "runner/report/stats.hpp"
-#include "runner/results.hpp"
 
 namespace ob::report {
 
@@ -41,7 +41,7 @@ struct MetricDef {
   const char* unit;   //!< "" (ratio, count), "s", "m"
   Over over;
   //! The value for one goal record; nullopt when the record does not have it.
-  std::optional<double> (*value)(const runner::GoalRecord&);
+  std::optional<double> (*value)(const records::GoalRecord&);
 };
 
 //! The paired per-goal metrics, in report order: path_ratio, optimal_ratio, time_to_goal,
@@ -50,7 +50,7 @@ const std::vector<MetricDef>& pairedMetrics();
 
 //! Length of the path a goal's record stands for [m]: the driven path in closed loop, the planned
 //! path in static mode (the robot does not move there; the paper's Fig. 8).
-std::optional<double> pathLength(const runner::GoalRecord& r);
+std::optional<double> pathLength(const records::GoalRecord& r);
 
 //! Pixel-level segmentation scores of the paper's two classes (0 obstacle, 1 traversable) from
 //! summed counts; a score is absent when its denominator is 0.
@@ -59,7 +59,7 @@ struct SegmentationScores {
   std::optional<double> precision[2], recall[2], iou[2];
   std::optional<double> mean_precision, mean_recall;  //!< over the classes that have a value
 };
-SegmentationScores segmentationScores(const runner::SegmentationCounts& c);
+SegmentationScores segmentationScores(const records::SegmentationCounts& c);
 
 //! Everything the report says about one variant of one scenario, over all its seeds and goals.
 struct VariantSummary {
@@ -87,13 +87,13 @@ struct VariantSummary {
   double wall_time = 0;                        //!< [s] summed
   std::optional<double> rtf;                   //!< sim_time / wall_time over all goals
   std::optional<double> rtf_min;               //!< the slowest goal's
-  runner::SegmentationCounts segmentation;     //!< summed over runs
+  records::SegmentationCounts segmentation;    //!< summed over runs
   std::vector<std::string> error_messages;     //!< distinct, first few
 
   const Distribution& metric(const std::string& name) const;
 };
 
-VariantSummary summarise(const std::vector<const runner::GoalRecord*>& records);
+VariantSummary summarise(const std::vector<const records::GoalRecord*>& records);
 
 //! Paired outcomes of two arms on the same (seed, goal): counts and McNemar's exact test.
 struct OutcomePairs {
@@ -134,8 +134,8 @@ struct PairedComparison {
 //! Pairs the records of two arms on (seed, goal_index); records with outcome "error" are never
 //! paired. Bootstrap intervals draw from a stream derived from `seed` and `stream` + the metric's
 //! name, so every interval is reproducible and independent of the others.
-PairedComparison comparePaired(const std::vector<const runner::GoalRecord*>& first,
-                               const std::vector<const runner::GoalRecord*>& second, std::uint64_t seed,
+PairedComparison comparePaired(const std::vector<const records::GoalRecord*>& first,
+                               const std::vector<const records::GoalRecord*>& second, std::uint64_t seed,
                                const std::string& stream, int resamples = 10000);
 
 struct ScenarioAnalysis {
@@ -162,8 +162,8 @@ struct SuiteAnalysis {
 SuiteAnalysis analyse(const ResultSet& results, const AnalysisOptions& options = {});
 
 //! The records of one scenario and variant, in result-set order.
-std::vector<const runner::GoalRecord*> recordsOf(const ResultSet& results, const std::string& scenario,
-                                                 const std::string& variant);
+std::vector<const records::GoalRecord*> recordsOf(const ResultSet& results, const std::string& scenario,
+                                                  const std::string& variant);
 
 //! A scalar of a VariantSummary by name, for thresholds (`check`): see summaryMetricNames().
 //! nullopt when the summary has no value for it (e.g. a median over no succeeded goal).

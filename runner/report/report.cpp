@@ -14,7 +14,7 @@
 
 namespace ob::report {
 namespace fs = std::filesystem;
-using runner::GoalRecord;
+using records::GoalRecord;
 
 namespace {
 

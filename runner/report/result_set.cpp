@@ -98,7 +98,7 @@ ResultSet loadResultSet(const std::string& dir) {
     throw UserError(manifest + ": missing (expected a result folder written by `suite` or `merge`)");
   if (!fs::exists(jsonl)) throw UserError(jsonl + ": missing (the suite has recorded no run yet)");
   rs.manifest = parseManifest(manifest);
-  rs.records = runner::readRunsJsonl(jsonl, &rs.partial_tail);
+  rs.records = records::readRunsJsonl(jsonl, &rs.partial_tail);
 
   std::map<std::pair<std::string, int>, std::size_t> seen;  // (run id, goal) -> record number
   for (std::size_t i = 0; i < rs.records.size(); ++i) {
@@ -115,7 +115,7 @@ ResultSet loadResultSet(const std::string& dir) {
   std::map<std::string, std::vector<std::string>> variants;
   for (const auto& s : scenarios) variants[s] = rs.variantNames(s);
   std::stable_sort(rs.records.begin(), rs.records.end(),
-                   [&](const runner::GoalRecord& a, const runner::GoalRecord& b) {
+                   [&](const records::GoalRecord& a, const records::GoalRecord& b) {
                      const auto ka = std::make_tuple(rankOf(scenarios, a.scenario), a.seed, a.goal_index,
                                                      rankOf(variants[a.scenario], a.variant));
                      const auto kb = std::make_tuple(rankOf(scenarios, b.scenario), b.seed, b.goal_index,

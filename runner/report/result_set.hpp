@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/results.hpp"
+#include "records/results.hpp"
 
 namespace ob::report {
 
@@ -37,7 +37,7 @@ struct ResultSet {
   SuiteManifest manifest;
   //! Sorted by scenario (manifest order), seed, goal index, variant (manifest order). Scenarios
   //! and variants the manifest does not list come after the listed ones, in name order.
-  std::vector<runner::GoalRecord> records;
+  std::vector<records::GoalRecord> records;
   bool partial_tail = false;  //!< runs.jsonl ended in a cut line (a suite still running or killed)
 
   //! OUT/runs/<scenario>/seed_<seed>/<variant>: the run's artefact folder (may not exist).

@@ -26,7 +26,7 @@ using test::errorOf;
 //! crossing: layer_off aborts 2 of 4, layer_on reaches all; rock_grass: `clear` hits the hidden
 //! rock once, `respect` never. Every goal has RTF 40.
 std::string checkFolder(const std::string& name) {
-  std::vector<runner::GoalRecord> recs;
+  std::vector<records::GoalRecord> recs;
   for (std::uint64_t s = 0; s < 4; ++s) {
     recs.push_back(goal("crossing", s, "layer_off", false, s >= 2, 13.0));
     recs.push_back(goal("crossing", s, "layer_on", true, true, 10.4));
@@ -94,7 +94,7 @@ TEST(Check, EveryViolationInOneLineAndUnmatchedRulesFail) {
 }
 
 TEST(Check, AMetricWithoutAValueIsAViolation) {
-  std::vector<runner::GoalRecord> recs = {goal("x", 0, "layer_on", true, false)};
+  std::vector<records::GoalRecord> recs = {goal("x", 0, "layer_on", true, false)};
   const std::string dir = test::freshDir("check_novalue");
   test::FolderOptions o;
   o.artefacts = false;

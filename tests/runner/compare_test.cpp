@@ -15,7 +15,7 @@ using test::goal;
 //! 10 seeds of `crossing` (layer_off / layer_on) and 10 of `rows` (layer_on only). In B, the
 //! layer_on paths of `crossing` are 10% shorter, and two of its goals that A aborted are reached.
 std::pair<std::string, std::string> beforeAfter(const std::string& name, bool drop_rows_in_b = false) {
-  std::vector<runner::GoalRecord> a, b;
+  std::vector<records::GoalRecord> a, b;
   for (std::uint64_t s = 0; s < 10; ++s) {
     const double driven = 11.0 + 0.17 * static_cast<double>(s);  // distinct, so the differences are too
     a.push_back(goal("crossing", s, "layer_off", false, true, 13.0));

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "runner/results.hpp"
+#include "records/results.hpp"
 #include "tests/runner/support/helpers.hpp"
 
 namespace ob::runner {
@@ -27,8 +27,8 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
-GoalRecord runOne(const std::string& file, const std::string& variant, std::uint64_t seed,
-                  bool eager = false) {
+records::GoalRecord runOne(const std::string& file, const std::string& variant, std::uint64_t seed,
+                           bool eager = false) {
   const Scenario s = Scenario::load(file);
   RunRequest req;
   req.scenario = &s;
@@ -43,22 +43,22 @@ GoalRecord runOne(const std::string& file, const std::string& variant, std::uint
   return records.front();
 }
 
-std::string describe(const GoalRecord& r) {
+std::string describe(const records::GoalRecord& r) {
   return r.variant + ": " + r.outcome + (r.abort_reason.empty() ? "" : " (" + r.abort_reason + ")") +
          ", driven " + std::to_string(r.driven_length) + " m of " + std::to_string(r.straight_line) +
          " m straight, " + std::to_string(r.collisions.size()) + " collisions";
 }
 
 //! Every field but the machine-dependent ones (wall_time, rtf) and the run id.
-std::string deterministicPart(GoalRecord r) {
+std::string deterministicPart(records::GoalRecord r) {
   r.wall_time = 0;
   r.rtf = 0;
-  return toJsonLine(r);
+  return records::toJsonLine(r);
 }
 
 TEST(Engine, TheLayerLetsTheRobotThroughTheGrassItOtherwiseAvoids) {
-  const GoalRecord off = runOne(kDir + "tiny_grass.yaml", "layer_off", 1);
-  const GoalRecord on = runOne(kDir + "tiny_grass.yaml", "layer_on", 1);
+  const records::GoalRecord off = runOne(kDir + "tiny_grass.yaml", "layer_off", 1);
+  const records::GoalRecord on = runOne(kDir + "tiny_grass.yaml", "layer_on", 1);
   ASSERT_EQ(on.outcome, "succeeded") << describe(on);
   // The direction the paper claims: without the layer the goal is aborted or reached by a detour.
   EXPECT_TRUE(off.outcome == "aborted" || off.driven_length > 1.1 * on.driven_length)
@@ -76,8 +76,8 @@ TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
   // scenarios/default/rock_in_grass.yaml: a 0.45 m rock in a sparse 0.55 m sward, taller than the
   // LiDAR plane (the LiDAR marks it) and lower than the grass (flagged hidden).
   const std::string file = "scenarios/default/rock_in_grass.yaml";
-  const GoalRecord clear = runOne(file, "layer_on", 1);
-  const GoalRecord respect = runOne(file, "respect", 1);
+  const records::GoalRecord clear = runOne(file, "layer_on", 1);
+  const records::GoalRecord respect = runOne(file, "respect", 1);
   EXPECT_GT(clear.hidden_rock_contacts, 0) << describe(clear);
   EXPECT_GT(clear.false_clears, 0) << describe(clear);
   EXPECT_EQ(respect.hidden_rock_contacts, 0) << describe(respect);
@@ -91,8 +91,8 @@ TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
 }
 
 TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
-  const GoalRecord off = runOne(kDir + "static_grass.yaml", "layer_off", 1);
-  const GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1);
+  const records::GoalRecord off = runOne(kDir + "static_grass.yaml", "layer_off", 1);
+  const records::GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1);
   EXPECT_EQ(on.mode, "static");
   EXPECT_EQ(on.driven_length, 0.0);
   ASSERT_TRUE(on.planned_length.has_value()) << describe(on);
@@ -103,8 +103,8 @@ TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
 }
 
 TEST(Engine, LazyRenderingGivesTheNumbersOfRenderingEveryFrame) {
-  const GoalRecord lazy = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, false);
-  const GoalRecord eager = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, true);
+  const records::GoalRecord lazy = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, false);
+  const records::GoalRecord eager = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, true);
   EXPECT_EQ(deterministicPart(lazy), deterministicPart(eager));
 }
 
@@ -141,7 +141,7 @@ TEST(Engine, RunFolderHoldsTheResultContract) {
 
 std::map<std::string, std::string> deterministicRecords(const fs::path& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& r : readRunsJsonl((dir / "runs.jsonl").string())) {
+  for (const auto& r : records::readRunsJsonl((dir / "runs.jsonl").string())) {
     const auto key = r.run_id + "#" + std::to_string(r.goal_index);
     EXPECT_EQ(out.count(key), 0U) << "duplicate record " << key;
     out[key] = deterministicPart(r);
@@ -173,7 +173,7 @@ TEST(EngineCli, ResumeAfterAKilledSuiteLosesNoFinishedRun) {
                                        " ] && break; sleep 0.1; done; "
                                        "kill -9 $pid; wait $pid) ; true");
   ASSERT_TRUE(fs::exists(dir / "runs.jsonl")) << killed.err;
-  const std::size_t before = readRunsJsonl((dir / "runs.jsonl").string()).size();
+  const std::size_t before = records::readRunsJsonl((dir / "runs.jsonl").string()).size();
   ASSERT_GE(before, 1U);
   ASSERT_LT(before, 4U) << "the suite finished before it could be killed";
   // Without --resume the folder is refused; with it the rest runs.

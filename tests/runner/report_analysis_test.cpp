@@ -11,7 +11,7 @@
 namespace ob::report {
 namespace {
 
-using runner::GoalRecord;
+using records::GoalRecord;
 using test::goal;
 
 std::vector<const GoalRecord*> pointers(const std::vector<GoalRecord>& v) {
@@ -178,7 +178,7 @@ TEST(ReportAnalysis, PathLengthIsThePlanInStaticMode) {
 }
 
 TEST(ReportAnalysis, SegmentationScoresFromCounts) {
-  runner::SegmentationCounts c;
+  records::SegmentationCounts c;
   c.tp[1] = 90;
   c.fp[1] = 10;
   c.fn[1] = 30;

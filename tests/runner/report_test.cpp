@@ -114,7 +114,7 @@ std::vector<std::string> nonNumbers(const std::string& text) {
 
 TEST(Report, SmallAndDegenerateArmsNeverPrintNanInfOrAMeaninglessP) {
   using test::goal;
-  std::vector<runner::GoalRecord> recs;
+  std::vector<records::GoalRecord> recs;
   // One seed, two arms: nothing can be tested.
   recs.push_back(goal("one_seed", 0, "layer_off", false, false));
   recs.push_back(goal("one_seed", 0, "layer_on", true, true, 10.5));
@@ -158,7 +158,7 @@ TEST(Report, SmallAndDegenerateArmsNeverPrintNanInfOrAMeaninglessP) {
 
 TEST(Report, KnownStatisticsAppearInTheTables) {
   using test::goal;
-  std::vector<runner::GoalRecord> recs;
+  std::vector<records::GoalRecord> recs;
   // McNemar b = 1, c = 7: p = 18/256 = 0.0703 (not significant at 0.05).
   for (std::uint64_t s = 0; s < 12; ++s) {
     recs.push_back(goal("mcnemar", s, "layer_off", false, s >= 8));
@@ -203,7 +203,7 @@ TEST(Report, SameResultsGiveTheSameBytes) {
 
 TEST(Report, MissingArtefactsLeaveFiguresOutWithANote) {
   const std::string dir = test::freshDir("report_no_artefacts");
-  std::vector<runner::GoalRecord> recs;
+  std::vector<records::GoalRecord> recs;
   for (std::uint64_t s = 0; s < 3; ++s) {
     recs.push_back(test::goal("bare", s, "layer_off", false, true, 13.0));
     recs.push_back(test::goal("bare", s, "layer_on", true, true, 10.5));

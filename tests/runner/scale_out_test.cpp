@@ -169,7 +169,7 @@ TEST(ScaleOut, MergeRefusesOverlappingAndMismatchedShards) {
   fs::copy(d + "/s1", d + "/s1bad", fs::copy_options::recursive);
   const std::string first_of_s0 = sortedLines(d + "/s0/runs.jsonl").front();
   std::ofstream(d + "/s1bad/runs.jsonl", std::ios::app) << first_of_s0 << "\n";
-  const auto rec = fromJsonLine(first_of_s0, "t");
+  const auto rec = records::fromJsonLine(first_of_s0, "t");
   EXPECT_EQ(errorOf([&] {
               mergeShards({d + "/s0", d + "/s1bad"}, d + "/m4", "t");
             }),

@@ -20,7 +20,7 @@
 
 namespace ob::test {
 namespace fs = std::filesystem;
-using runner::GoalRecord;
+using records::GoalRecord;
 using Point = std::pair<double, double>;
 
 namespace {
@@ -350,7 +350,7 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
   plan << "goal_index,x,y\n";
   Point end = records.empty() ? Point{2.0, 6.0} : Point{records.front().start_x, records.front().start_y};
   for (const auto& r : records) {
-    lines += runner::toJsonLine(r) + "\n";
+    lines += records::toJsonLine(r) + "\n";
     events += "{\"t\":0.0,\"goal_index\":" + std::to_string(r.goal_index) + ",\"event\":\"goal_sent\"}\n";
     events += "{\"t\":" + std::to_string(r.time_to_goal) + ",\"goal_index\":" + std::to_string(r.goal_index) +
               ",\"event\":\"" + r.outcome + "\",\"reason\":\"" + r.abort_reason + "\"}\n";
@@ -421,7 +421,7 @@ void writeResultFolder(const std::string& dir, const std::vector<GoalRecord>& re
       it->variants.push_back(r.variant);
     if (!runs.count(r.run_id)) run_order.push_back(r.run_id);
     runs[r.run_id].push_back(r);
-    lines += runner::toJsonLine(r) + "\n";
+    lines += records::toJsonLine(r) + "\n";
   }
   nlohmann::ordered_json m;
   m["suite"] = o.suite;

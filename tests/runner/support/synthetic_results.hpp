@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/results.hpp"
+#include "records/results.hpp"
 
 namespace ob::test {
 
@@ -39,13 +39,13 @@ struct SyntheticArm {
 
 //! The goal records of one run of the model; deterministic in (scenario, seed, arm, mode, goals).
 //! Both arms of a seed share the world and the "luck" draws, as paired runs do.
-std::vector<runner::GoalRecord> syntheticRun(const std::string& scenario, const std::string& hash,
-                                             std::uint64_t seed, const SyntheticArm& arm,
-                                             const std::string& mode, int goals, bool with_rock);
+std::vector<records::GoalRecord> syntheticRun(const std::string& scenario, const std::string& hash,
+                                              std::uint64_t seed, const SyntheticArm& arm,
+                                              const std::string& mode, int goals, bool with_rock);
 
 //! Writes one run's folder: records.jsonl, events.jsonl, trajectory.csv, plan.csv,
 //! topdown.png/.json, costmap_local.png/.json, costmap_global.png/.json and scenario.yaml.
-void writeRunFolder(const std::string& dir, const std::vector<runner::GoalRecord>& records,
+void writeRunFolder(const std::string& dir, const std::vector<records::GoalRecord>& records,
                     const SyntheticWorld& world, const std::string& scenario_yaml);
 
 struct FolderOptions {
@@ -60,7 +60,7 @@ struct FolderOptions {
 
 //! A whole result folder from explicit records: suite.json (scenarios, seeds and variants in
 //! first-seen order), runs.jsonl, summary.csv and, with `artefacts`, every run's folder.
-void writeResultFolder(const std::string& dir, const std::vector<runner::GoalRecord>& records,
+void writeResultFolder(const std::string& dir, const std::vector<records::GoalRecord>& records,
                        const FolderOptions& options = {});
 
 //! An example suite written in-process, as ob_fake_engine would write the fixture suite
@@ -72,8 +72,8 @@ std::string exampleFolder(const std::string& name, int seeds = 8);
 
 //! A goal record with its identity filled in: straight line 10 m, driven `driven` when it
 //! succeeded (4 m when aborted, reason "planner:NoValidPath"), optimum 10 m, RTF 40.
-runner::GoalRecord goal(const std::string& scenario, std::uint64_t seed, const std::string& variant,
-                        bool layer, bool succeeded, double driven = 10.0, int goal_index = 0);
+records::GoalRecord goal(const std::string& scenario, std::uint64_t seed, const std::string& variant,
+                         bool layer, bool succeeded, double driven = 10.0, int goal_index = 0);
 
 //! RGBA of a Nav2 cost in RViz's costmap palette (Nav2's cost -> occupancy translation, then
 //! rviz_default_plugins' makeCostmapPalette); free space is transparent.

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace ob::runner {
+namespace ob::records {
 
 //! A contact of the robot with a SOLID object.
 struct CollisionEvent {
@@ -87,4 +87,4 @@ std::vector<GoalRecord> readRunsJsonl(const std::string& path, bool* partial_tai
 std::string summaryCsvHeader();
 std::string summaryCsvRow(const GoalRecord& r);
 
-}  // namespace ob::runner
+}  // namespace ob::records

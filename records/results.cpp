@@ -1,4 +1,4 @@
-#include "runner/results.hpp"
+#include "records/results.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -8,7 +8,7 @@
 
 #include "common/error.hpp"
 
-namespace ob::runner {
+namespace ob::records {
 namespace {
 
 using nlohmann::ordered_json;
@@ -192,4 +192,4 @@ std::string summaryCsvRow(const GoalRecord& r) {
   return ss.str();
 }
 
-}  // namespace ob::runner
+}  // namespace ob::records

@@ -1,4 +1,4 @@
-#include "runner/results.hpp"
+#include "records/results.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 #include "common/error.hpp"
 
-namespace ob::runner {
+namespace ob::records {
 namespace {
 
 GoalRecord sample() {
@@ -77,4 +77,4 @@ TEST(Results, CsvRowHasEveryHeaderColumn) {
 }
 
 }  // namespace
-}  // namespace ob::runner
+}  // namespace ob::records
