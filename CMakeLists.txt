@@ -47,6 +47,7 @@ add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(navigation)
 add_subdirectory(records)
+add_subdirectory(report)
 add_subdirectory(runner)
 add_subdirectory(apps)
 

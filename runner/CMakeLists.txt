@@ -1,5 +1,5 @@
-# ob_runner: ties sim, pipeline and planner together — scenario runner, suites, reports, and the
-# orchard-bench subcommands (runner/cli).
+# ob_runner: ties sim, perception, costmap, planner and navigation together — scenario runner,
+# suites, and the orchard-bench subcommands (runner/cli), which also use the report (ob_report).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 ob_add_library(ob_runner
@@ -8,16 +8,12 @@ ob_add_library(ob_runner
     cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
     cli/cmd_plan.cpp cli/cmd_plan_bench.cpp cli/plan_support.cpp
     cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp
-    report/stats.cpp report/analysis.cpp report/result_set.cpp report/artefacts.cpp
-    report/document.cpp report/format.cpp report/report.cpp report/compare.cpp report/check.cpp
-    report/plot.cpp report/figures.cpp
     scenario.cpp suite.cpp run_config.cpp engine.cpp cli/cmd_run.cpp
-  PUBLIC_LIBS ob_records ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common spdlog::spdlog
+  PUBLIC_LIBS ob_report ob_records ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common
+              spdlog::spdlog
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-# OpenCV's headers are only included by the two figure translation units and by cmd_plan.cpp
-# (the path drawn over the costmap PNG).
-set_source_files_properties(report/plot.cpp report/figures.cpp cli/cmd_plan.cpp PROPERTIES
-  INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
+# OpenCV's headers are only included by cli/cmd_plan.cpp (the path drawn over the costmap PNG).
+set_source_files_properties(cli/cmd_plan.cpp PROPERTIES INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
 if(TARGET CLI11::CLI11)
   target_link_libraries(ob_runner PUBLIC CLI11::CLI11)
 endif()

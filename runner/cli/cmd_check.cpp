@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "report/check.hpp"
 #include "runner/cli/commands.hpp"
-#include "runner/report/check.hpp"
 
 namespace ob::cli {
 

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "report/compare.hpp"
+#include "report/report.hpp"
 #include "runner/cli/commands.hpp"
-#include "runner/report/compare.hpp"
-#include "runner/report/report.hpp"
 
 namespace ob::cli {
 

@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "report/report.hpp"
 #include "runner/cli/commands.hpp"
-#include "runner/report/report.hpp"
 
 namespace ob::cli {
 

@@ -8,9 +8,9 @@
 #include <optional>
 
 #include "common/error.hpp"
+#include "report/check.hpp"
 #include "runner/cli/commands.hpp"
 #include "runner/engine.hpp"
-#include "runner/report/check.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::cli {

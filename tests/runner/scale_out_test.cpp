@@ -10,8 +10,8 @@
 #include <set>
 
 #include "common/error.hpp"
-#include "runner/report/check.hpp"
-#include "runner/report/result_set.hpp"
+#include "report/check.hpp"
+#include "report/result_set.hpp"
 #include "runner/suite.hpp"
 #include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"

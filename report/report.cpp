@@ -1,4 +1,4 @@
-#include "runner/report/report.hpp"
+#include "report/report.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,9 +8,9 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
-#include "runner/report/artefacts.hpp"
-#include "runner/report/figures.hpp"
-#include "runner/report/format.hpp"
+#include "report/artefacts.hpp"
+#include "report/figures.hpp"
+#include "report/format.hpp"
 
 namespace ob::report {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
-// The report's numbers on records with known statistics (runner/report/analysis.hpp).
+// The report's numbers on records with known statistics (report/analysis.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "common/error.hpp"
 #include "common/random.hpp"
-#include "runner/report/analysis.hpp"
+#include "report/analysis.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace ob::report {

@@ -1,5 +1,5 @@
 // `orchard-bench check` and `suite --check`: thresholds files and their violations.
-#include "runner/report/check.hpp"
+#include "report/check.hpp"
 
 #include <gtest/gtest.h>
 

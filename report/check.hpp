@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/report/analysis.hpp"
-#include "runner/report/result_set.hpp"
+#include "report/analysis.hpp"
+#include "report/result_set.hpp"
 
 namespace ob::report {
 

@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "runner/report/report.hpp"
+#include "report/report.hpp"
 #include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 

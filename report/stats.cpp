@@ -1,4 +1,4 @@
-#include "runner/report/stats.hpp"
+#include "report/stats.hpp"
 
 #include <algorithm>
 #include <cmath>

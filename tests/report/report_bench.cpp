@@ -2,8 +2,8 @@
 // bootstrap intervals) and the whole report with its figures. Figures: results/BENCHMARKS.md.
 #include <benchmark/benchmark.h>
 
-#include "runner/report/analysis.hpp"
-#include "runner/report/report.hpp"
+#include "report/analysis.hpp"
+#include "report/report.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "runner/report/stats.hpp"
+#include "report/stats.hpp"
 
 // Number formatting shared by report, compare and check: every missing or non-finite value is
 // printed as "—", so no table ever shows "nan" or "inf".

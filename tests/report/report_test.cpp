@@ -1,5 +1,5 @@
-// `orchard-bench report` on synthetic result folders (runner/report/report.hpp).
-#include "runner/report/report.hpp"
+// `orchard-bench report` on synthetic result folders (report/report.hpp).
+#include "report/report.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "runner/report/analysis.hpp"
-#include "runner/report/document.hpp"
-#include "runner/report/result_set.hpp"
+#include "report/analysis.hpp"
+#include "report/document.hpp"
+#include "report/result_set.hpp"
 
 namespace ob::report {
 

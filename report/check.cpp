@@ -1,4 +1,4 @@
-#include "runner/report/check.hpp"
+#include "report/check.hpp"
 
 #include <fnmatch.h>
 

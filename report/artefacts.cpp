@@ -1,4 +1,4 @@
-#include "runner/report/artefacts.hpp"
+#include "report/artefacts.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,9 +1,9 @@
 // `orchard-bench compare A B`: paired deltas between two result folders.
-#include "runner/report/compare.hpp"
+#include "report/compare.hpp"
 
 #include <gtest/gtest.h>
 
-#include "runner/report/analysis.hpp"
+#include "report/analysis.hpp"
 #include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "records/results.hpp"
-#include "runner/report/result_set.hpp"
-#include "runner/report/stats.hpp"
+#include "report/result_set.hpp"
+#include "report/stats.hpp"
 
 namespace ob::report {
 

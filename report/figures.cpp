@@ -1,4 +1,4 @@
-#include "runner/report/figures.hpp"
+#include "report/figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "runner/report/plot_cv.hpp"
-#include "runner/report/stats.hpp"
+#include "report/plot_cv.hpp"
+#include "report/stats.hpp"
 
 namespace ob::report {
 namespace {

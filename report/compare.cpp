@@ -1,9 +1,9 @@
-#include "runner/report/compare.hpp"
+#include "report/compare.hpp"
 
 #include <algorithm>
 
-#include "runner/report/analysis.hpp"
-#include "runner/report/format.hpp"
+#include "report/analysis.hpp"
+#include "report/format.hpp"
 
 namespace ob::report {
 namespace {

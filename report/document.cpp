@@ -1,4 +1,4 @@
-#include "runner/report/document.hpp"
+#include "report/document.hpp"
 
 #include <sstream>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "runner/report/figures.hpp"
+#include "report/figures.hpp"
 
 // Readers of the per-run artefacts the engine writes next to its records
 // (OUT/runs/<scenario>/seed_<s>/<variant>/, see docs/report.md). Each throws UserError naming the

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/report/figures.hpp"
+#include "report/figures.hpp"
 
 namespace ob::report::plot {
 

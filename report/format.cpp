@@ -1,4 +1,4 @@
-#include "runner/report/format.hpp"
+#include "report/format.hpp"
 
 #include <cctype>
 #include <cmath>

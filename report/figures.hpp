@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "runner/report/stats.hpp"
+#include "report/stats.hpp"
 
 // The report's figures, drawn with OpenCV (figures.cpp, plot.cpp) and returned as PNG bytes.
 // Nothing here includes OpenCV: inputs are plain values, so only two translation units pay for

@@ -1,4 +1,4 @@
-#include "runner/report/result_set.hpp"
+#include "report/result_set.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "runner/report/analysis.hpp"
+#include "report/analysis.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/report/document.hpp"
-#include "runner/report/result_set.hpp"
+#include "report/document.hpp"
+#include "report/result_set.hpp"
 
 namespace ob::report {
 

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "runner/report/plot_cv.hpp"
+#include "report/plot_cv.hpp"
 
 namespace ob::report {
 
