@@ -1,4 +1,4 @@
-// orchard-bench: the command-line entry point. Subcommands live in runner/cli/.
+// orchard-bench: the command-line entry point. Subcommands live in apps/cli/.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -6,9 +6,9 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
-#include "runner/cli/command_registry.hpp"
 
 namespace {
 

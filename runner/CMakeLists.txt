@@ -1,19 +1,7 @@
-# ob_runner: ties sim, perception, costmap, planner and navigation together — scenario runner,
-# suites, and the orchard-bench subcommands (runner/cli), which also use the report (ob_report).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-
+# ob_runner: ties sim, perception, costmap, planner and navigation together — scenario files, run
+# configs, the closed-loop / static engine and suites. Writes results (ob_records); the report
+# (ob_report) and the subcommands (apps/cli) are not its job.
 ob_add_library(ob_runner
-  SOURCES
-    cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp cli/cmd_costmap.cpp cli/cmd_render.cpp cli/cmd_dataset.cpp
-    cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
-    cli/cmd_plan.cpp cli/cmd_plan_bench.cpp cli/plan_support.cpp
-    cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp
-    scenario.cpp suite.cpp run_config.cpp engine.cpp cli/cmd_run.cpp
-  PUBLIC_LIBS ob_report ob_records ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common
-              spdlog::spdlog
-  PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-# OpenCV's headers are only included by cli/cmd_plan.cpp (the path drawn over the costmap PNG).
-set_source_files_properties(cli/cmd_plan.cpp PROPERTIES INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
-if(TARGET CLI11::CLI11)
-  target_link_libraries(ob_runner PUBLIC CLI11::CLI11)
-endif()
+  SOURCES scenario.cpp suite.cpp run_config.cpp engine.cpp
+  PUBLIC_LIBS ob_records ob_navigation ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common
+  PRIVATE_LIBS spdlog::spdlog nlohmann_json::nlohmann_json)

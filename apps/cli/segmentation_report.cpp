@@ -1,4 +1,4 @@
-#include "runner/cli/segmentation_report.hpp"
+#include "apps/cli/segmentation_report.hpp"
 
 #include <cmath>
 #include <cstdio>

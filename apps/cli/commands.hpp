@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "runner/cli/command_registry.hpp"
+#include "apps/cli/command_registry.hpp"
 
 namespace CLI {
 class Validator;
@@ -14,7 +14,7 @@ struct Thresholds;
 
 namespace ob::cli {
 
-// Each subcommand's registration function, defined in runner/cli/cmd_<name>.cpp.
+// Each subcommand's registration function, defined in apps/cli/cmd_<name>.cpp.
 void addCostmapCommand(CommandRegistry& registry);
 void addRenderCommand(CommandRegistry& registry);
 void addDatasetCommand(CommandRegistry& registry);

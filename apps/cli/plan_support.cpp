@@ -1,4 +1,4 @@
-#include "runner/cli/plan_support.hpp"
+#include "apps/cli/plan_support.hpp"
 
 #include <cmath>
 #include <set>

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <optional>
 
+#include "apps/cli/commands.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/image_png.hpp"
-#include "runner/cli/commands.hpp"
 #include "sim/camera_model.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"

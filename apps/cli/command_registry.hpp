@@ -30,7 +30,7 @@ class CommandRegistry {
   std::map<const CLI::App*, std::function<int()>> actions_;
 };
 
-//! Adds every subcommand of orchard-bench (runner/cli/commands.cpp).
+//! Adds every subcommand of orchard-bench (apps/cli/commands.cpp).
 void registerAllCommands(CommandRegistry& registry);
 
 }  // namespace ob::cli

@@ -11,13 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli/commands.hpp"
+#include "apps/cli/plan_support.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "planner/planner_factory.hpp"
-#include "runner/cli/commands.hpp"
-#include "runner/cli/plan_support.hpp"
 
 namespace ob::cli {
 namespace {

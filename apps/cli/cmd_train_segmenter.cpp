@@ -4,13 +4,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/cli/commands.hpp"
+#include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
-#include "runner/cli/commands.hpp"
-#include "runner/cli/segmentation_report.hpp"
 
 namespace ob::cli {
 namespace {

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <optional>
 
+#include "apps/cli/commands.hpp"
+#include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
@@ -16,8 +18,6 @@
 #include "pipeline/perception/overlay.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
-#include "runner/cli/commands.hpp"
-#include "runner/cli/segmentation_report.hpp"
 
 namespace ob::cli {
 namespace {

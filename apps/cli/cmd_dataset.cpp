@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "apps/cli/commands.hpp"
 #include "common/error.hpp"
-#include "runner/cli/commands.hpp"
 #include "sim/dataset.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/simulator.hpp"

@@ -12,13 +12,13 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/cli/commands.hpp"
+#include "apps/cli/plan_support.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
 #include "planner/planner_benchmark.hpp"
 #include "planner/planner_factory.hpp"
-#include "runner/cli/commands.hpp"
-#include "runner/cli/plan_support.hpp"
 
 namespace ob::cli {
 namespace {

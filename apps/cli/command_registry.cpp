@@ -1,4 +1,4 @@
-#include "runner/cli/command_registry.hpp"
+#include "apps/cli/command_registry.hpp"
 
 #include <CLI/CLI.hpp>
 #include <iostream>

@@ -1,11 +1,11 @@
-#include "runner/cli/commands.hpp"
+#include "apps/cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 
 namespace ob::cli {
 
-// One line per subcommand; each lives in its own runner/cli/cmd_<name>.cpp and is declared in
+// One line per subcommand; each lives in its own apps/cli/cmd_<name>.cpp and is declared in
 // commands.hpp.
 void registerAllCommands(CommandRegistry& registry) {
   addCostmapCommand(registry);

@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "apps/cli/commands.hpp"
 #include "report/report.hpp"
-#include "runner/cli/commands.hpp"
 
 namespace ob::cli {
 

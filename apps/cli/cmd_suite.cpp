@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "apps/cli/commands.hpp"
 #include "common/error.hpp"
 #include "report/check.hpp"
-#include "runner/cli/commands.hpp"
 #include "runner/engine.hpp"
 #include "runner/suite.hpp"
 

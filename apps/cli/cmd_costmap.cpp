@@ -10,13 +10,13 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli/commands.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/map_io.hpp"
 #include "pipeline/costmap/scan_file.hpp"
-#include "runner/cli/commands.hpp"
 
 namespace ob::cli {
 namespace {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/cli/commands.hpp"
 #include "report/compare.hpp"
 #include "report/report.hpp"
-#include "runner/cli/commands.hpp"
 
 namespace ob::cli {
 

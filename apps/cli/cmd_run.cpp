@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/cli/commands.hpp"
 #include "common/error.hpp"
-#include "runner/cli/commands.hpp"
 #include "runner/engine.hpp"
 #include "runner/suite.hpp"
 
