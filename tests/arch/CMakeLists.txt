@@ -5,7 +5,8 @@ add_test(NAME arch.include_direction
 add_test(NAME arch.include_direction_detects_violations
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(arch.include_direction_detects_violations PROPERTIES
-  PASS_REGULAR_EXPRESSION "4 include\\(s\\) point the wrong way")
+  PASS_REGULAR_EXPRESSION "12 include\\(s\\) point the wrong way")
 add_test(NAME arch.include_direction_accepts_allowed
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/good -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
-set_tests_properties(arch.include_direction_accepts_allowed PROPERTIES PASS_REGULAR_EXPRESSION "include direction ok \\(1 files")
+set_tests_properties(arch.include_direction_accepts_allowed PROPERTIES
+  PASS_REGULAR_EXPRESSION "include direction ok \\(7 files checked, 1 include\\(s\\) allowed by name\\)")

@@ -3,40 +3,69 @@
 # The dependency direction of the folders (README.md, "Architecture"), checked on every
 # #include "..." of every C++ file under ROOT, and on every #include <...> that names a project
 # folder (every library has the repository root on its include path, so <sim/world.hpp> compiles):
-#   common/          -> common/
-#   msgs/            -> common/, msgs/
-#   pipeline/        -> common/, msgs/, pipeline/
-#   sim/             -> common/, msgs/, sim/
-#   planner/         -> common/, msgs/, pipeline/costmap/, planner/
-#   runner/, apps/, tests/ -> anything
-# and the rule that keeps heavy third-party headers out of shared headers: a .hpp under
-# pipeline/, planner/ or sim/ may not include OpenCV, OMPL, Bullet or GL headers unless it is an
-# adapter header named *_cv.hpp, *_ompl.hpp, *_bt.hpp or *_gl.hpp.
+#   common/              -> common/
+#   msgs/                -> common/, msgs/
+#   pipeline/costmap/    -> common/, msgs/, pipeline/costmap/
+#   pipeline/perception/ -> common/, msgs/, pipeline/perception/
+#   sim/                 -> common/, msgs/, sim/
+#   planner/             -> common/, msgs/, pipeline/costmap/, planner/
+#   navigation/          -> common/, msgs/, pipeline/costmap/, planner/, navigation/
+#   records/             -> common/, records/
+#   report/              -> common/, records/, report/
+#   runner/              -> anything but report/, apps/ and tests/
+#   apps/, tests/        -> anything (not checked)
+# Exceptions are allowed by name only (kExceptions below) and printed on every run.
+# And the rule that keeps heavy third-party headers out of shared headers: a .hpp in any of these
+# folders may not include OpenCV, OMPL, Bullet or GL headers unless it is an adapter header named
+# *_cv.hpp, *_ompl.hpp, *_bt.hpp or *_gl.hpp.
 # Prints one line per violation and fails when there is any.
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_includes.cmake")
 endif()
 
+set(folders common msgs pipeline/costmap pipeline/perception sim planner navigation records report runner)
 set(allowed_common "common/")
 set(allowed_msgs "common/;msgs/")
-set(allowed_pipeline "common/;msgs/;pipeline/")
+set(allowed_pipeline/costmap "common/;msgs/;pipeline/costmap/")
+set(allowed_pipeline/perception "common/;msgs/;pipeline/perception/")
 set(allowed_sim "common/;msgs/;sim/")
 set(allowed_planner "common/;msgs/;pipeline/costmap/;planner/")
+set(allowed_navigation "common/;msgs/;pipeline/costmap/;planner/;navigation/")
+set(allowed_records "common/;records/")
+set(allowed_report "common/;records/;report/")
+set(allowed_runner "common/;msgs/;pipeline/;sim/;planner/;navigation/;records/;runner/")
+# "FILE|PREFIX": FILE may include headers under PREFIX although its folder may not.
+# costmap_stack_sink.hpp is header-only and on its way out; ob_perception does not link ob_costmap.
+set(kExceptions "pipeline/perception/costmap_stack_sink.hpp|pipeline/costmap/")
 
-file(GLOB_RECURSE files RELATIVE ${ROOT}
-     ${ROOT}/common/*.hpp ${ROOT}/common/*.cpp
-     ${ROOT}/msgs/*.hpp ${ROOT}/msgs/*.cpp
-     ${ROOT}/pipeline/*.hpp ${ROOT}/pipeline/*.cpp
-     ${ROOT}/sim/*.hpp ${ROOT}/sim/*.cpp
-     ${ROOT}/planner/*.hpp ${ROOT}/planner/*.cpp)
+set(globs "")
+foreach(folder ${folders})
+  list(APPEND globs ${ROOT}/${folder}/*.hpp ${ROOT}/${folder}/*.cpp)
+endforeach()
+file(GLOB_RECURSE files RELATIVE ${ROOT} ${globs})
+list(REMOVE_DUPLICATES files)
+list(SORT files)
 
 set(violations 0)
+set(excepted "")
+set(project_folder "^(common|msgs|pipeline|sim|planner|navigation|records|report|runner|apps|tests)/")
 
-# Counts a violation when the project header `inc`, included by `f`, is outside `allowed`.
+# Counts a violation when the project header `inc`, included by `f`, is outside `allowed` and no
+# exception names the pair.
 function(check_folder f inc allowed shown)
   foreach(prefix ${allowed})
     string(FIND "${inc}" "${prefix}" pos)
     if(pos EQUAL 0)
+      return()
+    endif()
+  endforeach()
+  foreach(e ${kExceptions})
+    string(REPLACE "|" ";" pair "${e}")
+    list(GET pair 0 ef)
+    list(GET pair 1 ep)
+    string(FIND "${inc}" "${ep}" pos)
+    if(f STREQUAL ef AND pos EQUAL 0)
+      set(excepted ${excepted} "${f} -> ${inc}" PARENT_SCOPE)
       return()
     endif()
   endforeach()
@@ -46,39 +75,33 @@ function(check_folder f inc allowed shown)
 endfunction()
 
 foreach(f ${files})
-  if(f MATCHES "^msgs/")
-    set(allowed ${allowed_msgs})
-  elseif(f MATCHES "^common/")
-    set(allowed ${allowed_common})
-  elseif(f MATCHES "^pipeline/")
-    set(allowed ${allowed_pipeline})
-  elseif(f MATCHES "^sim/")
-    set(allowed ${allowed_sim})
-  elseif(f MATCHES "^planner/")
-    set(allowed ${allowed_planner})
-  endif()
+  # The folder of `f`: the longest entry of `folders` it lies in (pipeline/costmap before pipeline).
+  set(folder "")
+  foreach(candidate ${folders})
+    string(FIND "${f}" "${candidate}/" pos)
+    if(pos EQUAL 0)
+      set(folder ${candidate})
+    endif()
+  endforeach()
+  set(allowed ${allowed_${folder}})
   file(STRINGS ${ROOT}/${f} lines REGEX "^[ \t]*#[ \t]*include")
-  set(n 0)
   foreach(line ${lines})
     if(line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
       set(inc ${CMAKE_MATCH_1})
       # Project includes name their folder; a bare "x.hpp" would be resolved relative to the file.
-      if(inc MATCHES "^(common|msgs|pipeline|sim|planner|runner|apps|tests)/")
+      if(inc MATCHES "${project_folder}")
         check_folder("${f}" "${inc}" "${allowed}" "\"${inc}\"")
       elseif(NOT inc MATCHES "version_info\\.hpp$")
-        message("${f}: includes \"${inc}\": name the folder (\"common/...\", \"pipeline/...\")")
+        message("${f}: includes \"${inc}\": name the folder (\"common/...\", \"msgs/...\")")
         math(EXPR violations "${violations} + 1")
       endif()
     elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
       set(inc ${CMAKE_MATCH_1})
-      if(inc MATCHES "^(common|msgs|pipeline|sim|planner|runner|apps|tests)/")
+      if(inc MATCHES "${project_folder}")
         check_folder("${f}" "${inc}" "${allowed}" "<${inc}>")
       endif()
-      set(shared_header FALSE)
-      if(f MATCHES "\\.hpp$" AND NOT f MATCHES "_(cv|ompl|bt|gl)\\.hpp$" AND NOT f MATCHES "^common/")
-        set(shared_header TRUE)
-      endif()
-      if(shared_header AND inc MATCHES "^(opencv2/|ompl/|bullet/|btBullet|BulletCollision/|BulletDynamics/|LinearMath/|GL/)")
+      if(f MATCHES "\\.hpp$" AND NOT f MATCHES "_(cv|ompl|bt|gl)\\.hpp$"
+         AND inc MATCHES "^(opencv2/|ompl/|bullet/|btBullet|BulletCollision/|BulletDynamics/|LinearMath/|GL/)")
         message("${f}: shared header includes <${inc}>; keep it in a .cpp or an adapter header (*_cv.hpp, *_ompl.hpp, *_bt.hpp, *_gl.hpp)")
         math(EXPR violations "${violations} + 1")
       endif()
@@ -87,7 +110,11 @@ foreach(f ${files})
 endforeach()
 
 list(LENGTH files nfiles)
+list(LENGTH excepted nexcepted)
+foreach(e ${excepted})
+  message("allowed by name (tests/arch/check_includes.cmake, kExceptions): ${e}")
+endforeach()
 if(violations GREATER 0)
   message(FATAL_ERROR "${violations} include(s) point the wrong way (${nfiles} files checked)")
 endif()
-message("include direction ok (${nfiles} files checked)")
+message("include direction ok (${nfiles} files checked, ${nexcepted} include(s) allowed by name)")
