@@ -63,3 +63,6 @@ if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
   endif()
   add_subdirectory(tests)
 endif()
+
+# The link direction of the ob_* libraries, for tests/arch (arch.link_direction).
+ob_write_link_graph(${PROJECT_BINARY_DIR}/ob_link_graph.txt)

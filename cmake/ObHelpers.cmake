@@ -105,3 +105,48 @@ fi
                                           FIXTURES_REQUIRED "${arg_FIXTURES_REQUIRED}"
                                           FIXTURES_SETUP "${arg_FIXTURES_SETUP}")
 endfunction()
+
+# ob_write_link_graph(FILE) — writes one line "ob_name: ob_dep ..." per ob_* library target outside
+# tests/, listing the ob_* libraries it links directly (LINK_LIBRARIES and
+# INTERFACE_LINK_LIBRARIES, PRIVATE ones included). tests/arch/check_links.cmake checks the file
+# against tests/arch/link_rules.txt (ctest arch.link_direction). Call it after every
+# add_subdirectory.
+function(_ob_library_targets dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  set(found "")
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    if(t MATCHES "^ob_" AND type MATCHES "^(STATIC|SHARED|OBJECT|INTERFACE)_LIBRARY$")
+      list(APPEND found ${t})
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub ${subdirs})
+    if(NOT sub MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)")
+      _ob_library_targets(${sub} sub_found)
+      list(APPEND found ${sub_found})
+    endif()
+  endforeach()
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
+
+function(ob_write_link_graph file)
+  _ob_library_targets(${PROJECT_SOURCE_DIR} libs)
+  list(SORT libs)
+  set(text "# Written by configuring (cmake/ObHelpers.cmake, ob_write_link_graph); checked by tests/arch.\n")
+  foreach(lib ${libs})
+    get_target_property(direct ${lib} LINK_LIBRARIES)
+    get_target_property(interface ${lib} INTERFACE_LINK_LIBRARIES)
+    set(deps "")
+    foreach(item ${direct} ${interface})
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+      if(item MATCHES "^ob_[a-z0-9_]+$" AND TARGET ${item})
+        list(APPEND deps ${item})
+      endif()
+    endforeach()
+    list(REMOVE_DUPLICATES deps)
+    list(JOIN deps " " deps)
+    string(APPEND text "${lib}: ${deps}\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${file} CONTENT "${text}" @ONLY)
+endfunction()
