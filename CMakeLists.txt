@@ -2,8 +2,11 @@ cmake_minimum_required(VERSION 3.22)
 project(orchard-bench VERSION 0.1.0 LANGUAGES C CXX)
 
 # orchard-bench: a simulation-backed benchmark for Nav2-style costmaps in orchards.
-# Folders are the architecture (see README.md): common/ <- pipeline/ <- planner/ <- runner/,
-# sim/ uses msgs/ only. tests/arch enforces the include direction.
+# Folders are the architecture, one library each (README.md, "Architecture"), added below in
+# dependency order: common <- msgs <- pipeline/costmap, pipeline/perception, sim;
+# pipeline/costmap <- planner <- navigation; common <- records <- report; runner ties everything
+# but the report together and apps/ (the subcommands, the binary) joins runner and report.
+# tests/arch checks the include direction and the link direction.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
