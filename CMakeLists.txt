@@ -2,8 +2,11 @@ cmake_minimum_required(VERSION 3.22)
 project(orchard-bench VERSION 0.1.0 LANGUAGES C CXX)
 
 # orchard-bench: a simulation-backed benchmark for Nav2-style costmaps in orchards.
-# Folders are the architecture (see README.md): common/ <- pipeline/ <- planner/ <- runner/,
-# sim/ uses pipeline/msgs only. tests/arch enforces the include direction.
+# Folders are the architecture, one library each (README.md, "Architecture"), added below in
+# dependency order: common <- msgs <- pipeline/costmap, pipeline/perception, sim;
+# pipeline/costmap <- planner <- navigation; common <- records <- report; runner ties everything
+# but the report together and apps/ (the subcommands, the binary) joins runner and report.
+# tests/arch checks the include direction and the link direction.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,10 +44,13 @@ find_package(PkgConfig REQUIRED)
 ob_version_header()
 
 add_subdirectory(common)
-add_subdirectory(records)
+add_subdirectory(msgs)
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(planner)
+add_subdirectory(navigation)
+add_subdirectory(records)
+add_subdirectory(report)
 add_subdirectory(runner)
 add_subdirectory(apps)
 
@@ -60,3 +66,6 @@ if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
   endif()
   add_subdirectory(tests)
 endif()
+
+# The link direction of the ob_* libraries, for tests/arch (arch.link_direction).
+ob_write_link_graph(${PROJECT_BINARY_DIR}/ob_link_graph.txt)

@@ -10,8 +10,8 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "navigation/navigator.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
-#include "planner/navigator.hpp"
 #include "planner/planner_factory.hpp"
 #include "records/run_folder.hpp"
 #include "runner/run_artefacts.hpp"
@@ -53,8 +53,8 @@ class RunLoop {
         pipeline_(parts_.perception, std::move(parts_.segmenter), &fan_out_),
         camera_(sim_, pipeline_, segmentation_) {
     parts_.global.setMap(solidGrid(sim_.groundTruth(), rc.known_map.resolution, rc.known_map.kinds));
-    navigator_ = std::make_unique<planner::Navigator>(parts_.navigator, *parts_.planner, robot_, global_if_,
-                                                      local_if_);
+    navigator_ = std::make_unique<navigation::Navigator>(parts_.navigator, *parts_.planner, robot_,
+                                                         global_if_, local_if_);
     truth_costmap_ = std::make_unique<costmap::CostmapStack>(
         makeTruthCostmap(parts_.global, sim_.groundTruth(), parts_.global.getCostmap().getResolution()));
     optimal_planner_ = planner::createPlanner("smac_2d");
@@ -62,8 +62,8 @@ class RunLoop {
     control_steps_ = static_cast<int>(std::lround(rc.limits.control_period / rc.sim.world.robot.step));
   }
 
-  std::vector<GoalRecord> execute() {
-    std::vector<GoalRecord> records;
+  std::vector<records::GoalRecord> execute() {
+    std::vector<records::GoalRecord> records;
     // Costmaps that are current at t = 0: the static map is in, sensors have not spoken yet.
     updateCostmaps(true);
     if (rc_.mode == Mode::kStatic) {
@@ -80,8 +80,8 @@ class RunLoop {
   }
 
  private:
-  GoalRecord baseRecord(int goal_index, const msgs::Pose2D& start, const msgs::Pose2D& goal) const {
-    GoalRecord r;
+  records::GoalRecord baseRecord(int goal_index, const msgs::Pose2D& start, const msgs::Pose2D& goal) const {
+    records::GoalRecord r;
     r.run_id = req_.run_id;
     r.scenario = rc_.scenario_name;
     r.scenario_hash = rc_.scenario_hash;
@@ -126,7 +126,7 @@ class RunLoop {
     segmentation_.update(pipeline_);
     for (const auto& c : out.collisions) {
       const auto* info = sim_.groundTruth().object(c.object_id);
-      CollisionEvent e;
+      records::CollisionEvent e;
       e.object_id = static_cast<int>(c.object_id);
       e.kind = sim::toString(c.kind);
       e.t = (c.stamp - goal_start_).seconds();
@@ -182,19 +182,19 @@ class RunLoop {
     log_.sample(sim_.now(), p, goal_index);
   }
 
-  GoalRecord runGoal(int goal_index) {
+  records::GoalRecord runGoal(int goal_index) {
     const auto t0 = std::chrono::steady_clock::now();
     const msgs::Pose2D start = sim_.robot().pose();
     const msgs::Pose2D goal = rc_.goals[static_cast<std::size_t>(goal_index)];
-    GoalRecord r = baseRecord(goal_index, start, goal);
+    records::GoalRecord r = baseRecord(goal_index, start, goal);
     GoalTally tally;
     segmentation_.resetGoal();
     goal_start_ = sim_.now();
     navigator_->setGoal(goal, sim_.now());
     std::size_t events_seen = 0;
-    planner::NavState state = planner::NavState::kNavigating;
+    navigation::NavState state = navigation::NavState::kNavigating;
     sample(tally, goal_index);
-    while (state == planner::NavState::kNavigating) {
+    while (state == navigation::NavState::kNavigating) {
       for (int i = 0; i < control_steps_; ++i) simStep(tally, goal_index);
       updateCostmaps(false, &tally);
       state = navigator_->step(sim_.now());
@@ -204,7 +204,7 @@ class RunLoop {
       for (; events_seen < ev.size(); ++events_seen) {
         const auto& e = ev[events_seen];
         log_.event(e, goal_index);
-        if (e.type == planner::NavEventType::kPlanSucceeded && !tally.planned_length) {
+        if (e.type == navigation::NavEventType::kPlanSucceeded && !tally.planned_length) {
           tally.planned_length = e.value;
           log_.plan(navigator_->currentPath(), goal_index);
         }
@@ -214,13 +214,13 @@ class RunLoop {
     const auto& stats = navigator_->stats();
     r.recoveries = stats.clearing_recoveries + stats.spins + stats.waits + stats.backups;
     r.replans = stats.plans;
-    if (state == planner::NavState::kSucceeded) {
+    if (state == navigation::NavState::kSucceeded) {
       r.outcome = "succeeded";
     } else {
       r.outcome = "aborted";
       const auto reason = navigator_->abortReason();
-      r.abort_reason = std::string(planner::abortReasonName(reason));
-      if (reason == planner::AbortReason::kPlannerFailed) {
+      r.abort_reason = std::string(navigation::abortReasonName(reason));
+      if (reason == navigation::AbortReason::kPlannerFailed) {
         r.abort_reason += std::string(":") + planner::planStatusName(navigator_->lastPlanStatus());
       }
     }
@@ -233,11 +233,11 @@ class RunLoop {
 
   //! The paper's Fig. 8: the robot stands still while the costmaps fill, then the global
   //! planner runs once on the global costmap.
-  GoalRecord runStatic() {
+  records::GoalRecord runStatic() {
     const auto t0 = std::chrono::steady_clock::now();
     const msgs::Pose2D start = sim_.robot().pose();
     const msgs::Pose2D goal = rc_.goals.front();
-    GoalRecord r = baseRecord(0, start, goal);
+    records::GoalRecord r = baseRecord(0, start, goal);
     GoalTally tally;
     goal_start_ = sim_.now();
     sim_.setCommand({});
@@ -250,9 +250,10 @@ class RunLoop {
     }
     updateCostmaps(true, &tally);
     const auto plan = parts_.planner->plan(parts_.global.getCostmap(), start, goal);
-    planner::NavEvent e;
+    navigation::NavEvent e;
     e.stamp = sim_.now();
-    e.type = plan.hasPath() ? planner::NavEventType::kPlanSucceeded : planner::NavEventType::kPlanFailed;
+    e.type =
+        plan.hasPath() ? navigation::NavEventType::kPlanSucceeded : navigation::NavEventType::kPlanFailed;
     e.plan_status = plan.status;
     e.value = plan.length;
     e.pose = sim_.robot().pose();
@@ -263,8 +264,8 @@ class RunLoop {
       log_.plan(plan.path, 0);
     } else {
       r.outcome = "aborted";
-      r.abort_reason = std::string(planner::abortReasonName(planner::AbortReason::kPlannerFailed)) + ":" +
-                       planner::planStatusName(plan.status);
+      r.abort_reason = std::string(navigation::abortReasonName(navigation::AbortReason::kPlannerFailed)) +
+                       ":" + planner::planStatusName(plan.status);
     }
     r.replans = 1;
     fillGoalMetrics(r, tally, segmentation_, (sim_.now() - goal_start_).seconds(), secondsSince(t0));
@@ -283,7 +284,7 @@ class RunLoop {
   SegmentationTally segmentation_;
   perception::PerceptionPipeline pipeline_;
   CameraFeed camera_;
-  std::unique_ptr<planner::Navigator> navigator_;
+  std::unique_ptr<navigation::Navigator> navigator_;
   std::unique_ptr<costmap::CostmapStack> truth_costmap_;
   std::unique_ptr<planner::GlobalPlanner> optimal_planner_;
   std::vector<sim::Vec2> footprint_;
@@ -294,7 +295,7 @@ class RunLoop {
 
 }  // namespace
 
-std::vector<GoalRecord> executeRun(const RunRequest& request) {
+std::vector<records::GoalRecord> executeRun(const RunRequest& request) {
   if (!request.scenario || !request.variant)
     throw std::invalid_argument("executeRun: scenario and variant required");
   RunRequest req = request;

@@ -2,13 +2,13 @@
 // One run of a scenario: the simulator, the production pipeline, both costmaps, the planner and
 // the navigator on one sim clock (closed loop), or the robot standing still while the costmaps
 // fill and the planner runs once (static, the paper's Fig. 8). Writes the run's artefacts and
-// returns one GoalRecord per goal.
+// returns one records::GoalRecord per goal.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "runner/results.hpp"
+#include "records/results.hpp"
 #include "runner/run_config.hpp"
 #include "runner/scenario.hpp"
 
@@ -33,6 +33,6 @@ struct RunRequest {
 //! costmap_local.png/.json, costmap_global.png/.json, perception.json, and records.jsonl last,
 //! so a folder without records.jsonl is a run that did not finish. Bad input throws UserError
 //! before anything is written.
-std::vector<GoalRecord> executeRun(const RunRequest& request);
+std::vector<records::GoalRecord> executeRun(const RunRequest& request);
 
 }  // namespace ob::runner

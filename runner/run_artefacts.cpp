@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
+#include "msgs/image_png.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "records/run_folder.hpp"
-#include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
 #include "sim/top_down_map.hpp"
 
@@ -79,13 +79,13 @@ std::string perceptionJson(const std::string& segmenter, const perception::Perce
 
 }  // namespace
 
-void RunLog::event(const planner::NavEvent& e, int goal_index) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(planner::navEventToJson(e));
+void RunLog::event(const navigation::NavEvent& e, int goal_index) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(navigation::navEventToJson(e));
   j["goal_index"] = goal_index;
   events_ += j.dump() + "\n";
 }
 
-void RunLog::collision(const CollisionEvent& c, msgs::Time stamp, int goal_index) {
+void RunLog::collision(const records::CollisionEvent& c, msgs::Time stamp, int goal_index) {
   events_ += nlohmann::ordered_json({{"t", stamp.seconds()},
                                      {"event", "collision"},
                                      {"goal_index", goal_index},
@@ -129,10 +129,10 @@ void writeRunArtefacts(const std::string& dir, const RunArtefacts& a) {
   const msgs::Pose2D pose = a.sim->robot().pose();
   msgs::Image top = sim::renderTopDownMap(a.sim->scene(), &pose, *a.footprint, res);
   const auto& b = a.sim->groundTruth().bounds();
-  writeFileAtomic(at(run_file::kTopDown), sim::encodePng(top));  // the report draws on it
+  writeFileAtomic(at(run_file::kTopDown), msgs::encodePng(top));  // the report draws on it
   if (!a.log->driven().empty()) {
     drawPath(top, a.log->driven(), b.min.x, b.max.y, res);
-    writeFileAtomic(at(run_file::kTopDownPath), sim::encodePng(top));
+    writeFileAtomic(at(run_file::kTopDownPath), msgs::encodePng(top));
   }
   records::GridGeometry g;
   g.origin_x = b.min.x;
@@ -146,7 +146,7 @@ void writeRunArtefacts(const std::string& dir, const RunArtefacts& a) {
   writeCostmapImage(a.global->getCostmap(), a.global->getGlobalFrameID(), at(run_file::kGlobalCostmap));
   writeFileAtomic(at(run_file::kPerception), perceptionJson(a.segmenter, a.perception));
   std::string lines;
-  for (const auto& r : *a.records) lines += toJsonLine(r) + "\n";
+  for (const auto& r : *a.records) lines += records::toJsonLine(r) + "\n";
   writeFileAtomic(at(run_file::kRecords), lines);  // last: marks the run as finished
 }
 

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "msgs/geometry.hpp"
+#include "msgs/time.hpp"
+#include "navigation/nav_events.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
-#include "pipeline/msgs/geometry.hpp"
-#include "pipeline/msgs/time.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
-#include "planner/nav_events.hpp"
 #include "planner/path.hpp"
+#include "records/results.hpp"
 #include "records/run_folder.hpp"
-#include "runner/results.hpp"
 #include "sim/polygon.hpp"
 
 namespace ob::sim {
@@ -28,9 +28,9 @@ namespace ob::runner {
 class RunLog {
  public:
   //! A navigator event (navEventToJson) of goal `goal_index`.
-  void event(const planner::NavEvent& e, int goal_index);
+  void event(const navigation::NavEvent& e, int goal_index);
   //! A contact with a SOLID object, at `stamp` (sim clock).
-  void collision(const CollisionEvent& c, msgs::Time stamp, int goal_index);
+  void collision(const records::CollisionEvent& c, msgs::Time stamp, int goal_index);
   //! The robot's ground-truth pose at `t`: a trajectory row and a point of the driven path.
   void sample(msgs::Time t, const msgs::Pose2D& pose, int goal_index);
   //! The first plan of a goal.
@@ -64,7 +64,7 @@ struct RunArtefacts {
   const costmap::CostmapStack* global = nullptr;
   std::string segmenter;                   //!< the segmenter's name
   perception::PerceptionStats perception;  //!< the pipeline's counters (sync: the camera feed's)
-  const std::vector<GoalRecord>* records = nullptr;
+  const std::vector<records::GoalRecord>* records = nullptr;
 };
 void writeRunArtefacts(const std::string& dir, const RunArtefacts& a);
 

@@ -22,17 +22,6 @@ std::unique_ptr<planner::GlobalPlanner> makePlanner(const YamlParams& params) {
   return planner::createPlannerFromPlugin(server.requireChild(ids.front()));
 }
 
-perception::SensorMount mountOf(const sim::MountPose& m) {
-  perception::SensorMount s;
-  s.x = m.x;
-  s.y = m.y;
-  s.z = m.z;
-  s.roll = m.roll;
-  s.pitch = m.pitch;
-  s.yaw = m.yaw;
-  return s;
-}
-
 }  // namespace
 
 RunParts assembleRun(const RunConfig& rc) {
@@ -43,14 +32,14 @@ RunParts assembleRun(const RunConfig& rc) {
                  nullptr,
                  nullptr,
                  {}};
-  parts.perception.camera_mount = mountOf(rc.sim.sensors.camera.mount);
-  parts.perception.laser_mount = mountOf(rc.sim.sensors.lidar.mount);
+  parts.perception.camera_mount = rc.sim.sensors.camera.mount;
+  parts.perception.laser_mount = rc.sim.sensors.lidar.mount;
   parts.perception.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
   parts.perception.validate();
   parts.segmenter = perception::makeSegmenter(parts.perception.segmenter);
   parts.planner = makePlanner(params);
   parts.planner->setSeed(deriveSeed(rc.seed, "planner"));
-  parts.navigator = planner::NavigatorConfig::fromNav2Params(params);
+  parts.navigator = navigation::NavigatorConfig::fromNav2Params(params);
   parts.navigator.max_navigation_time = rc.limits.goal_timeout;
   return parts;
 }

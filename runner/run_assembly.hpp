@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "navigation/navigator.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/occupancy_grid.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "planner/global_planner.hpp"
-#include "planner/navigator.hpp"
 #include "runner/run_config.hpp"
 
 namespace ob::sim {
@@ -29,7 +29,7 @@ struct RunParts {
   perception::PerceptionConfig perception;
   std::unique_ptr<perception::Segmenter> segmenter;
   std::unique_ptr<planner::GlobalPlanner> planner;  //!< planner_server's first plugin, seeded
-  planner::NavigatorConfig navigator;               //!< max_navigation_time = limits.goal_timeout
+  navigation::NavigatorConfig navigator;            //!< max_navigation_time = limits.goal_timeout
 };
 
 //! Builds the parts of `rc`. Throws UserError (file, line, key) on bad plugins, parameters,

@@ -65,8 +65,8 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   ++frames_;
 }
 
-SegmentationCounts SegmentationTally::counts() const {
-  SegmentationCounts c;
+records::SegmentationCounts SegmentationTally::counts() const {
+  records::SegmentationCounts c;
   c.frames = frames_;
   const msgs::SegClass cls[2] = {msgs::SegClass::kObstacle, msgs::SegClass::kTraversable};
   for (int k = 0; k < 2; ++k) {
@@ -83,12 +83,13 @@ void SegmentationTally::resetGoal() {
   frames_ = 0;
 }
 
-void fillGoalMetrics(GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
+void fillGoalMetrics(records::GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
                      double sim_time, double wall_time) {
   r.driven_length = tally.driven;
   r.collisions = tally.collisions;
-  r.hidden_rock_contacts = static_cast<int>(std::count_if(tally.collisions.begin(), tally.collisions.end(),
-                                                          [](const CollisionEvent& c) { return c.hidden; }));
+  r.hidden_rock_contacts =
+      static_cast<int>(std::count_if(tally.collisions.begin(), tally.collisions.end(),
+                                     [](const records::CollisionEvent& c) { return c.hidden; }));
   r.false_clears = static_cast<int>(tally.false_clear_cells.size());
   if (std::isfinite(tally.min_clearance)) r.min_clearance = tally.min_clearance;
   r.planned_length = tally.planned_length;

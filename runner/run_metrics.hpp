@@ -12,11 +12,11 @@
 #include <unordered_set>
 #include <vector>
 
+#include "msgs/image.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
-#include "pipeline/msgs/image.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
-#include "runner/results.hpp"
+#include "records/results.hpp"
 #include "sim/ground_truth.hpp"
 
 namespace ob::runner {
@@ -25,7 +25,7 @@ namespace ob::runner {
 struct GoalTally {
   double driven = 0.0;                                             //!< [m] ground-truth path length
   double min_clearance = std::numeric_limits<double>::infinity();  //!< [m] footprint to a SOLID object
-  std::vector<CollisionEvent> collisions;
+  std::vector<records::CollisionEvent> collisions;
   std::unordered_set<std::uint64_t> false_clear_cells;  //!< FalseClearCounter's cell keys
   std::optional<double> planned_length;                 //!< [m] the first successful plan
 };
@@ -59,7 +59,7 @@ class SegmentationTally {
   void rememberLabels(const std::shared_ptr<const msgs::Image>& labels);
   //! Call after spinUntil(); measures the newest handed-on frame when one was added.
   void update(const perception::PerceptionPipeline& pipeline);
-  SegmentationCounts counts() const;
+  records::SegmentationCounts counts() const;
   void resetGoal();
 
  private:
@@ -72,7 +72,7 @@ class SegmentationTally {
 
 //! Fills the record's measured fields from a goal's tallies; `sim_time` [s] is the goal's sim
 //! time, `wall_time` [s] what it took.
-void fillGoalMetrics(GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
+void fillGoalMetrics(records::GoalRecord& r, const GoalTally& tally, const SegmentationTally& segmentation,
                      double sim_time, double wall_time);
 
 }  // namespace ob::runner

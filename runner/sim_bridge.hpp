@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "msgs/geometry.hpp"
+#include "navigation/nav_interfaces.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
-#include "pipeline/msgs/geometry.hpp"
 #include "pipeline/perception/frame_sync.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
-#include "planner/nav_interfaces.hpp"
 #include "sim/camera.hpp"
 
 namespace ob::sim {
@@ -29,7 +29,7 @@ class SegmentationTally;
 
 //! The simulated Husky as the navigator sees it: ground-truth pose (perfect localisation), the
 //! simulator's body velocity, commands held until the next one.
-class SimRobot : public planner::RobotInterface {
+class SimRobot : public navigation::RobotInterface {
  public:
   explicit SimRobot(sim::Simulator& sim) : sim_(sim) {}
   msgs::Pose2D pose() const override;
@@ -42,7 +42,7 @@ class SimRobot : public planner::RobotInterface {
 
 //! A CostmapStack as the navigator's costmap (Costmap2DROS: the grid, clear_entirely, the
 //! footprint, track_unknown_space).
-class NavCostmap : public planner::CostmapInterface {
+class NavCostmap : public navigation::CostmapInterface {
  public:
   explicit NavCostmap(costmap::CostmapStack& stack) : stack_(stack) {}
   const costmap::Costmap2D& costmap() const override { return stack_.getCostmap(); }

@@ -17,8 +17,8 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "records/results.hpp"
 #include "records/run_folder.hpp"
-#include "runner/results.hpp"
 #include "runner/run_pool.hpp"
 
 namespace ob::runner {
@@ -86,14 +86,14 @@ ordered_json readManifest(const std::string& dir) {
   }
 }
 
-std::string recordSortKey(const GoalRecord& r) {
+std::string recordSortKey(const records::GoalRecord& r) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%020llu/%08d", static_cast<unsigned long long>(r.seed), r.goal_index);
   return r.scenario + "/" + buf + "/" + r.variant;
 }
 
 //! Truncates a runs.jsonl whose last line was cut short by a kill, so appends start clean.
-//! The non-empty lines of a runs.jsonl that end in '\n', as readRunsJsonl reads them: a last
+//! The non-empty lines of a runs.jsonl that end in '\n', as records::readRunsJsonl reads them: a last
 //! line without one was cut short by a kill.
 std::vector<std::string> completeLines(const std::string& text) {
   std::vector<std::string> out;
@@ -105,15 +105,15 @@ std::vector<std::string> completeLines(const std::string& text) {
 
 void dropPartialTail(const std::string& path) {
   bool partial = false;
-  readRunsJsonl(path, &partial);
+  records::readRunsJsonl(path, &partial);
   if (!partial) return;
   const std::string text = readFile(path);
   const auto last_nl = text.rfind('\n');
   fs::resize_file(path, last_nl == std::string::npos ? 0 : last_nl + 1);
 }
 
-GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
-  GoalRecord r;
+records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
+  records::GoalRecord r;
   r.run_id = spec.id();
   r.scenario = spec.scenario_name;
   r.scenario_hash = spec.scenario_hash;
@@ -152,7 +152,7 @@ std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& ma
   // A run that ended in an error (the child crashed or was killed from outside) is run again:
   // its line goes, atomically, before anything is appended.
   std::set<std::string> failed;
-  for (const auto& r : readRunsJsonl(jsonl)) {
+  for (const auto& r : records::readRunsJsonl(jsonl)) {
     if (r.outcome == "error") failed.insert(r.run_id);
   }
   if (!failed.empty()) {
@@ -167,7 +167,7 @@ std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& ma
       std::fprintf(stderr, "resume: %zu run(s) that ended in an error are run again\n", failed.size());
   }
   std::map<std::string, std::pair<int, int>> goals;  // run id -> (records seen, goal_count)
-  for (const auto& r : readRunsJsonl(jsonl)) {
+  for (const auto& r : records::readRunsJsonl(jsonl)) {
     auto& g = goals[r.run_id];
     g.first += 1;
     g.second = r.goal_count;
@@ -225,7 +225,7 @@ std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string
   const int status = f.wait_status;
   failed = false;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records_file)) {
-    const auto recs = readRunsJsonl(records_file.string());
+    const auto recs = records::readRunsJsonl(records_file.string());
     int ok = 0;
     for (const auto& r : recs) ok += r.outcome == "succeeded";
     what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
@@ -245,7 +245,7 @@ std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string
   const std::string message = why + (last.empty() ? "" : ": " + last);
   what = "error (" + message + ")";
   failed = true;
-  return toJsonLine(errorRecord(*f.spec, message)) + "\n";
+  return records::toJsonLine(errorRecord(*f.spec, message)) + "\n";
 }
 
 }  // namespace
@@ -323,9 +323,10 @@ std::vector<RunSpec> enumerateRuns(const std::vector<Scenario>& suite, Shard sha
 
 void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not_run) {
   const std::string jsonl = (fs::path(out_dir) / "runs.jsonl").string();
-  std::vector<GoalRecord> records = fs::exists(jsonl) ? readRunsJsonl(jsonl) : std::vector<GoalRecord>{};
+  std::vector<records::GoalRecord> records =
+      fs::exists(jsonl) ? records::readRunsJsonl(jsonl) : std::vector<records::GoalRecord>{};
   for (const auto& spec : not_run) {
-    GoalRecord r;
+    records::GoalRecord r;
     r.run_id = spec.id();
     r.scenario = spec.scenario_name;
     r.seed = spec.seed;
@@ -333,11 +334,12 @@ void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not
     r.outcome = "not_run";
     records.push_back(r);
   }
-  std::stable_sort(records.begin(), records.end(), [](const GoalRecord& a, const GoalRecord& b) {
-    return recordSortKey(a) < recordSortKey(b);
-  });
-  std::string csv = summaryCsvHeader();
-  for (const auto& r : records) csv += summaryCsvRow(r);
+  std::stable_sort(records.begin(), records.end(),
+                   [](const records::GoalRecord& a, const records::GoalRecord& b) {
+                     return recordSortKey(a) < recordSortKey(b);
+                   });
+  std::string csv = records::summaryCsvHeader();
+  for (const auto& r : records) csv += records::summaryCsvRow(r);
   writeFileAtomic((fs::path(out_dir) / "summary.csv").string(), csv);
 }
 
@@ -379,7 +381,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   std::vector<RunSpec> not_run;
   if (outcome.interrupted) {
     std::set<std::string> recorded;
-    for (const auto& r : readRunsJsonl(jsonl)) recorded.insert(r.run_id);
+    for (const auto& r : records::readRunsJsonl(jsonl)) recorded.insert(r.run_id);
     for (const auto& r : runs) {
       if (!recorded.count(r.id())) not_run.push_back(r);
     }
@@ -418,7 +420,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
     if (!fs::exists(jsonl)) continue;
     std::set<std::string> ids_here;
     bool cut = false;
-    for (const auto& r : readRunsJsonl(jsonl, &cut)) ids_here.insert(r.run_id);
+    for (const auto& r : records::readRunsJsonl(jsonl, &cut)) ids_here.insert(r.run_id);
     if (cut) {
       std::fprintf(stderr, "merge: warning: %s ends in a line cut short (a killed run); it is left out\n",
                    jsonl.c_str());

@@ -15,8 +15,8 @@
 #include <memory>
 #include <optional>
 
-#include "pipeline/msgs/image.hpp"
-#include "pipeline/msgs/time.hpp"
+#include "msgs/image.hpp"
+#include "msgs/time.hpp"
 #include "pipeline/perception/synchronizer.hpp"
 
 namespace ob::perception {

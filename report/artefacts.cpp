@@ -1,0 +1,72 @@
+#include "report/artefacts.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "records/run_folder.hpp"
+
+namespace ob::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      flatten(kv.second, prefix.empty() ? k : prefix + "." + k, out);
+    }
+  } else if (n.IsSequence()) {
+    YAML::Emitter e;
+    e.SetSeqFormat(YAML::Flow);
+    e.SetMapFormat(YAML::Flow);
+    e << n;
+    out[prefix] = e.c_str();
+  } else if (n.IsScalar()) {
+    out[prefix] = n.Scalar();
+  } else {
+    out[prefix] = "null";
+  }
+}
+
+}  // namespace
+
+std::optional<GeoImage> readGeoImage(const std::string& png_path) {
+  const std::string meta = records::geometryPathOf(png_path);
+  if (!fs::exists(png_path) || !fs::exists(meta)) return std::nullopt;
+  const records::GridGeometry geometry = records::parseGeometryJson(readFile(meta), meta);
+  GeoImage g;
+  g.png_path = png_path;
+  g.origin_x = geometry.origin_x;
+  g.origin_y = geometry.origin_y;
+  g.resolution = geometry.resolution;
+  return g;
+}
+
+std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_path, const std::string& key) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(yaml_path)) return out;
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(yaml_path);
+  } catch (const YAML::Exception& e) {
+    throw UserError(yaml_path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  std::istringstream parts(key);
+  for (std::string part; std::getline(parts, part, '.');) {
+    if (!n.IsMap()) return out;
+    const YAML::Node child = static_cast<const YAML::Node&>(n)[part];  // const: never inserts
+    if (!child) return out;
+    n.reset(child);  // operator= would assign into the document instead of moving the handle
+  }
+  flatten(n, "", out);
+  return out;
+}
+
+}  // namespace ob::report
