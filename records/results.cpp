@@ -39,7 +39,82 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
+//! The text of an optional enum: "" when unset.
+template <class E>
+std::string textOf(const std::optional<E>& v) {
+  return v ? toString(*v) : "";
+}
+
+constexpr Outcome kOutcomes[] = {Outcome::kSucceeded, Outcome::kAborted, Outcome::kError, Outcome::kNotRun};
+constexpr RunMode kModes[] = {RunMode::kClosedLoop, RunMode::kStatic};
+constexpr ClearingPolicy kPolicies[] = {ClearingPolicy::kClear, ClearingPolicy::kReduce,
+                                        ClearingPolicy::kRespectObstacles, ClearingPolicy::kDecay};
+
+template <class E, std::size_t N>
+std::optional<E> parseEnum(const E (&all)[N], const std::string& text) {
+  for (const E e : all) {
+    if (text == toString(e)) return e;
+  }
+  return std::nullopt;
+}
+
+//! An enum field of a record: "" (or absent, for `fallback`) is unset; other text must name a value.
+template <class E, std::size_t N>
+std::optional<E> enumField(const ordered_json& j, const char* key, const E (&all)[N], const char* fallback,
+                           const char* expected, const std::string& where) {
+  const std::string text = j.value(key, std::string(fallback));
+  if (text.empty()) return std::nullopt;
+  if (const auto e = parseEnum(all, text)) return e;
+  throw UserError(where + ": malformed run record: " + key + ": expected " + expected + ", got \"" + text +
+                  "\"");
+}
+
 }  // namespace
+
+const char* toString(Outcome o) {
+  switch (o) {
+    case Outcome::kSucceeded:
+      return "succeeded";
+    case Outcome::kAborted:
+      return "aborted";
+    case Outcome::kError:
+      return "error";
+    case Outcome::kNotRun:
+      return "not_run";
+  }
+  return "?";
+}
+
+const char* toString(RunMode m) { return m == RunMode::kStatic ? "static" : "closed_loop"; }
+
+const char* toString(ClearingPolicy p) {
+  switch (p) {
+    case ClearingPolicy::kClear:
+      return "clear";
+    case ClearingPolicy::kReduce:
+      return "reduce";
+    case ClearingPolicy::kRespectObstacles:
+      return "respect_obstacles";
+    case ClearingPolicy::kDecay:
+      return "decay";
+  }
+  return "?";
+}
+
+std::optional<Outcome> parseOutcome(const std::string& text) { return parseEnum(kOutcomes, text); }
+std::optional<RunMode> parseRunMode(const std::string& text) { return parseEnum(kModes, text); }
+std::optional<ClearingPolicy> parseClearingPolicy(const std::string& text) {
+  return parseEnum(kPolicies, text);
+}
+
+const std::vector<std::string>& clearingPolicyNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ClearingPolicy p : kPolicies) out.emplace_back(toString(p));
+    return out;
+  }();
+  return names;
+}
 
 double GoalRecord::pathRatio() const {
   return straight_line > 0 ? driven_length / straight_line : std::numeric_limits<double>::quiet_NaN();
@@ -53,13 +128,13 @@ std::string toJsonLine(const GoalRecord& r) {
   j["seed"] = r.seed;
   j["variant"] = r.variant;
   j["layer"] = r.layer;
-  j["clearing_policy"] = r.clearing_policy;
-  j["mode"] = r.mode;
+  j["clearing_policy"] = textOf(r.clearing_policy);
+  j["mode"] = textOf(r.mode);
   j["goal_index"] = r.goal_index;
   j["goal_count"] = r.goal_count;
   j["start"] = {r.start_x, r.start_y, r.start_yaw};
   j["goal"] = {r.goal_x, r.goal_y, r.goal_yaw};
-  j["outcome"] = r.outcome;
+  j["outcome"] = toString(r.outcome);
   j["abort_reason"] = r.abort_reason;
   if (!r.error.empty()) j["error"] = r.error;
   j["planned_length"] = opt(r.planned_length);
@@ -98,8 +173,9 @@ GoalRecord fromJsonLine(const std::string& line, const std::string& where) {
     r.seed = j.at("seed").get<std::uint64_t>();
     r.variant = j.at("variant").get<std::string>();
     r.layer = j.value("layer", true);
-    r.clearing_policy = j.value("clearing_policy", "");
-    r.mode = j.value("mode", "closed_loop");
+    r.clearing_policy = enumField(j, "clearing_policy", kPolicies, "",
+                                  "clear, reduce, respect_obstacles, decay or \"\"", where);
+    r.mode = enumField(j, "mode", kModes, "closed_loop", "closed_loop, static or \"\"", where);
     r.goal_index = j.at("goal_index").get<int>();
     r.goal_count = j.at("goal_count").get<int>();
     const auto& st = j.at("start");
@@ -110,7 +186,14 @@ GoalRecord fromJsonLine(const std::string& line, const std::string& where) {
     r.goal_x = g.at(0);
     r.goal_y = g.at(1);
     r.goal_yaw = g.at(2);
-    r.outcome = j.at("outcome").get<std::string>();
+    const std::string outcome = j.at("outcome").get<std::string>();
+    const auto parsed = parseOutcome(outcome);
+    if (!parsed) {
+      throw UserError(
+          where + ": malformed run record: outcome: expected succeeded, aborted, error or not_run, got \"" +
+          outcome + "\"");
+    }
+    r.outcome = *parsed;
     r.abort_reason = j.value("abort_reason", "");
     r.error = j.value("error", "");
     r.planned_length = getOpt<double>(j, "planned_length");
@@ -182,8 +265,8 @@ std::string summaryCsvRow(const GoalRecord& r) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::ostringstream ss;
   ss << csvField(r.run_id) << ',' << csvField(r.scenario) << ',' << r.seed << ',' << csvField(r.variant)
-     << ',' << (r.layer ? "on" : "off") << ',' << csvField(r.clearing_policy) << ',' << r.goal_index << ','
-     << csvField(r.outcome) << ',' << csvField(r.abort_reason) << ','
+     << ',' << (r.layer ? "on" : "off") << ',' << csvField(textOf(r.clearing_policy)) << ',' << r.goal_index
+     << ',' << csvField(toString(r.outcome)) << ',' << csvField(r.abort_reason) << ','
      << csvNumber(r.planned_length.value_or(nan)) << ',' << csvNumber(r.optimal_length.value_or(nan)) << ','
      << csvNumber(r.driven_length) << ',' << csvNumber(r.straight_line) << ',' << csvNumber(r.pathRatio())
      << ',' << csvNumber(r.time_to_goal) << ',' << r.recoveries << ',' << r.collisions.size() << ','

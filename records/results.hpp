@@ -7,6 +7,26 @@
 
 namespace ob::records {
 
+//! How a goal ended: reached, aborted by the navigator (or, in static mode, no plan), or the run
+//! failed (crashed, bad input); not_run marks a summary.csv row of a run an interrupt left out.
+enum class Outcome { kSucceeded, kAborted, kError, kNotRun };
+//! How a scenario is run: the robot drives its goals, or stands at its start while the costmaps
+//! fill and the global planner runs once (the paper's Fig. 8).
+enum class RunMode { kClosedLoop, kStatic };
+//! The TraversabilityLayer's `clearing_policy` (the same names as costmap::ClearingPolicy; a test
+//! in tests/runner checks that the two lists agree).
+enum class ClearingPolicy { kClear, kReduce, kRespectObstacles, kDecay };
+
+// Text forms, as runs.jsonl, summary.csv, scenario and thresholds files write them.
+const char* toString(Outcome o);         //!< succeeded | aborted | error | not_run
+const char* toString(RunMode m);         //!< closed_loop | static
+const char* toString(ClearingPolicy p);  //!< clear | reduce | respect_obstacles | decay
+std::optional<Outcome> parseOutcome(const std::string& text);
+std::optional<RunMode> parseRunMode(const std::string& text);
+std::optional<ClearingPolicy> parseClearingPolicy(const std::string& text);
+//! Every clearing policy's name, in declaration order (for "expected one of" checks).
+const std::vector<std::string>& clearingPolicyNames();
+
 //! A contact of the robot with a SOLID object.
 struct CollisionEvent {
   int object_id = 0;
@@ -36,18 +56,20 @@ struct GoalRecord {
   std::uint64_t seed = 0;
   std::string variant;
   bool layer = true;
-  std::string clearing_policy;
-  std::string mode;  // closed_loop | static
+  std::optional<ClearingPolicy> clearing_policy;  // none with the layer off ("" in the files)
+  std::optional<RunMode> mode;                    // none in the error record of a run that never started
   int goal_index = 0;
   int goal_count = 1;
   double start_x = 0, start_y = 0, start_yaw = 0;  // [m], [rad], world frame
   double goal_x = 0, goal_y = 0, goal_yaw = 0;
 
   // Outcome
-  std::string outcome;  // succeeded | aborted | error
-  std::string
-      abort_reason;   // "" on success; e.g. "planner:NoValidPath", "no_progress", "collision", "timeout"
-  std::string error;  // message when outcome == error
+  Outcome outcome = Outcome::kError;
+  //! "" on success; else navigation::abortReasonName(), with the planner's status after a colon
+  //! when the planner failed: "planner_failed:NoValidPath", "no_progress", "collision_ahead",
+  //! "controller_failed", "recoveries_failed", "timeout".
+  std::string abort_reason;
+  std::string error;  // message when outcome is kError
 
   // Path metrics [m], [s]
   std::optional<double> planned_length;  // first successful plan
@@ -75,7 +97,7 @@ struct GoalRecord {
   double pathRatio() const;
 };
 
-//! One JSON object per line, keys in a fixed order.
+//! One JSON object per line, keys in a fixed order; the enums as their text ("" when unset).
 std::string toJsonLine(const GoalRecord& r);
 //! Parses a line of runs.jsonl; throws UserError naming `where` (file:line) on a malformed line.
 GoalRecord fromJsonLine(const std::string& line, const std::string& where);

@@ -17,7 +17,9 @@ std::string count(int n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
-bool hasOutcome(const GoalRecord& r) { return r.outcome == "succeeded" || r.outcome == "aborted"; }
+bool hasOutcome(const GoalRecord& r) {
+  return r.outcome == records::Outcome::kSucceeded || r.outcome == records::Outcome::kAborted;
+}
 
 std::optional<double> ratio(std::optional<double> num, std::optional<double> den) {
   if (!num || !den || !(*den > 0.0) || !std::isfinite(*num)) return std::nullopt;
@@ -27,7 +29,7 @@ std::optional<double> ratio(std::optional<double> num, std::optional<double> den
 std::optional<double> pathRatio(const GoalRecord& r) { return ratio(pathLength(r), r.straight_line); }
 std::optional<double> optimalRatio(const GoalRecord& r) { return ratio(pathLength(r), r.optimal_length); }
 std::optional<double> timeToGoal(const GoalRecord& r) {
-  if (r.mode == "static") return std::nullopt;  // the robot does not drive
+  if (r.mode == records::RunMode::kStatic) return std::nullopt;  // the robot does not drive
   return r.time_to_goal;
 }
 std::optional<double> recoveries(const GoalRecord& r) { return static_cast<double>(r.recoveries); }
@@ -78,7 +80,7 @@ Distribution describe(std::vector<double> values) {
 }
 
 std::optional<double> pathLength(const GoalRecord& r) {
-  if (r.mode == "static") return r.planned_length;
+  if (r.mode == records::RunMode::kStatic) return r.planned_length;
   return r.driven_length;
 }
 
@@ -142,14 +144,14 @@ VariantSummary summarise(const std::vector<const GoalRecord*>& records) {
     seeds.insert(r->seed);
     if (!hasOutcome(*r)) {
       ++s.errors;
-      const std::string msg = r->error.empty() ? r->outcome : r->error;
+      const std::string msg = r->error.empty() ? records::toString(r->outcome) : r->error;
       if (s.error_messages.size() < 3 &&
           std::find(s.error_messages.begin(), s.error_messages.end(), msg) == s.error_messages.end())
         s.error_messages.push_back(msg);
       continue;
     }
     ++s.goals;
-    const bool ok = r->outcome == "succeeded";
+    const bool ok = r->outcome == records::Outcome::kSucceeded;
     if (ok) {
       ++s.succeeded;
     } else {
@@ -206,7 +208,8 @@ PairedComparison comparePaired(const std::vector<const GoalRecord*>& first,
   auto& o = c.outcome;
   o.pairs = static_cast<int>(pairs.size());
   for (const auto& [ra, rb] : pairs) {
-    const bool sa = ra->outcome == "succeeded", sb = rb->outcome == "succeeded";
+    const bool sa = ra->outcome == records::Outcome::kSucceeded,
+               sb = rb->outcome == records::Outcome::kSucceeded;
     if (sa && sb) ++o.both_succeeded;
     if (sa && !sb) ++o.only_first;
     if (!sa && sb) ++o.only_second;
@@ -228,7 +231,8 @@ PairedComparison comparePaired(const std::vector<const GoalRecord*>& first,
     m.metric = def.name;
     std::vector<double> x, y, d;
     for (const auto& [ra, rb] : pairs) {
-      if (def.over == Over::kSucceeded && (ra->outcome != "succeeded" || rb->outcome != "succeeded"))
+      if (def.over == Over::kSucceeded &&
+          (ra->outcome != records::Outcome::kSucceeded || rb->outcome != records::Outcome::kSucceeded))
         continue;
       const auto va = def.value(*ra), vb = def.value(*rb);
       if (!va || !vb || !std::isfinite(*va) || !std::isfinite(*vb)) continue;
@@ -304,7 +308,7 @@ SuiteAnalysis analyse(const ResultSet& results, const AnalysisOptions& options) 
                 summaries.begin() + static_cast<long>(base) + 1);
     sa.baseline = summaries.front().variant;
     for (const auto& s : summaries) {
-      if (sa.mode.empty()) sa.mode = s.mode;
+      if (!sa.mode) sa.mode = s.mode;
     }
     const auto base_records = recordsOf(results, name, sa.baseline);
     for (std::size_t i = 1; i < summaries.size() && options.compare_variants; ++i) {

@@ -66,10 +66,10 @@ struct VariantSummary {
   std::string scenario;
   std::string variant;
   bool layer = true;
-  std::string clearing_policy;
-  std::string mode;  //!< closed_loop | static
-  int runs = 0;      //!< distinct seeds with a record
-  int goals = 0;     //!< goals with an outcome: succeeded + aborted
+  std::optional<records::ClearingPolicy> clearing_policy;  //!< none with the layer off
+  std::optional<records::RunMode> mode;                    //!< none when no record ran
+  int runs = 0;                                            //!< distinct seeds with a record
+  int goals = 0;                                           //!< goals with an outcome: succeeded + aborted
   int succeeded = 0;
   int aborted = 0;
   int errors = 0;  //!< records with outcome "error": runs that crashed or could not start
@@ -140,7 +140,7 @@ PairedComparison comparePaired(const std::vector<const records::GoalRecord*>& fi
 
 struct ScenarioAnalysis {
   std::string name;
-  std::string mode;
+  std::optional<records::RunMode> mode;       //!< the first variant's that has one
   std::string baseline;                       //!< variant every other one is compared with
   std::vector<VariantSummary> variants;       //!< baseline first, then the others in suite order
   std::vector<PairedComparison> comparisons;  //!< each non-baseline variant vs the baseline

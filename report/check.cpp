@@ -34,7 +34,7 @@ std::string ThresholdRule::boundText() const {
 std::string ThresholdRule::selectorText() const {
   std::string s = "scenario \"" + scenario + "\", variant \"" + variant + "\"";
   if (layer) s += std::string(", layer ") + (*layer ? "on" : "off");
-  if (clearing_policy) s += ", clearing_policy " + *clearing_policy;
+  if (clearing_policy) s += ", clearing_policy " + std::string(records::toString(*clearing_policy));
   return s;
 }
 
@@ -62,7 +62,7 @@ Thresholds loadThresholds(const std::string& path) {
     if (item.has("layer")) r.layer = item.get<bool>("layer", true);
     if (item.has("clearing_policy")) {
       r.clearing_policy =
-          item.getChoice("clearing_policy", "", {"clear", "reduce", "respect_obstacles", "decay"});
+          records::parseClearingPolicy(item.getChoice("clearing_policy", "", records::clearingPolicyNames()));
     }
     if (item.has("min")) r.min = item.get<double>("min", 0.0);
     if (item.has("max")) r.max = item.get<double>("max", 0.0);

@@ -12,13 +12,13 @@ namespace ob::report {
 //! One bound of a thresholds file (docs/report.md, "Thresholds"): every (scenario, variant) the
 //! selectors match must have `metric` within [min, max].
 struct ThresholdRule {
-  std::string scenario = "*";                  //!< glob (fnmatch) over scenario names
-  std::string variant = "*";                   //!< glob over variant names
-  std::optional<bool> layer;                   //!< only variants with the layer on (true) / off (false)
-  std::optional<std::string> clearing_policy;  //!< only variants with this clearing policy
-  std::string metric;                          //!< one of summaryMetricNames()
-  std::optional<double> min, max;              //!< inclusive; at least one is set
-  std::string where;                           //!< "FILE:LINE" of the rule, for messages
+  std::string scenario = "*";  //!< glob (fnmatch) over scenario names
+  std::string variant = "*";   //!< glob over variant names
+  std::optional<bool> layer;   //!< only variants with the layer on (true) / off (false)
+  std::optional<records::ClearingPolicy> clearing_policy;  //!< only variants with this clearing policy
+  std::string metric;                                      //!< one of summaryMetricNames()
+  std::optional<double> min, max;                          //!< inclusive; at least one is set
+  std::string where;                                       //!< "FILE:LINE" of the rule, for messages
 
   //! "aborted_rate <= 0.1", "0.9 <= success_rate <= 1"
   std::string boundText() const;

@@ -106,7 +106,7 @@ void ReportWriter::header() {
   int errors = 0;
   std::set<std::string> runs;
   for (const auto& r : rs.records) {
-    errors += r.outcome == "error";
+    errors += r.outcome == records::Outcome::kError;
     runs.insert(r.run_id);
   }
   doc.keyValues({
@@ -144,8 +144,8 @@ void ReportWriter::header() {
       if (warnings)
         warnings->push_back(sa.name + ": records were made from another version of the scenario file");
     }
-    t.rows.push_back({sa.name, sa.mode.empty() ? kMissing : sa.mode, code(info ? info->path : ""), code(hash),
-                      info ? seedsText(info->seeds) : kMissing, join(vars), std::to_string(n)});
+    t.rows.push_back({sa.name, sa.mode ? records::toString(*sa.mode) : kMissing, code(info ? info->path : ""),
+                      code(hash), info ? seedsText(info->seeds) : kMissing, join(vars), std::to_string(n)});
   }
   doc.heading(2, "Scenarios");
   doc.table(t);
@@ -266,7 +266,7 @@ void ReportWriter::variantTables(const ScenarioAnalysis& sa) {
   for (const auto& v : sa.variants) {
     const std::string name = v.variant + (v.variant == sa.baseline ? " (baseline)" : "");
     a.rows.push_back(
-        {name, v.layer ? "on" : "off", v.clearing_policy.empty() ? kMissing : v.clearing_policy,
+        {name, v.layer ? "on" : "off", v.clearing_policy ? records::toString(*v.clearing_policy) : kMissing,
          std::to_string(v.runs), std::to_string(v.goals), fmtRate(v.succeeded, v.goals),
          v.goals ? fmtPct(static_cast<double>(v.aborted) / v.goals) + " " + fmtInterval(v.aborted_ci, 1, true)
                  : kMissing,
@@ -366,7 +366,7 @@ void ReportWriter::abortTable(const ScenarioAnalysis& sa) {
 std::vector<std::uint64_t> commonSeeds(const ResultSet& rs, const ScenarioAnalysis& sa) {
   std::map<std::uint64_t, std::set<std::string>> seen;
   for (const auto& r : rs.records) {
-    if (r.scenario == sa.name && r.outcome != "error") seen[r.seed].insert(r.variant);
+    if (r.scenario == sa.name && r.outcome != records::Outcome::kError) seen[r.seed].insert(r.variant);
   }
   std::vector<std::uint64_t> out;
   for (const auto& [seed, vars] : seen) {
@@ -384,7 +384,7 @@ std::vector<WorldPoints> segmentsOf(const std::map<int, WorldPoints>& by_goal) {
 void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
   const auto seeds = commonSeeds(rs, sa);
   const std::string stem = "report_figures/" + fileSafe(sa.name);
-  const bool is_static = sa.mode == "static";
+  const bool is_static = sa.mode == records::RunMode::kStatic;
   // The first seed whose every variant left its artefacts: the top-down map of the baseline's
   // folder (the world is the same for all variants of a seed) and each variant's costmap.
   std::optional<std::uint64_t> seed;
@@ -537,8 +537,8 @@ void ReportWriter::sweep(const ScenarioAnalysis& sa) {
 
 void ReportWriter::scenario(const ScenarioAnalysis& sa) {
   doc.heading(2, "Scenario " + sa.name);
-  doc.paragraph("Mode `" + (sa.mode.empty() ? std::string("?") : sa.mode) + "`, baseline **" + sa.baseline +
-                "**.");
+  doc.paragraph("Mode `" + (sa.mode ? std::string(records::toString(*sa.mode)) : std::string("?")) +
+                "`, baseline **" + sa.baseline + "**.");
   doc.heading(3, "Per variant");
   variantTables(sa);
   if (!sa.comparisons.empty()) {

@@ -88,8 +88,8 @@ class RunLoop {
     r.seed = rc_.seed;
     r.variant = rc_.variant.name;
     r.layer = rc_.variant.layer;
-    r.clearing_policy = rc_.variant.layer ? traversabilityPolicy() : "";  // no policy acts with the layer off
-    r.mode = rc_.mode == Mode::kStatic ? "static" : "closed_loop";
+    if (rc_.variant.layer) r.clearing_policy = traversabilityPolicy();  // no policy acts with the layer off
+    r.mode = rc_.mode;
     r.goal_index = goal_index;
     r.goal_count = rc_.mode == Mode::kStatic ? 1 : static_cast<int>(rc_.goals.size());
     r.start_x = start.x;
@@ -104,10 +104,13 @@ class RunLoop {
     return r;
   }
 
-  std::string traversabilityPolicy() const {
+  //! The clearing policy of the first TraversabilityLayer (local costmap first), as the layer
+  //! names it.
+  std::optional<records::ClearingPolicy> traversabilityPolicy() const {
     const auto* layer = parts_.local.findLayerOfType<costmap::TraversabilityLayer>();
     if (layer == nullptr) layer = parts_.global.findLayerOfType<costmap::TraversabilityLayer>();
-    return layer ? costmap::toString(layer->config().clearing_policy) : "";
+    if (layer == nullptr) return std::nullopt;
+    return records::parseClearingPolicy(costmap::toString(layer->config().clearing_policy));
   }
 
   //! One robot step of the simulator, with everything it delivered fed to the pipeline.
@@ -215,9 +218,9 @@ class RunLoop {
     r.recoveries = stats.clearing_recoveries + stats.spins + stats.waits + stats.backups;
     r.replans = stats.plans;
     if (state == navigation::NavState::kSucceeded) {
-      r.outcome = "succeeded";
+      r.outcome = records::Outcome::kSucceeded;
     } else {
-      r.outcome = "aborted";
+      r.outcome = records::Outcome::kAborted;
       const auto reason = navigator_->abortReason();
       r.abort_reason = std::string(navigation::abortReasonName(reason));
       if (reason == navigation::AbortReason::kPlannerFailed) {
@@ -226,8 +229,9 @@ class RunLoop {
     }
     fillGoalMetrics(r, tally, segmentation_, (sim_.now() - goal_start_).seconds(), secondsSince(t0));
     spdlog::info("{} goal {}/{}: {}{}{} after {:.1f} s sim, driven {:.2f} m (straight {:.2f} m)", req_.run_id,
-                 goal_index + 1, rc_.goals.size(), r.outcome, r.abort_reason.empty() ? "" : " ",
-                 r.abort_reason, r.sim_time, r.driven_length, r.straight_line);
+                 goal_index + 1, rc_.goals.size(), records::toString(r.outcome),
+                 r.abort_reason.empty() ? "" : " ", r.abort_reason, r.sim_time, r.driven_length,
+                 r.straight_line);
     return r;
   }
 
@@ -259,11 +263,11 @@ class RunLoop {
     e.pose = sim_.robot().pose();
     log_.event(e, 0);
     if (plan.hasPath()) {
-      r.outcome = "succeeded";
+      r.outcome = records::Outcome::kSucceeded;
       tally.planned_length = plan.length;
       log_.plan(plan.path, 0);
     } else {
-      r.outcome = "aborted";
+      r.outcome = records::Outcome::kAborted;
       r.abort_reason = std::string(navigation::abortReasonName(navigation::AbortReason::kPlannerFailed)) +
                        ":" + planner::planStatusName(plan.status);
     }

@@ -137,7 +137,7 @@ Nav2Params composeNav2Params(const Scenario& scenario, const YamlParams& root, c
       ++traversability_layers;
       YAML::Node patch(YAML::NodeType::Map);
       patch["enabled"] = variant.layer;
-      if (variant.clearing_policy) patch["clearing_policy"] = *variant.clearing_policy;
+      if (variant.clearing_policy) patch["clearing_policy"] = records::toString(*variant.clearing_policy);
       p.doc.reset(mergeYaml(p.doc, nested({node, node, "ros__parameters", name}, patch)));
     }
   }

@@ -135,8 +135,8 @@ std::vector<Variant> parseVariants(const YamlParams& root) {
     if (!names.insert(var.name).second) v.fail("name", "a name not used by another variant");
     var.layer = v.get<bool>("layer", true);
     if (v.has("clearing_policy")) {
-      var.clearing_policy =
-          v.getChoice("clearing_policy", "clear", {"clear", "reduce", "respect_obstacles", "decay"});
+      var.clearing_policy = records::parseClearingPolicy(
+          v.getChoice("clearing_policy", "clear", records::clearingPolicyNames()));
     }
     if (v.has("set")) {
       const YamlParams s = v.child("set");  // a mapping, or an error naming the key
@@ -217,8 +217,9 @@ Scenario Scenario::load(const std::string& path) {
 
   const YamlParams root = s.params();
   s.name_ = root.get<std::string>("name", fs::path(path).stem().string());
-  const std::string mode = root.getChoice("mode", "closed_loop", {"closed_loop", "static"});
-  s.mode_ = mode == "static" ? Mode::kStatic : Mode::kClosedLoop;
+  s.mode_ = *records::parseRunMode(
+      root.getChoice("mode", records::toString(Mode::kClosedLoop),
+                     {records::toString(Mode::kClosedLoop), records::toString(Mode::kStatic)}));
   s.seeds_ = parseSeeds(root);
   s.variants_ = parseVariants(root);
   checkSections(root);
@@ -263,7 +264,7 @@ YAML::Node Scenario::resolve(std::uint64_t seed, const Variant& variant) const {
   YAML::Node v(YAML::NodeType::Map);
   v["name"] = variant.name;
   v["layer"] = variant.layer;
-  if (variant.clearing_policy) v["clearing_policy"] = *variant.clearing_policy;
+  if (variant.clearing_policy) v["clearing_policy"] = records::toString(*variant.clearing_policy);
   YAML::Node variants(YAML::NodeType::Sequence);
   variants.push_back(v);
   out["variants"] = variants;

@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
+#include "records/results.hpp"
 
 namespace ob::runner {
 
 //! How a scenario is run: the robot drives its goals, or stands at its start for
 //! `static.duration` seconds and the global planner runs once on the costmap that results (the
 //! paper's Fig. 8).
-enum class Mode { kClosedLoop, kStatic };
+using Mode = records::RunMode;
 
 //! One arm of a paired comparison. Variants of one seed run on the identical world and sensor
 //! noise; they differ only in what is listed here.
@@ -23,8 +24,8 @@ struct Variant {
   std::string name;
   //! Every TraversabilityLayer on or off (its `enabled` parameter, in both costmaps).
   bool layer = true;
-  //! Overrides the layer's `clearing_policy` (clear | reduce | respect_obstacles | decay).
-  std::optional<std::string> clearing_policy;
+  //! Overrides the layer's `clearing_policy`.
+  std::optional<records::ClearingPolicy> clearing_policy;
   //! Any other override, deep-merged onto the scenario document (maps merge, lists replace).
   //! Its top-level keys are scenario sections, other than name, mode, include, seeds, variants:
   //! variants of one seed are a pair, so they share the mode and the seed list.

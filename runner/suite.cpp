@@ -119,7 +119,7 @@ records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message)
   r.scenario_hash = spec.scenario_hash;
   r.seed = spec.seed;
   r.variant = spec.variant;
-  r.outcome = "error";
+  r.outcome = records::Outcome::kError;
   r.error = message;
   return r;
 }
@@ -153,7 +153,7 @@ std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& ma
   // its line goes, atomically, before anything is appended.
   std::set<std::string> failed;
   for (const auto& r : records::readRunsJsonl(jsonl)) {
-    if (r.outcome == "error") failed.insert(r.run_id);
+    if (r.outcome == records::Outcome::kError) failed.insert(r.run_id);
   }
   if (!failed.empty()) {
     std::string kept;
@@ -227,7 +227,7 @@ std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records_file)) {
     const auto recs = records::readRunsJsonl(records_file.string());
     int ok = 0;
-    for (const auto& r : recs) ok += r.outcome == "succeeded";
+    for (const auto& r : recs) ok += r.outcome == records::Outcome::kSucceeded;
     what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
     return readFile(records_file.string());
   }
@@ -331,7 +331,7 @@ void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not
     r.scenario = spec.scenario_name;
     r.seed = spec.seed;
     r.variant = spec.variant;
-    r.outcome = "not_run";
+    r.outcome = records::Outcome::kNotRun;
     records.push_back(r);
   }
   std::stable_sort(records.begin(), records.end(),

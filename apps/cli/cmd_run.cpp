@@ -37,7 +37,7 @@ void addRunCommand(CommandRegistry& registry) {
           req.snapshot_period = o->snapshots;
           const auto records = runner::executeRun(req);
           int ok = 0;
-          for (const auto& r : records) ok += r.outcome == "succeeded";
+          for (const auto& r : records) ok += r.outcome == records::Outcome::kSucceeded;
           std::printf("%s seed %llu %s: %d/%zu goals reached; results in %s\n", scenario.name().c_str(),
                       static_cast<unsigned long long>(seed), variant.name.c_str(), ok, records.size(),
                       o->out.c_str());

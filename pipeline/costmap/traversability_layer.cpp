@@ -48,10 +48,10 @@ TraversabilityLayerConfig TraversabilityLayerConfig::fromParams(const ob::YamlPa
   c.enabled = p.get("enabled", c.enabled);
   c.observation_sources = readObservationSources(p, "observation_sources", defaultTraversableSource());
   c.obstacle_sources = readObservationSources(p, "obstacle_sources", defaultObstacleSource());
-  const std::string policy =
-      p.getChoice("clearing_policy", "clear", {"clear", "reduce", "respect_obstacles", "decay"});
-  for (auto candidate : {ClearingPolicy::Clear, ClearingPolicy::Reduce, ClearingPolicy::RespectObstacles,
-                         ClearingPolicy::Decay}) {
+  std::vector<std::string> names;
+  for (const ClearingPolicy candidate : kClearingPolicies) names.emplace_back(toString(candidate));
+  const std::string policy = p.getChoice("clearing_policy", toString(c.clearing_policy), names);
+  for (const ClearingPolicy candidate : kClearingPolicies) {
     if (policy == toString(candidate)) c.clearing_policy = candidate;
   }
   c.reduced_cost = p.getInRange("reduced_cost", c.reduced_cost, 0, static_cast<int>(MAX_NON_OBSTACLE));

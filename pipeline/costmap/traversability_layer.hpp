@@ -20,7 +20,10 @@ enum class ClearingPolicy {
                      // stamp of the last message that saw it traversable
 };
 
-//! "clear", "reduce", "respect_obstacles", "decay".
+//! Every policy, in declaration order.
+inline constexpr ClearingPolicy kClearingPolicies[] = {
+    ClearingPolicy::Clear, ClearingPolicy::Reduce, ClearingPolicy::RespectObstacles, ClearingPolicy::Decay};
+//! "clear", "reduce", "respect_obstacles", "decay": the parameter's values.
 const char* toString(ClearingPolicy policy);
 
 //! Parameters of orchard_bench::TraversabilityLayer (`<layer>.*`).

@@ -17,12 +17,12 @@ GoalRecord sample() {
   r.scenario_hash = "0123456789abcdef";
   r.seed = 1;
   r.variant = "layer_on";
-  r.clearing_policy = "clear";
-  r.mode = "closed_loop";
+  r.clearing_policy = ClearingPolicy::kClear;
+  r.mode = RunMode::kClosedLoop;
   r.goal_index = 0;
   r.goal_count = 2;
   r.goal_x = 10;
-  r.outcome = "succeeded";
+  r.outcome = Outcome::kSucceeded;
   r.planned_length = 10.5;
   r.driven_length = 11.25;
   r.straight_line = 10.0;
@@ -74,6 +74,60 @@ TEST(Results, ReadIgnoresACutLastLine) {
 TEST(Results, CsvRowHasEveryHeaderColumn) {
   const auto count = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
   EXPECT_EQ(count(summaryCsvHeader()), count(summaryCsvRow(sample())));
+}
+
+TEST(Results, EnumsRoundTripThroughTheirText) {
+  for (const Outcome o : {Outcome::kSucceeded, Outcome::kAborted, Outcome::kError, Outcome::kNotRun})
+    EXPECT_EQ(parseOutcome(toString(o)), o) << toString(o);
+  for (const RunMode m : {RunMode::kClosedLoop, RunMode::kStatic}) EXPECT_EQ(parseRunMode(toString(m)), m);
+  for (const std::string& name : clearingPolicyNames()) {
+    const auto p = parseClearingPolicy(name);
+    ASSERT_TRUE(p) << name;
+    EXPECT_EQ(toString(*p), name);
+  }
+  EXPECT_EQ(clearingPolicyNames(),
+            (std::vector<std::string>{"clear", "reduce", "respect_obstacles", "decay"}));
+  EXPECT_FALSE(parseOutcome("Succeeded"));
+  EXPECT_FALSE(parseClearingPolicy(""));
+}
+
+// A record with the layer off has no clearing policy, an error record of a run that never started
+// no mode: both are "" in the file and unset in the record.
+TEST(Results, UnsetPolicyAndModeAreEmptyTextAndBack) {
+  GoalRecord r = sample();
+  r.clearing_policy.reset();
+  r.mode.reset();
+  r.outcome = Outcome::kError;
+  const std::string line = toJsonLine(r);
+  EXPECT_NE(line.find("\"clearing_policy\":\"\",\"mode\":\"\""), std::string::npos) << line;
+  const GoalRecord back = fromJsonLine(line, "runs.jsonl:1");
+  EXPECT_FALSE(back.clearing_policy);
+  EXPECT_FALSE(back.mode);
+  EXPECT_EQ(back.outcome, Outcome::kError);
+}
+
+TEST(Results, AnUnknownOutcomeOrPolicyIsAUserErrorNamingTheLine) {
+  std::string line = toJsonLine(sample());
+  const auto at = line.find("\"succeeded\"");
+  ASSERT_NE(at, std::string::npos);
+  std::string bad_outcome = line;
+  bad_outcome.replace(at, 11, "\"finished\"");
+  std::string bad_policy = line;
+  bad_policy.replace(bad_policy.find("\"clear\""), 7, "\"burn\"");
+  for (const auto& [text, expected] :
+       {std::pair{bad_outcome,
+                  "runs.jsonl:3: malformed run record: outcome: expected succeeded, aborted, error or "
+                  "not_run, got \"finished\""},
+        std::pair{bad_policy,
+                  "runs.jsonl:3: malformed run record: clearing_policy: expected clear, reduce, "
+                  "respect_obstacles, decay or \"\", got \"burn\""}}) {
+    try {
+      fromJsonLine(text, "runs.jsonl:3");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const UserError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
 }
 
 }  // namespace

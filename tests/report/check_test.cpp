@@ -37,7 +37,7 @@ std::string checkFolder(const std::string& name) {
     }
     recs.push_back(clear);
     auto respect = goal("rock_grass", s, "respect", true, true, 10.6);
-    respect.clearing_policy = "respect_obstacles";
+    respect.clearing_policy = records::ClearingPolicy::kRespectObstacles;
     recs.push_back(respect);
   }
   const std::string dir = test::freshDir(name);

@@ -124,7 +124,7 @@ TEST(ReportAnalysis, FewInformativePairsSayNTooSmall) {
   EXPECT_TRUE(c6.metric("path_ratio").p.has_value());
 
   // Three discordant outcomes: no McNemar p.
-  for (int i = 0; i < 3; ++i) var[static_cast<std::size_t>(i)].outcome = "aborted";
+  for (int i = 0; i < 3; ++i) var[static_cast<std::size_t>(i)].outcome = records::Outcome::kAborted;
   const auto c3 = comparePaired(pointers(base), pointers(var), 1, "t");
   EXPECT_EQ(c3.outcome.note, "n too small (3 discordant pairs)");
   EXPECT_FALSE(c3.outcome.p.has_value());
@@ -136,7 +136,7 @@ TEST(ReportAnalysis, ErrorsAreCountedButNeverPaired) {
     base.push_back(goal("x", s, "off", false, true));
     var.push_back(goal("x", s, "on", true, true));
   }
-  var[2].outcome = "error";
+  var[2].outcome = records::Outcome::kError;
   var[2].error = "exit code 3: boom";
   const auto s = summarise(pointers(var));
   EXPECT_EQ(s.errors, 1);
@@ -149,7 +149,7 @@ TEST(ReportAnalysis, ErrorsAreCountedButNeverPaired) {
 
 TEST(ReportAnalysis, AnArmWithoutGoalsHasNoRatesAndNoNumbers) {
   std::vector<GoalRecord> only_errors = {goal("x", 0, "on", true, true)};
-  only_errors[0].outcome = "error";
+  only_errors[0].outcome = records::Outcome::kError;
   const auto s = summarise(pointers(only_errors));
   EXPECT_EQ(s.goals, 0);
   EXPECT_FALSE(summaryMetric(s, "aborted_rate").has_value());
@@ -165,7 +165,7 @@ TEST(ReportAnalysis, AnArmWithoutGoalsHasNoRatesAndNoNumbers) {
 
 TEST(ReportAnalysis, PathLengthIsThePlanInStaticMode) {
   GoalRecord r = goal("x", 0, "on", true, true, 13.0);
-  r.mode = "static";
+  r.mode = records::RunMode::kStatic;
   r.driven_length = 0;
   r.planned_length = 12.5;
   EXPECT_DOUBLE_EQ(*pathLength(r), 12.5);

@@ -121,7 +121,7 @@ TEST(Report, SmallAndDegenerateArmsNeverPrintNanInfOrAMeaninglessP) {
   // An arm that only crashed.
   recs.push_back(goal("crashed", 0, "layer_off", false, true));
   recs.push_back(goal("crashed", 0, "layer_on", true, true));
-  recs.back().outcome = "error";
+  recs.back().outcome = records::Outcome::kError;
   recs.back().error = "killed by signal 11";
   // A single variant.
   recs.push_back(goal("alone", 0, "layer_on", true, true));

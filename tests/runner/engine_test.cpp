@@ -44,9 +44,10 @@ records::GoalRecord runOne(const std::string& file, const std::string& variant, 
 }
 
 std::string describe(const records::GoalRecord& r) {
-  return r.variant + ": " + r.outcome + (r.abort_reason.empty() ? "" : " (" + r.abort_reason + ")") +
-         ", driven " + std::to_string(r.driven_length) + " m of " + std::to_string(r.straight_line) +
-         " m straight, " + std::to_string(r.collisions.size()) + " collisions";
+  return r.variant + ": " + records::toString(r.outcome) +
+         (r.abort_reason.empty() ? "" : " (" + r.abort_reason + ")") + ", driven " +
+         std::to_string(r.driven_length) + " m of " + std::to_string(r.straight_line) + " m straight, " +
+         std::to_string(r.collisions.size()) + " collisions";
 }
 
 //! Every field but the machine-dependent ones (wall_time, rtf) and the run id.
@@ -59,9 +60,9 @@ std::string deterministicPart(records::GoalRecord r) {
 TEST(Engine, TheLayerLetsTheRobotThroughTheGrassItOtherwiseAvoids) {
   const records::GoalRecord off = runOne(kDir + "tiny_grass.yaml", "layer_off", 1);
   const records::GoalRecord on = runOne(kDir + "tiny_grass.yaml", "layer_on", 1);
-  ASSERT_EQ(on.outcome, "succeeded") << describe(on);
+  ASSERT_EQ(on.outcome, records::Outcome::kSucceeded) << describe(on);
   // The direction the paper claims: without the layer the goal is aborted or reached by a detour.
-  EXPECT_TRUE(off.outcome == "aborted" || off.driven_length > 1.1 * on.driven_length)
+  EXPECT_TRUE(off.outcome == records::Outcome::kAborted || off.driven_length > 1.1 * on.driven_length)
       << describe(off) << " | " << describe(on);
   EXPECT_LT(on.driven_length, 1.1 * on.straight_line) << describe(on);
   EXPECT_TRUE(on.collisions.empty()) << describe(on);
@@ -86,14 +87,14 @@ TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
   // rock to the goal. (Seed 0 is the benchmark's other outcome: boxed in by the rock's marks and
   // the grass beside it, the navigator aborts with collision_ahead 1 m short of the rock; the
   // suite reports it as an abort, not as a success.)
-  EXPECT_EQ(respect.outcome, "succeeded") << describe(respect);
+  EXPECT_EQ(respect.outcome, records::Outcome::kSucceeded) << describe(respect);
   EXPECT_GT(respect.driven_length, 0.95 * respect.straight_line) << describe(respect);
 }
 
 TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
   const records::GoalRecord off = runOne(kDir + "static_grass.yaml", "layer_off", 1);
   const records::GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1);
-  EXPECT_EQ(on.mode, "static");
+  EXPECT_EQ(on.mode, records::RunMode::kStatic);
   EXPECT_EQ(on.driven_length, 0.0);
   ASSERT_TRUE(on.planned_length.has_value()) << describe(on);
   // Without the layer the plan goes round the grass the LiDAR saw (or fails); with it, through.

@@ -5,6 +5,9 @@
 
 #include <filesystem>
 
+#include "pipeline/costmap/traversability_layer.hpp"
+#include "records/results.hpp"
+
 namespace ob::runner {
 namespace {
 
@@ -39,6 +42,14 @@ TEST(RunConfig, BuildingARunLeavesTheScenarioAsItWas) {
   EXPECT_TRUE(model.is_absolute()) << model;
   EXPECT_EQ(model, std::filesystem::absolute("assets/models/forest_orchard.yml").lexically_normal());
   EXPECT_FALSE(second.resolved["pipeline"]["ros__parameters"]) << emit(second.resolved["pipeline"]);
+}
+
+// A variant's clearing_policy (records::ClearingPolicy) is written into the Nav2 params and read
+// by the layer (costmap::ClearingPolicy): the two enums must name the same policies.
+TEST(RunConfig, TheRecordsAndTheLayerKnowTheSameClearingPolicies) {
+  std::vector<std::string> layer;
+  for (const auto p : costmap::kClearingPolicies) layer.emplace_back(costmap::toString(p));
+  EXPECT_EQ(records::clearingPolicyNames(), layer);
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(Scenario, VariantsAndResolvedDocument) {
   EXPECT_FALSE(s.variants()[0].layer);
   EXPECT_TRUE(s.variants()[1].layer);
   const auto& respect = s.variant("respect");
-  EXPECT_EQ(respect.clearing_policy.value_or(""), "respect_obstacles");
+  EXPECT_EQ(respect.clearing_policy, records::ClearingPolicy::kRespectObstacles);
   const auto resolved = s.resolve(5, respect);
   ASSERT_EQ(resolved["seeds"].size(), 1U);
   EXPECT_EQ(resolved["seeds"][0].as<int>(), 5);

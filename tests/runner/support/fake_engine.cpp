@@ -48,7 +48,7 @@ int runOne(const std::string& scenario_path, std::map<std::string, std::string> 
   ob::test::SyntheticArm arm;
   arm.name = v.name;
   arm.layer = v.layer;
-  arm.clearing_policy = v.clearing_policy.value_or("clear");
+  arm.clearing_policy = v.clearing_policy ? ob::records::toString(*v.clearing_policy) : "clear";
   if (resolved["pipeline"] && resolved["pipeline"]["segmenter"] &&
       resolved["pipeline"]["segmenter"]["confidence"])
     arm.confidence = resolved["pipeline"]["segmenter"]["confidence"].as<double>();

@@ -178,7 +178,7 @@ cv::Mat costWindow(const SyntheticWorld& w, const GoalRecord& r, double ox, doub
       const bool grass_hit = in_grass && cell % 5 != 0;
       const bool rock = w.rock && std::hypot(x - (*w.rock)[0], y - (*w.rock)[1]) <= (*w.rock)[2];
       if (grass_hit && !r.layer) solid = true;
-      if (rock && (!r.layer || r.clearing_policy == "respect_obstacles")) solid = true;
+      if (rock && (!r.layer || r.clearing_policy == records::ClearingPolicy::kRespectObstacles)) solid = true;
       if (solid) lethal.at<uchar>(row, col) = 1;
     }
   }
@@ -265,8 +265,8 @@ std::vector<GoalRecord> syntheticRun(const std::string& scenario, const std::str
     r.variant = arm.name;
     r.run_id = scenario + "/seed_" + std::to_string(seed) + "/" + arm.name;
     r.layer = arm.layer;
-    r.clearing_policy = arm.layer ? arm.clearing_policy : "";
-    r.mode = mode;
+    if (arm.layer) r.clearing_policy = records::parseClearingPolicy(arm.clearing_policy);
+    r.mode = records::parseRunMode(mode);
     r.goal_index = g;
     r.goal_count = goals;
     const double far = is_static ? w.grass[2] + 2.5 : 22.0;
@@ -282,18 +282,18 @@ std::vector<GoalRecord> syntheticRun(const std::string& scenario, const std::str
     double ratio = 1.0;
     if (!arm.layer) {
       // Grass is an obstacle: around it through the corridor above, if the robot fits.
-      r.outcome = w.gap() >= 1.0 ? "succeeded" : "aborted";
-      r.abort_reason = r.outcome == "aborted" ? "planner:NoValidPath" : "";
+      r.outcome = w.gap() >= 1.0 ? records::Outcome::kSucceeded : records::Outcome::kAborted;
+      r.abort_reason = r.outcome == records::Outcome::kAborted ? "planner:NoValidPath" : "";
       ratio = lengthOf(detourPath(w, at, goal)) / r.straight_line * (1.0 + uniform(own, 0.0, 0.02));
     } else {
       // Through the grass; a segmenter that misses grass leaves obstacles the robot cannot pass.
       const double p_abort = std::clamp((0.92 - recall) * 1.5, 0.0, 0.8);
-      r.outcome = u < p_abort ? "aborted" : "succeeded";
-      r.abort_reason = r.outcome == "aborted" ? "no_progress" : "";
+      r.outcome = u < p_abort ? records::Outcome::kAborted : records::Outcome::kSucceeded;
+      r.abort_reason = r.outcome == records::Outcome::kAborted ? "no_progress" : "";
       ratio = 1.02 + uniform(own, 0.0, 0.04) +
               (arm.clearing_policy == "respect_obstacles" && with_rock ? 0.02 : 0.0);
     }
-    const bool ok = r.outcome == "succeeded";
+    const bool ok = r.outcome == records::Outcome::kSucceeded;
     r.planned_length = (!arm.layer && !ok) ? std::optional<double>()
                                            : std::optional<double>(r.straight_line * (ratio - 0.01));
     if (is_static) {
@@ -353,7 +353,7 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
     lines += records::toJsonLine(r) + "\n";
     events += "{\"t\":0.0,\"goal_index\":" + std::to_string(r.goal_index) + ",\"event\":\"goal_sent\"}\n";
     events += "{\"t\":" + std::to_string(r.time_to_goal) + ",\"goal_index\":" + std::to_string(r.goal_index) +
-              ",\"event\":\"" + r.outcome + "\",\"reason\":\"" + r.abort_reason + "\"}\n";
+              ",\"event\":\"" + records::toString(r.outcome) + "\",\"reason\":\"" + r.abort_reason + "\"}\n";
     const Point a{r.start_x, r.start_y}, b{r.goal_x, r.goal_y};
     // Without the layer the model drives around the grass; records made up by a test may have any
     // length, drawn as a bowed path of that length.
@@ -364,8 +364,8 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
                  : pathOfLength(a, b, std::max(length, r.straight_line));
     };
     if (r.planned_length) writeCsvPoints(plan, r.goal_index, shaped(*r.planned_length), false);
-    if (r.mode != "static" && r.driven_length > 0) {
-      const bool ok = r.outcome == "succeeded";
+    if (r.mode != records::RunMode::kStatic && r.driven_length > 0) {
+      const bool ok = r.outcome == records::Outcome::kSucceeded;
       auto pts = shaped(ok ? r.driven_length : r.straight_line * 1.3);
       if (!ok) pts = truncated(pts, r.driven_length);
       if (!pts.empty()) end = pts.back();
@@ -451,7 +451,8 @@ void writeResultFolder(const std::string& dir, const std::vector<GoalRecord>& re
     const auto pit = o.pipeline_by_variant.find(r.variant);
     const std::string pipeline =
         pit == o.pipeline_by_variant.end() ? "{segmenter: {backend: oracle}}" : pit->second;
-    const std::string yaml = "name: " + r.scenario + "\nmode: " + r.mode +
+    const std::string yaml = "name: " + r.scenario +
+                             "\nmode: " + records::toString(r.mode.value_or(records::RunMode::kClosedLoop)) +
                              "\nseed: " + std::to_string(r.seed) + "\nvariant: {name: " + r.variant +
                              ", layer: " + (r.layer ? "true" : "false") + "}\npipeline: " + pipeline + "\n";
     writeRunFolder((fs::path(dir) / "runs" / id).string(), recs,
@@ -509,8 +510,8 @@ GoalRecord goal(const std::string& scenario, std::uint64_t seed, const std::stri
   r.variant = variant;
   r.run_id = scenario + "/seed_" + std::to_string(seed) + "/" + variant;
   r.layer = layer;
-  r.clearing_policy = layer ? "clear" : "";
-  r.mode = "closed_loop";
+  if (layer) r.clearing_policy = records::ClearingPolicy::kClear;
+  r.mode = records::RunMode::kClosedLoop;
   r.goal_index = goal_index;
   r.goal_count = goal_index + 1;
   r.start_x = 2;
@@ -519,7 +520,7 @@ GoalRecord goal(const std::string& scenario, std::uint64_t seed, const std::stri
   r.goal_y = 6;
   r.straight_line = 10.0;
   r.optimal_length = 10.0;
-  r.outcome = succeeded ? "succeeded" : "aborted";
+  r.outcome = succeeded ? records::Outcome::kSucceeded : records::Outcome::kAborted;
   r.abort_reason = succeeded ? "" : "planner:NoValidPath";
   r.planned_length = succeeded ? std::optional<double>(driven) : std::nullopt;
   r.driven_length = succeeded ? driven : 4.0;
