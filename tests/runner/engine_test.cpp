@@ -8,9 +8,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "records/results.hpp"
 #include "tests/runner/support/helpers.hpp"
@@ -28,7 +30,7 @@ fs::path freshDir(const std::string& name) {
 }
 
 records::GoalRecord runOne(const std::string& file, const std::string& variant, std::uint64_t seed,
-                           bool eager = false) {
+                           bool eager = false, std::string* out_dir = nullptr) {
   const Scenario s = Scenario::load(file);
   RunRequest req;
   req.scenario = &s;
@@ -37,6 +39,7 @@ records::GoalRecord runOne(const std::string& file, const std::string& variant, 
   req.out_dir =
       freshDir(s.name() + "_" + variant + "_" + std::to_string(seed) + (eager ? "_eager" : "")).string();
   req.eager_camera = eager;
+  if (out_dir) *out_dir = req.out_dir;
   const auto records = executeRun(req);
   EXPECT_EQ(records.size(), 1U);
   EXPECT_TRUE(fs::exists(fs::path(req.out_dir) / "records.jsonl"));
@@ -93,8 +96,17 @@ TEST(Engine, HiddenRockIsHitWithClearAndAvoidedWithRespectObstacles) {
 
 TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
   const records::GoalRecord off = runOne(kDir + "static_grass.yaml", "layer_off", 1);
-  const records::GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1);
+  std::string on_dir;
+  const records::GoalRecord on = runOne(kDir + "static_grass.yaml", "layer_on", 1, false, &on_dir);
   EXPECT_EQ(on.mode, records::RunMode::kStatic);
+  // Its one plan is logged as the navigator logs plans (one events writer for both modes).
+  std::ifstream events(fs::path(on_dir) / "events.jsonl");
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(events, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 1U);
+  EXPECT_EQ(lines[0].value("event", ""), "plan_succeeded") << lines[0].dump();
+  EXPECT_EQ(lines[0].value("goal_index", -1), 0);
+  EXPECT_EQ(lines[0].value("path_length", 0.0), on.planned_length.value_or(-1.0)) << lines[0].dump();
   EXPECT_EQ(on.driven_length, 0.0);
   ASSERT_TRUE(on.planned_length.has_value()) << describe(on);
   // Without the layer the plan goes round the grass the LiDAR saw (or fails); with it, through.
