@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob {
 namespace {
@@ -50,17 +51,6 @@ TEST_F(AtomicFileTest, ReadMissingFileIsUserError) {
   EXPECT_THROW(readFile((dir_ / "nope").string()), UserError);
 }
 
-std::string userErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not a UserError: ") + e.what();
-  }
-  return "no error";
-}
-
 TEST_F(AtomicFileTest, OutputFolderThatIsAFileIsUserError) {
   fs::create_directories(dir_);
   const auto file = (dir_ / "outfile").string();
@@ -72,7 +62,7 @@ TEST_F(AtomicFileTest, OutputFolderThatIsAFileIsUserError) {
       {[&] { appendLineAtomic(file + "/runs.jsonl", "{}"); }, file},
   };
   for (const auto& [write, folder] : cases) {
-    const std::string msg = userErrorOf(write);
+    const std::string msg = test::errorOf(write);
     EXPECT_EQ(msg.rfind(folder + ": cannot create the output folder: ", 0), 0u) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
@@ -80,7 +70,7 @@ TEST_F(AtomicFileTest, OutputFolderThatIsAFileIsUserError) {
 }
 
 TEST_F(AtomicFileTest, OutputFolderUnderProcIsUserError) {
-  const std::string msg = userErrorOf([] { writeFileAtomic("/proc/ob_no_such/x/a.txt", "y"); });
+  const std::string msg = test::errorOf([] { writeFileAtomic("/proc/ob_no_such/x/a.txt", "y"); });
   EXPECT_EQ(msg.rfind("/proc/ob_no_such/x: cannot create the output folder: ", 0), 0u) << msg;
 }
 

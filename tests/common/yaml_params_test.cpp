@@ -5,17 +5,12 @@
 #include <cstdio>
 #include <fstream>
 
+#include "tests/support/helpers.hpp"
+
 namespace ob {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using test::errorOf;
 
 const char* kDoc = R"(world:
   rows:
@@ -49,7 +44,7 @@ TEST(YamlParams, WrongTypeNamesFileLineKeyAndValue) {
             "s.yaml:5: world.name: expected an integer, got \"orchard\"");
   EXPECT_EQ(errorOf([&] { world.child("rows").get<int>("spacing", 0); }),
             "s.yaml:4: world.rows.spacing: expected an integer, got \"5.5\"");
-  EXPECT_EQ(errorOf([&] { world.child("rows").get<unsigned>("count", 0); }), "<no error>");
+  EXPECT_EQ(errorOf([&] { world.child("rows").get<unsigned>("count", 0); }), test::kNoError);
   EXPECT_EQ(errorOf([&] { world.child("name"); }),
             "s.yaml:5: world.name: expected a mapping, got \"orchard\"");
 }

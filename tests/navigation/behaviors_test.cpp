@@ -15,7 +15,7 @@
 
 #include "planner/footprint_cost.hpp"
 #include "tests/navigation/fake_robot.hpp"
-#include "tests/planner/planner_test_support.hpp"
+#include "tests/support/ascii_path.hpp"
 
 namespace ob::navigation {
 namespace {

@@ -10,7 +10,7 @@
 #include "planner/grid_planners.hpp"
 #include "planner/ompl_planner.hpp"
 #include "tests/navigation/fake_robot.hpp"
-#include "tests/planner/planner_test_support.hpp"
+#include "tests/support/ascii_path.hpp"
 
 namespace ob::navigation {
 namespace {

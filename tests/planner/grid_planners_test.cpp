@@ -9,32 +9,24 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/error.hpp"
-#include "tests/planner/planner_test_support.hpp"
+#include "tests/support/ascii_path.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::planner {
 namespace {
 
 using costmap::Costmap2D;
 using test::drawPath;
+using test::errorOf;
 using test::findChar;
 using test::fromAscii;
 using test::poseOfChar;
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 //! The GridBased block of a Nav2 params file, as planner_server reads it.
 YamlParams gridBased(const std::string& block, const std::string& file = "nav2_params.yaml") {
@@ -219,8 +211,8 @@ TEST(GridPlannerConfigs, ValidateNamesTheBadField) {
   NavfnPlannerConfig n;
   n.tolerance = nan;
   EXPECT_EQ(errorOf([&] { NavfnPlanner{n}; }).rfind("navfn: tolerance: expected >= 0", 0), 0U);
-  EXPECT_EQ(errorOf([] { SmacPlanner2D{}; }), "(no error)");
-  EXPECT_EQ(errorOf([] { NavfnPlanner{}; }), "(no error)");
+  EXPECT_EQ(errorOf([] { SmacPlanner2D{}; }), test::kNoError);
+  EXPECT_EQ(errorOf([] { NavfnPlanner{}; }), test::kNoError);
 }
 
 TEST(GridPlanners, StatusNamesAndTheSearchStatusMapping) {

@@ -9,7 +9,7 @@
 
 #include "common/random.hpp"
 #include "planner/grid_planners.hpp"
-#include "tests/planner/planner_test_support.hpp"
+#include "tests/support/ascii_path.hpp"
 
 namespace ob::planner {
 namespace {

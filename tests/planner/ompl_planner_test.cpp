@@ -9,7 +9,7 @@
 #include "common/error.hpp"
 #include "planner/grid_planners.hpp"
 #include "tests/planner/orchard_map.hpp"
-#include "tests/planner/planner_test_support.hpp"
+#include "tests/support/ascii_path.hpp"
 
 namespace ob::planner {
 namespace {

@@ -5,18 +5,12 @@
 
 #include "common/error.hpp"
 #include "planner/grid_planners.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::planner {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 TEST(PlannerFactory, EveryNameMakesAPlanner) {
   for (const auto& name : plannerNames()) {

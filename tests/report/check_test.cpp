@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "common/error.hpp"
-#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::report {
 namespace {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "report/analysis.hpp"
-#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::report {
 namespace {

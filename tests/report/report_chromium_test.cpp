@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "report/report.hpp"
-#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::report {
 namespace {

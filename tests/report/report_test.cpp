@@ -10,8 +10,8 @@
 
 #include "common/error.hpp"
 #include "runner/scenario.hpp"
-#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::report {
 namespace {

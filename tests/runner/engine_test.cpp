@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "records/results.hpp"
-#include "tests/runner/support/helpers.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {

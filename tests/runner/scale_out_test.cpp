@@ -13,8 +13,8 @@
 #include "report/check.hpp"
 #include "report/result_set.hpp"
 #include "runner/suite.hpp"
-#include "tests/runner/support/helpers.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "common/error.hpp"
 #include "runner/suite.hpp"
-#include "tests/runner/support/helpers.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {

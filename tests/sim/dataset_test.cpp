@@ -9,6 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "msgs/image_png.hpp"
 #include "tests/sim/test_worlds.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::sim {
 namespace {
@@ -133,13 +134,7 @@ TEST(Dataset, AnEmptyTrainOrValSplitIsRefusedBeforeWriting) {
     opt.frames = c.frames;
     opt.val_fraction = c.val;
     opt.test_fraction = c.test;
-    std::string got = "(no error)";
-    try {
-      writeYoloDataset(sim, dir, opt, 2);
-    } catch (const UserError& e) {
-      got = e.what();
-    }
-    EXPECT_EQ(got, c.expected);
+    EXPECT_EQ(test::errorOf([&] { writeYoloDataset(sim, dir, opt, 2); }), c.expected);
     EXPECT_FALSE(fs::exists(dir)) << "a refused dataset left " << dir << " behind";
     fs::remove_all(dir);
   }

@@ -1,14 +1,15 @@
 #pragma once
-// Small worlds for the sim tests, built in code so each test states exactly what is in it.
+// Small worlds for the sim tests, built in code so each test states exactly what is in it: world and
+// sensor configs as a scenario file would give them, without the file.
 
 #include "sim/sensor_config.hpp"
 #include "sim/world_config.hpp"
 
-namespace ob::sim::test {
+namespace ob::test {
 
 //! A flat, empty ground of sx × sy metres from the origin; robot at (1, 1), facing +x.
-inline WorldConfig emptyWorld(double sx = 20.0, double sy = 20.0) {
-  WorldConfig w;
+inline sim::WorldConfig emptyWorld(double sx = 20.0, double sy = 20.0) {
+  sim::WorldConfig w;
   w.file = "test";
   w.ground.size = {sx, sy};
   w.rows.count = 0;
@@ -16,51 +17,51 @@ inline WorldConfig emptyWorld(double sx = 20.0, double sy = 20.0) {
   return w;
 }
 
-inline ObstacleConfig crate(double x, double y, double sx, double sy, double h, double yaw = 0.0) {
-  ObstacleConfig o;
-  o.kind = ObstacleKind::kCrate;
+inline sim::ObstacleConfig crate(double x, double y, double sx, double sy, double h, double yaw = 0.0) {
+  sim::ObstacleConfig o;
+  o.kind = sim::ObstacleKind::kCrate;
   o.position = {x, y};
   o.size = {sx, sy, h};
   o.yaw = yaw;
-  o.colour = defaultColour(o.kind);
+  o.colour = sim::defaultColour(o.kind);
   return o;
 }
 
-inline ObstacleConfig post(double x, double y, double radius, double height) {
-  ObstacleConfig o;
-  o.kind = ObstacleKind::kPost;
+inline sim::ObstacleConfig post(double x, double y, double radius, double height) {
+  sim::ObstacleConfig o;
+  o.kind = sim::ObstacleKind::kPost;
   o.position = {x, y};
   o.radius = radius;
   o.length = height;
-  o.colour = defaultColour(o.kind);
+  o.colour = sim::defaultColour(o.kind);
   return o;
 }
 
-inline ObstacleConfig rock(double x, double y, double sx, double sy, double h) {
-  ObstacleConfig o;
-  o.kind = ObstacleKind::kRock;
+inline sim::ObstacleConfig rock(double x, double y, double sx, double sy, double h) {
+  sim::ObstacleConfig o;
+  o.kind = sim::ObstacleKind::kRock;
   o.position = {x, y};
   o.size = {sx, sy, h};
-  o.colour = defaultColour(o.kind);
+  o.colour = sim::defaultColour(o.kind);
   return o;
 }
 
-inline PatchConfig grass(double x0, double y0, double x1, double y1, double density, double height,
-                         double height_std) {
-  PatchConfig p;
-  p.kind = PatchKind::kGrass;
+inline sim::PatchConfig grass(double x0, double y0, double x1, double y1, double density, double height,
+                              double height_std) {
+  sim::PatchConfig p;
+  p.kind = sim::PatchKind::kGrass;
   p.polygon = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
   p.density = density;
   p.height_mean = height;
   p.height_std = height_std;
-  p.colour = defaultColour(p.kind);
-  p.slowdown = defaultSlowdown(p.kind);
+  p.colour = sim::defaultColour(p.kind);
+  p.slowdown = sim::defaultSlowdown(p.kind);
   return p;
 }
 
 //! Sensors without noise, jitter, drops or latency.
-inline SensorsConfig exactSensors() {
-  SensorsConfig s;
+inline sim::SensorsConfig exactSensors() {
+  sim::SensorsConfig s;
   s.camera.disparity_noise = 0;
   s.camera.speckle_probability = 0;
   s.camera.pixel_noise = 0;
@@ -71,4 +72,4 @@ inline SensorsConfig exactSensors() {
   return s;
 }
 
-}  // namespace ob::sim::test
+}  // namespace ob::test

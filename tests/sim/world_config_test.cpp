@@ -10,19 +10,16 @@
 #include "common/error.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/scene.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::sim {
 namespace {
 
 SimScenario parse(const std::string& yaml) { return readSimScenario(YamlParams::fromString(yaml, "s.yaml")); }
 
+//! The error a scenario text gives (test::kNoError when it parses).
 std::string errorOf(const std::string& yaml) {
-  try {
-    parse(yaml);
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::errorOf([&] { parse(yaml); });
 }
 
 TEST(WorldConfig, ReadsEveryKey) {
@@ -293,13 +290,7 @@ TEST(WorldConfig, CatalogueOfBadFiles) {
     const std::string tag = "# expect: ";
     ASSERT_EQ(first.rfind(tag, 0), 0U) << f << " has no `# expect:` line";
     const std::string expected = first.substr(tag.size());
-    std::string got = "(no error)";
-    try {
-      loadSimScenario(f.string());
-    } catch (const UserError& e) {
-      got = e.what();
-    }
-    EXPECT_EQ(got, expected) << "file: " << f;
+    EXPECT_EQ(test::errorOf([&] { loadSimScenario(f.string()); }), expected) << "file: " << f;
   }
 }
 

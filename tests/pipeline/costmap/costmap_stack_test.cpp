@@ -14,6 +14,7 @@
 #include "pipeline/costmap/traversability_layer.hpp"
 #include "pipeline/costmap/voxel_layer.hpp"
 #include "tests/pipeline/costmap/costmap_test_util.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::costmap {
 namespace {
@@ -274,18 +275,19 @@ TEST(CostmapStack, UnknownKeysWarnWithFileLineAndKey) {
       << "a Nav2 parameter without effect is accepted";
 }
 
-//! The error a params body (lines from 4 on, under `c: c: ros__parameters:`) gives.
-std::string errorOf(const std::string& body) {
+//! A params file with `body` under `c: c: ros__parameters:` (its lines from 4 on).
+std::string paramsFileOf(const std::string& body) {
   std::string text = "c:\n  c:\n    ros__parameters:\n";
   std::istringstream lines(body);
   std::string line;
   while (std::getline(lines, line)) text += "      " + line + "\n";
-  try {
-    CostmapStack::fromParams(ob::YamlParams::fromString(text, "bad.yaml"), "c");
-  } catch (const ob::UserError& e) {
-    return e.what();
-  }
-  return "no error";
+  return text;
+}
+
+//! The error a params body gives (test::kNoError when it is accepted).
+std::string errorOf(const std::string& body) {
+  return test::errorOf(
+      [&] { CostmapStack::fromParams(ob::YamlParams::fromString(paramsFileOf(body), "bad.yaml"), "c"); });
 }
 
 TEST(CostmapStack, BadParamsFilesFailWithTheExactLineAndKey) {

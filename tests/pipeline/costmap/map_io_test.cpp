@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::costmap {
 namespace {
@@ -110,15 +111,10 @@ std::string loadError(const std::string& yaml) {
   const fs::path dir = testDir();
   writePgm(dir / "m.pgm", {{0}});
   writeText(dir / "m.yaml", yaml);
-  try {
-    loadMapFromYaml((dir / "m.yaml").string());
-  } catch (const ob::UserError& e) {
-    std::string msg = e.what();
-    const std::string prefix = (dir / "m.yaml").string();
-    if (msg.rfind(prefix, 0) == 0) msg = "FILE" + msg.substr(prefix.size());
-    return msg;
-  }
-  return "no error";
+  std::string msg = test::errorOf([&] { loadMapFromYaml((dir / "m.yaml").string()); });
+  const std::string prefix = (dir / "m.yaml").string();
+  if (msg.rfind(prefix, 0) == 0) msg = "FILE" + msg.substr(prefix.size());
+  return msg;
 }
 
 TEST(MapIo, BadYamlFilesNameTheLineAndKey) {

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the planner tests: ASCII maps with a path drawn in, world poses of cells.
+// ASCII maps with a path drawn in, and world poses of cells, for the planner and navigation tests
+// (on top of ascii_costmap.hpp).
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 
-// Small helpers of the runner tests: run a command and capture its output, read a file, the
+// Small helpers for tests of any folder: run a command and capture its output, read a file, the
 // message of a UserError.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,14 +44,19 @@ inline CommandResult runCommand(const std::string& command) {
   return r;
 }
 
-//! The message of the UserError `f` throws, or "<no error>".
+//! What errorOf() returns when `f` throws nothing: compare with it to assert that input is
+//! accepted (`EXPECT_EQ(errorOf(...), kNoError)`); no UserError message looks like it.
+inline constexpr const char* kNoError = "<no error>";
+
+//! The message of the UserError `f` throws, or kNoError. Any other exception propagates, so the
+//! test fails on it: bad input must be a UserError (STYLE.md rule 5).
 inline std::string errorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const UserError& e) {
     return e.what();
   }
-  return "<no error>";
+  return kNoError;
 }
 
 }  // namespace ob::test
