@@ -1,3 +1,6 @@
+// Fakes the result folders `orchard-bench suite` writes, and the run folders inside them, with
+// made-up numbers (see synthetic_results.hpp); file names, image geometry and CSV headers come
+// from records/run_folder.hpp, as the engine's do.
 #include "tests/runner/support/synthetic_results.hpp"
 
 #include <unistd.h>
@@ -14,12 +17,16 @@
 #include <sstream>
 
 #include "common/random.hpp"
+#include "msgs/geometry.hpp"
+#include "navigation/nav_events.hpp"
 #include "pipeline/costmap/cost_values.hpp"
+#include "records/run_folder.hpp"
 #include "runner/scenario.hpp"
 #include "runner/suite.hpp"
 
 namespace ob::test {
 namespace fs = std::filesystem;
+using navigation::NavEventType;
 using records::GoalRecord;
 using Point = std::pair<double, double>;
 
@@ -115,10 +122,17 @@ std::vector<Point> detourPath(const SyntheticWorld& w, Point a, Point b) {
 double recallAt(double confidence) { return std::clamp(0.97 - 0.7 * (confidence - 0.25), 0.3, 0.99); }
 double precisionAt(double confidence) { return std::clamp(0.86 + 0.3 * (confidence - 0.25), 0.5, 0.99); }
 
-void writeGeometry(const std::string& png, double ox, double oy, double res, int w, int h) {
-  nlohmann::ordered_json j = {
-      {"origin_x", ox}, {"origin_y", oy}, {"resolution", res}, {"width", w}, {"height", h}};
-  writeFile(fs::path(png).replace_extension(".json").string(), j.dump(2) + "\n");
+//! The .json beside `png` (records::geometryJson), for an image of `img`'s size.
+void writeGeometry(const std::string& png, const cv::Mat& img, double ox, double oy, double res,
+                   const std::string& frame_id) {
+  records::GridGeometry g;
+  g.origin_x = ox;
+  g.origin_y = oy;
+  g.resolution = res;
+  g.width = static_cast<unsigned>(img.cols);
+  g.height = static_cast<unsigned>(img.rows);
+  g.frame_id = frame_id;
+  writeFile(records::geometryPathOf(png), records::geometryJson(g));
 }
 
 void writePng(const std::string& path, const cv::Mat& img) {
@@ -213,6 +227,24 @@ cv::Mat paletteImage(const cv::Mat& cost) {
   return out;
 }
 
+//! An events.jsonl line as the engine writes a navigator event (navigation::navEventToJson plus
+//! the goal index), with the fields the made-up model knows: time [s], name, abort reason.
+std::string eventLine(double t, NavEventType type, const std::string& reason, int goal_index) {
+  nlohmann::ordered_json j;
+  j["t"] = t;
+  j["event"] = navigation::navEventTypeName(type);
+  if (!reason.empty()) j["reason"] = reason;
+  j["goal_index"] = goal_index;
+  return j.dump() + "\n";
+}
+
+//! The navigator event that ends goal `r`: reached or aborted; none when the run failed.
+std::optional<NavEventType> endEvent(const GoalRecord& r) {
+  if (r.outcome == "succeeded") return NavEventType::kGoalReached;
+  if (r.outcome == "aborted") return NavEventType::kAborted;
+  return std::nullopt;
+}
+
 void writeCsvPoints(std::ostringstream& out, int goal, const std::vector<Point>& pts, bool with_time) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
     char buf[128];
@@ -263,7 +295,7 @@ std::vector<GoalRecord> syntheticRun(const std::string& scenario, const std::str
     r.scenario_hash = hash;
     r.seed = seed;
     r.variant = arm.name;
-    r.run_id = scenario + "/seed_" + std::to_string(seed) + "/" + arm.name;
+    r.run_id = records::runId(scenario, seed, arm.name);
     r.layer = arm.layer;
     r.clearing_policy = arm.layer ? arm.clearing_policy : "";
     r.mode = mode;
@@ -346,14 +378,14 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
   fs::create_directories(dir);
   std::string lines, events;
   std::ostringstream traj, plan;
-  traj << "t,x,y,yaw,goal_index\n";
-  plan << "goal_index,x,y\n";
+  traj << records::kTrajectoryHeader;
+  plan << records::kPlanHeader;
   Point end = records.empty() ? Point{2.0, 6.0} : Point{records.front().start_x, records.front().start_y};
   for (const auto& r : records) {
     lines += records::toJsonLine(r) + "\n";
-    events += "{\"t\":0.0,\"goal_index\":" + std::to_string(r.goal_index) + ",\"event\":\"goal_sent\"}\n";
-    events += "{\"t\":" + std::to_string(r.time_to_goal) + ",\"goal_index\":" + std::to_string(r.goal_index) +
-              ",\"event\":\"" + r.outcome + "\",\"reason\":\"" + r.abort_reason + "\"}\n";
+    events += eventLine(0.0, NavEventType::kGoalAccepted, "", r.goal_index);
+    if (const auto last = endEvent(r))
+      events += eventLine(r.time_to_goal, *last, r.abort_reason, r.goal_index);
     const Point a{r.start_x, r.start_y}, b{r.goal_x, r.goal_y};
     // Without the layer the model drives around the grass; records made up by a test may have any
     // length, drawn as a bowed path of that length.
@@ -375,25 +407,26 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
     }
   }
   const fs::path d(dir);
-  writeFile((d / "records.jsonl").string(), lines);
-  writeFile((d / "events.jsonl").string(), events);
-  writeFile((d / "trajectory.csv").string(), traj.str());
-  writeFile((d / "plan.csv").string(), plan.str());
-  writeFile((d / "scenario.yaml").string(), scenario_yaml);
+  const auto at = [&](const char* name) { return (d / name).string(); };
+  writeFile(at(records::run_file::kRecords), lines);
+  writeFile(at(records::run_file::kEvents), events);
+  writeFile(at(records::run_file::kTrajectory), traj.str());
+  writeFile(at(records::run_file::kPlan), plan.str());
+  writeFile(at(records::run_file::kScenario), scenario_yaml);
   const cv::Mat top = drawTopDown(w, records.empty() ? 0 : records.front().seed);
-  writePng((d / "topdown.png").string(), top);
-  writeGeometry((d / "topdown.png").string(), 0.0, 0.0, w.resolution, top.cols, top.rows);
+  writePng(at(records::run_file::kTopDown), top);
+  writeGeometry(at(records::run_file::kTopDown), top, 0.0, 0.0, w.resolution, msgs::frames::kMap);
   if (records.empty()) return;
   // Local: a rolling 8 m window around where the robot ended (static: its start pose).
   const double size = 8.0, res = 0.05;
   const double ox = std::round((end.first - size / 2) / res) * res,
                oy = std::round((end.second - size / 2) / res) * res;
   const cv::Mat local = paletteImage(costWindow(w, records.back(), ox, oy, size, size, res));
-  writePng((d / "costmap_local.png").string(), local);
-  writeGeometry((d / "costmap_local.png").string(), ox, oy, res, local.cols, local.rows);
+  writePng(at(records::run_file::kLocalCostmap), local);
+  writeGeometry(at(records::run_file::kLocalCostmap), local, ox, oy, res, msgs::frames::kOdom);
   const cv::Mat global = paletteImage(costWindow(w, records.back(), 0.0, 0.0, w.width, w.height, 0.1));
-  writePng((d / "costmap_global.png").string(), global);
-  writeGeometry((d / "costmap_global.png").string(), 0.0, 0.0, 0.1, global.cols, global.rows);
+  writePng(at(records::run_file::kGlobalCostmap), global);
+  writeGeometry(at(records::run_file::kGlobalCostmap), global, 0.0, 0.0, 0.1, msgs::frames::kMap);
 }
 
 void writeResultFolder(const std::string& dir, const std::vector<GoalRecord>& records,
@@ -507,7 +540,7 @@ GoalRecord goal(const std::string& scenario, std::uint64_t seed, const std::stri
   r.scenario_hash = runner::hashHex(scenario);
   r.seed = seed;
   r.variant = variant;
-  r.run_id = scenario + "/seed_" + std::to_string(seed) + "/" + variant;
+  r.run_id = records::runId(scenario, seed, variant);
   r.layer = layer;
   r.clearing_policy = layer ? "clear" : "";
   r.mode = "closed_loop";

@@ -1,10 +1,10 @@
 #pragma once
 
-// Synthetic result folders for the report, compare, check and scale-out tests. The
-// engine that really runs scenarios lands later; until then these write exactly the folder layout
-// it will write (docs/report.md, "Result folder"), from records the tests choose or from a small
-// made-up model whose numbers are known in direction (the layer shortens paths, a hidden rock is
-// hit with `clear`). Nothing here is a measurement.
+// Fakes what `orchard-bench suite` writes, for the report, compare, check and scale-out tests: a
+// result folder (docs/report.md, "Result folder") whose run folders have the engine's format
+// (records/run_folder.hpp: file names, image geometry, CSV headers; navigator event names), with
+// records the tests choose or from a small made-up model whose numbers are known in direction (the
+// layer shortens paths, a hidden rock is hit with `clear`). Nothing here is a measurement.
 #include <array>
 #include <cstdint>
 #include <map>
