@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "records/results.hpp"
-#include "tests/runner/support/helpers.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {

@@ -57,8 +57,7 @@ int runOne(const std::string& scenario_path, std::map<std::string, std::string> 
   const bool rock =
       resolved["world"] && resolved["world"]["hidden_rock"] && resolved["world"]["hidden_rock"].as<bool>();
   auto records =
-      ob::test::syntheticRun(s.name(), s.hash(), seed, arm,
-                             s.mode() == ob::runner::Mode::kStatic ? "static" : "closed_loop", goals, rock);
+      ob::test::syntheticRun(s.name(), s.hash(), seed, arm, ob::records::toString(s.mode()), goals, rock);
   for (auto& r : records) r.run_id = f["--run-id"];
   ob::test::writeRunFolder(f["--out"], records, ob::test::syntheticWorld(seed, rock),
                            s.resolvedYaml(seed, v));
