@@ -31,6 +31,14 @@ inline constexpr const char* kRecords = "records.jsonl";             //!< one Go
 inline constexpr const char* kSnapshots = "snapshots";               //!< folder of --snapshots
 }  // namespace run_file
 
+//! File names of a suite's result folder OUT (docs/runner.md, "Outputs").
+namespace result_file {
+inline constexpr const char* kManifest = "suite.json";  //!< command, revision, machine, scenarios
+inline constexpr const char* kRuns = "runs.jsonl";      //!< every goal record, appended per run
+inline constexpr const char* kSummary = "summary.csv";  //!< the records sorted, one row per goal
+inline constexpr const char* kRunsDir = "runs";         //!< OUT/runs/<run id>/: the run folders
+}  // namespace result_file
+
 //! "<scenario>/seed_<seed>/<variant>": a run's folder under OUT/runs/ and its id in runs.jsonl.
 std::string runId(const std::string& scenario, std::uint64_t seed, const std::string& variant);
 

@@ -52,7 +52,7 @@ std::size_t rankOf(const std::vector<std::string>& order, const std::string& nam
 
 std::string ResultSet::runDir(const std::string& scenario, std::uint64_t seed,
                               const std::string& variant) const {
-  return (fs::path(dir) / "runs" / records::runId(scenario, seed, variant)).string();
+  return (fs::path(dir) / records::result_file::kRunsDir / records::runId(scenario, seed, variant)).string();
 }
 
 const ScenarioInfo* ResultSet::scenario(const std::string& name) const {
@@ -92,8 +92,8 @@ std::vector<std::string> ResultSet::variantNames(const std::string& scenario_nam
 ResultSet loadResultSet(const std::string& dir) {
   ResultSet rs;
   rs.dir = dir;
-  const std::string manifest = (fs::path(dir) / "suite.json").string();
-  const std::string jsonl = (fs::path(dir) / "runs.jsonl").string();
+  const std::string manifest = (fs::path(dir) / records::result_file::kManifest).string();
+  const std::string jsonl = (fs::path(dir) / records::result_file::kRuns).string();
   if (!fs::is_directory(dir)) throw UserError(dir + ": no such result folder");
   if (!fs::exists(manifest))
     throw UserError(manifest + ": missing (expected a result folder written by `suite` or `merge`)");

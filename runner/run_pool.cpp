@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "records/run_folder.hpp"
+
 namespace ob::runner {
 namespace fs = std::filesystem;
 
@@ -81,7 +83,7 @@ pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& r
 bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
              const std::function<void(const FinishedRun&)>& on_finished) {
   const StopOnSignals signals;
-  const fs::path runs = fs::path(o.out_dir) / "runs";
+  const fs::path runs = fs::path(o.out_dir) / records::result_file::kRunsDir;
   std::vector<Child> running;
   std::size_t next = 0;
   const int jobs = std::max(1, o.jobs);

@@ -78,7 +78,7 @@ std::string suiteIdentity(const ordered_json& m) {
 }
 
 ordered_json readManifest(const std::string& dir) {
-  const std::string path = (fs::path(dir) / "suite.json").string();
+  const std::string path = (fs::path(dir) / records::result_file::kManifest).string();
   try {
     return ordered_json::parse(readFile(path));
   } catch (const nlohmann::json::exception& e) {
@@ -129,9 +129,9 @@ records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message)
 //! removed so that they run again. Without --resume, OUT must hold no results.
 std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& manifest) {
   const fs::path out(o.out_dir);
-  const std::string jsonl = (out / "runs.jsonl").string();
+  const std::string jsonl = (out / records::result_file::kRuns).string();
   std::set<std::string> finished;
-  if (!fs::exists(out / "suite.json")) {
+  if (!fs::exists(out / records::result_file::kManifest)) {
     if (fs::exists(jsonl))
       throw UserError(o.out_dir + ": holds a runs.jsonl without suite.json; choose another --out");
     return finished;
@@ -322,7 +322,7 @@ std::vector<RunSpec> enumerateRuns(const std::vector<Scenario>& suite, Shard sha
 }
 
 void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not_run) {
-  const std::string jsonl = (fs::path(out_dir) / "runs.jsonl").string();
+  const std::string jsonl = (fs::path(out_dir) / records::result_file::kRuns).string();
   std::vector<records::GoalRecord> records =
       fs::exists(jsonl) ? records::readRunsJsonl(jsonl) : std::vector<records::GoalRecord>{};
   for (const auto& spec : not_run) {
@@ -340,7 +340,7 @@ void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not
                    });
   std::string csv = records::summaryCsvHeader();
   for (const auto& r : records) csv += records::summaryCsvRow(r);
-  writeFileAtomic((fs::path(out_dir) / "summary.csv").string(), csv);
+  writeFileAtomic((fs::path(out_dir) / records::result_file::kSummary).string(), csv);
 }
 
 SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunSpec>& runs,
@@ -348,12 +348,12 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   SuiteOutcome outcome;
   outcome.total = static_cast<int>(runs.size());
   const fs::path out(o.out_dir);
-  const std::string jsonl = (out / "runs.jsonl").string();
+  const std::string jsonl = (out / records::result_file::kRuns).string();
   const ordered_json manifest = manifestOf(suite, runs, o);
   // Never mix results of two suites, and never silently redo or overwrite results.
   const std::set<std::string> finished = finishedRuns(o, manifest);
-  createOutputFolder((out / "runs").string());
-  writeFileAtomic((out / "suite.json").string(), manifest.dump(2) + "\n");
+  createOutputFolder((out / records::result_file::kRunsDir).string());
+  writeFileAtomic((out / records::result_file::kManifest).string(), manifest.dump(2) + "\n");
 
   std::vector<RunSpec> pending;
   for (const auto& r : runs) {
@@ -369,7 +369,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   outcome.interrupted = runPool(pending, o, [&](const FinishedRun& f) {
     std::string what;
     bool failed = false;
-    std::string lines = recordsOf(f, out / "runs" / f.spec->id(), what, failed);
+    std::string lines = recordsOf(f, out / records::result_file::kRunsDir / f.spec->id(), what, failed);
     if (failed) ++outcome.failed;
     if (!lines.empty() && lines.back() == '\n') lines.pop_back();
     appendLineAtomic(jsonl, lines);  // all goals of the run in one write
@@ -416,7 +416,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
     if (!by_index.emplace(shard.index, dir).second) {
       throw UserError("merge: " + dir + " and " + by_index[shard.index] + " are both shard " + shard.str());
     }
-    const std::string jsonl = (fs::path(dir) / "runs.jsonl").string();
+    const std::string jsonl = (fs::path(dir) / records::result_file::kRuns).string();
     if (!fs::exists(jsonl)) continue;
     std::set<std::string> ids_here;
     bool cut = false;
@@ -449,27 +449,28 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
                  missing.c_str());
   }
   const fs::path out(out_dir);
-  if (fs::exists(out / "suite.json") || fs::exists(out / "runs.jsonl")) {
+  if (fs::exists(out / records::result_file::kManifest) || fs::exists(out / records::result_file::kRuns)) {
     throw UserError("merge: " + out_dir + " holds results already; choose an empty --out");
   }
-  createOutputFolder((out / "runs").string());
+  createOutputFolder((out / records::result_file::kRunsDir).string());
   for (const auto& [id, dir] : owner) {
-    const fs::path src = fs::path(dir) / "runs" / id;
+    const fs::path src = fs::path(dir) / records::result_file::kRunsDir / id;
     if (fs::exists(src)) {
-      fs::create_directories((out / "runs" / id).parent_path());
-      fs::copy(src, out / "runs" / id, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      fs::create_directories((out / records::result_file::kRunsDir / id).parent_path());
+      fs::copy(src, out / records::result_file::kRunsDir / id,
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
   }
   std::string all;
   for (const auto& l : lines) all += l + "\n";
-  writeFileAtomic((out / "runs.jsonl").string(), all);
+  writeFileAtomic((out / records::result_file::kRuns).string(), all);
   base["command"] = command_line;
   base["shard"] = "0/1";
   ordered_json from = ordered_json::array();
   for (const auto& [i, dir] : by_index) from.push_back(dir);
   base["merged_from"] = from;
   base["runs_in_shard"] = owner.size();
-  writeFileAtomic((out / "suite.json").string(), base.dump(2) + "\n");
+  writeFileAtomic((out / records::result_file::kManifest).string(), base.dump(2) + "\n");
   writeSummaryCsv(out_dir);
 }
 
