@@ -34,30 +34,30 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
-}  // namespace
-
-CompareResult compareResults(const ResultSet& a, const ResultSet& b, const CompareOptions& o) {
-  CompareResult res;
+//! The (scenario, variant) arms present in both folders, each paired between them; every scenario
+//! or variant found in only one folder, and every scenario file that changed, becomes a note.
+std::vector<Arm> pairArms(const ResultSet& a, const ResultSet& b, const CompareOptions& o,
+                          std::vector<std::string>& notes) {
   AnalysisOptions ao;
   std::vector<Arm> arms;
   const auto sa = a.scenarioNames(), sb = b.scenarioNames();
   for (const auto& scen : unionOf(sa, sb)) {
     if (!contains(sa, scen) || !contains(sb, scen)) {
-      res.notes.push_back("scenario " + scen + " is only in " + (contains(sa, scen) ? "A" : "B") +
-                          ": not compared");
+      notes.push_back("scenario " + scen + " is only in " + (contains(sa, scen) ? "A" : "B") +
+                      ": not compared");
       continue;
     }
     const ScenarioInfo* ia = a.scenario(scen);
     const ScenarioInfo* ib = b.scenario(scen);
     if (ia && ib && ia->hash != ib->hash) {
-      res.notes.push_back("scenario " + scen + ": the scenario file changed between A and B (hash " +
-                          ia->hash + " → " + ib->hash + "), so differences are not only the code's");
+      notes.push_back("scenario " + scen + ": the scenario file changed between A and B (hash " + ia->hash +
+                      " → " + ib->hash + "), so differences are not only the code's");
     }
     const auto va = a.variantNames(scen), vb = b.variantNames(scen);
     for (const auto& var : unionOf(va, vb)) {
       if (!contains(va, var) || !contains(vb, var)) {
-        res.notes.push_back(scen + " / " + var + " is only in " + (contains(va, var) ? "A" : "B") +
-                            ": not compared");
+        notes.push_back(scen + " / " + var + " is only in " + (contains(va, var) ? "A" : "B") +
+                        ": not compared");
         continue;
       }
       Arm arm;
@@ -70,8 +70,12 @@ CompareResult compareResults(const ResultSet& a, const ResultSet& b, const Compa
       arms.push_back(std::move(arm));
     }
   }
+  return arms;
+}
 
-  // Flags first: they are what a reader looks for.
+//! Counts the paired tests that gave a p-value into res.tests and lists those below alpha in
+//! res.changes, in the order of the arms and, within one, goal reached first, then the metrics.
+void flagChanges(const std::vector<Arm>& arms, const CompareOptions& o, CompareResult& res) {
   for (const auto& arm : arms) {
     const std::string who = arm.scenario + " / " + arm.variant + ": ";
     const auto& oc = arm.paired.outcome;
@@ -98,8 +102,11 @@ CompareResult compareResults(const ResultSet& a, const ResultSet& b, const Compa
       }
     }
   }
+}
 
-  Document& d = res.doc;
+//! The title, both folders, the method in four bullets and the notes.
+void writeHeader(Document& d, const ResultSet& a, const ResultSet& b, const CompareOptions& o,
+                 const CompareResult& res) {
   d.heading(1, "orchard-bench compare: B against A");
   d.keyValues({{"A", folderText(a)},
                {"B", folderText(b)},
@@ -124,7 +131,9 @@ CompareResult compareResults(const ResultSet& a, const ResultSet& b, const Compa
       "depends on the machines.",
   });
   for (const auto& n : res.notes) d.note(n + ".");
+}
 
+void writeFlaggedChanges(Document& d, const CompareOptions& o, const CompareResult& res) {
   d.heading(2, "Flagged changes");
   if (res.changes.empty()) {
     d.paragraph("No significant change at α = " + fmt(o.alpha, 3) + " (" + std::to_string(res.tests) +
@@ -134,7 +143,47 @@ CompareResult compareResults(const ResultSet& a, const ResultSet& b, const Compa
     for (const auto& c : res.changes) items.push_back(c.text);
     d.bullets(items);
   }
+}
 
+//! One arm's rows of its scenario's table: goals reached, each paired metric's median, the
+//! totals and the RTF, A and B side by side with B − A.
+void appendArmRows(Table& t, const Arm& arm, const CompareOptions& o) {
+  const auto flag = [&](const std::optional<double>& p) { return p && *p < o.alpha ? "**changed**" : ""; };
+  const auto& oc = arm.paired.outcome;
+  const std::optional<double> rate_a =
+      arm.a.goals ? std::optional<double>(static_cast<double>(arm.a.succeeded) / arm.a.goals) : std::nullopt;
+  const std::optional<double> rate_b =
+      arm.b.goals ? std::optional<double>(static_cast<double>(arm.b.succeeded) / arm.b.goals) : std::nullopt;
+  const std::optional<double> delta =
+      rate_a && rate_b ? std::optional<double>(100.0 * (*rate_b - *rate_a)) : std::nullopt;
+  t.rows.push_back({arm.variant, "goals reached", std::to_string(oc.pairs),
+                    fmtRate(arm.a.succeeded, arm.a.goals), fmtRate(arm.b.succeeded, arm.b.goals),
+                    delta ? fmtSigned(delta, 1) + " pp" : kMissing, kMissing,
+                    oc.p ? fmtP(*oc.p, o.alpha) : oc.note, flag(oc.p)});
+  for (const auto& def : pairedMetrics()) {
+    const auto& m = arm.paired.metric(def.name);
+    const int dec = std::string(def.unit) == "s" ? 1 : 3;
+    const std::string label = std::string(def.label) + (*def.unit ? " [" + std::string(def.unit) + "]" : "");
+    t.rows.push_back({"", label + ": median", std::to_string(m.pairs), fmt(m.first_median, dec),
+                      fmt(m.second_median, dec), fmtSigned(m.median_diff, dec),
+                      m.diff_ci ? fmtInterval(*m.diff_ci, dec) : kMissing, m.p ? fmtP(*m.p, o.alpha) : m.note,
+                      flag(m.p)});
+  }
+  const auto total = [&](const std::string& label, int va, int vb) {
+    t.rows.push_back({"", label + ": total", kMissing, std::to_string(va), std::to_string(vb),
+                      fmtSigned(static_cast<double>(vb - va), 0), kMissing, kMissing, ""});
+  };
+  total("collisions", arm.a.collisions, arm.b.collisions);
+  total("false clears", arm.a.false_clears, arm.b.false_clears);
+  total("hidden-rock contacts", arm.a.hidden_rock_contacts, arm.b.hidden_rock_contacts);
+  total("errors", arm.a.errors, arm.b.errors);
+  t.rows.push_back({"", "RTF (overall)", kMissing, fmt(arm.a.rtf, 1), fmt(arm.b.rtf, 1),
+                    arm.a.rtf && arm.b.rtf ? "×" + fmt(*arm.b.rtf / *arm.a.rtf, 2) : kMissing, kMissing,
+                    kMissing, ""});
+}
+
+//! One heading and one table per scenario, its arms in the order pairArms found them.
+void writeScenarioTables(Document& d, const std::vector<Arm>& arms, const CompareOptions& o) {
   std::string current;
   Table t;
   const auto flush = [&] {
@@ -149,43 +198,22 @@ CompareResult compareResults(const ResultSet& a, const ResultSet& b, const Compa
       current = arm.scenario;
       d.heading(2, "Scenario " + current);
     }
-    const auto flag = [&](const std::optional<double>& p) { return p && *p < o.alpha ? "**changed**" : ""; };
-    const auto& oc = arm.paired.outcome;
-    const std::optional<double> rate_a =
-        arm.a.goals ? std::optional<double>(static_cast<double>(arm.a.succeeded) / arm.a.goals)
-                    : std::nullopt;
-    const std::optional<double> rate_b =
-        arm.b.goals ? std::optional<double>(static_cast<double>(arm.b.succeeded) / arm.b.goals)
-                    : std::nullopt;
-    const std::optional<double> delta =
-        rate_a && rate_b ? std::optional<double>(100.0 * (*rate_b - *rate_a)) : std::nullopt;
-    t.rows.push_back({arm.variant, "goals reached", std::to_string(oc.pairs),
-                      fmtRate(arm.a.succeeded, arm.a.goals), fmtRate(arm.b.succeeded, arm.b.goals),
-                      delta ? fmtSigned(delta, 1) + " pp" : kMissing, kMissing,
-                      oc.p ? fmtP(*oc.p, o.alpha) : oc.note, flag(oc.p)});
-    for (const auto& def : pairedMetrics()) {
-      const auto& m = arm.paired.metric(def.name);
-      const int dec = std::string(def.unit) == "s" ? 1 : 3;
-      const std::string label =
-          std::string(def.label) + (*def.unit ? " [" + std::string(def.unit) + "]" : "");
-      t.rows.push_back({"", label + ": median", std::to_string(m.pairs), fmt(m.first_median, dec),
-                        fmt(m.second_median, dec), fmtSigned(m.median_diff, dec),
-                        m.diff_ci ? fmtInterval(*m.diff_ci, dec) : kMissing,
-                        m.p ? fmtP(*m.p, o.alpha) : m.note, flag(m.p)});
-    }
-    const auto total = [&](const std::string& label, int va, int vb) {
-      t.rows.push_back({"", label + ": total", kMissing, std::to_string(va), std::to_string(vb),
-                        fmtSigned(static_cast<double>(vb - va), 0), kMissing, kMissing, ""});
-    };
-    total("collisions", arm.a.collisions, arm.b.collisions);
-    total("false clears", arm.a.false_clears, arm.b.false_clears);
-    total("hidden-rock contacts", arm.a.hidden_rock_contacts, arm.b.hidden_rock_contacts);
-    total("errors", arm.a.errors, arm.b.errors);
-    t.rows.push_back({"", "RTF (overall)", kMissing, fmt(arm.a.rtf, 1), fmt(arm.b.rtf, 1),
-                      arm.a.rtf && arm.b.rtf ? "×" + fmt(*arm.b.rtf / *arm.a.rtf, 2) : kMissing, kMissing,
-                      kMissing, ""});
+    appendArmRows(t, arm, o);
   }
   flush();
+}
+
+}  // namespace
+
+CompareResult compareResults(const ResultSet& a, const ResultSet& b, const CompareOptions& o) {
+  CompareResult res;
+  const std::vector<Arm> arms = pairArms(a, b, o, res.notes);
+  // Flags first: they are what a reader looks for.
+  flagChanges(arms, o, res);
+  Document& d = res.doc;
+  writeHeader(d, a, b, o, res);
+  writeFlaggedChanges(d, o, res);
+  writeScenarioTables(d, arms, o);
   if (arms.empty()) d.paragraph("The folders have no (scenario, variant) in common: nothing to compare.");
   return res;
 }
