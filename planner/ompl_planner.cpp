@@ -389,6 +389,32 @@ ob_::PlannerTerminationCondition terminationOf(const PlanBudget& budget, const O
   return ptc;
 }
 
+//! `pose` as an OMPL state: (x, y, yaw) in SE(2), (x, y) in R^2 [m, rad].
+void setState(ob_::ScopedState<>& state, const msgs::Pose2D& pose, bool se2) {
+  if (se2) {
+    auto* s = state->as<ob_::SE2StateSpace::StateType>();
+    s->setXY(pose.x, pose.y);
+    s->setYaw(pose.theta);
+  } else {
+    state[0] = pose.x;
+    state[1] = pose.y;
+  }
+}
+
+//! The solution, interpolated (at the motion-validation resolution), as poses: in R^2 headed along the path
+//! and ending at goal_theta [rad], in SE(2) with their own yaw except the last, which takes goal_theta.
+void appendPoses(og::PathGeometric& solution, bool se2, double goal_theta, std::vector<msgs::Pose2D>& poses) {
+  solution.interpolate();
+  for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
+    msgs::Pose2D p;
+    positionOf(solution.getState(i), se2, p.x, p.y);
+    p.theta = yawOf(solution.getState(i), se2);
+    poses.push_back(p);
+  }
+  if (!se2) setHeadingsAlongPath(poses, goal_theta);
+  if (se2 && !poses.empty()) poses.back().theta = goal_theta;
+}
+
 }  // namespace
 
 PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
@@ -417,19 +443,8 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   const ob_::StateSpacePtr& space = si->getStateSpace();
 
   ob_::ScopedState<> s_start(space), s_goal(space);
-  if (se2) {
-    auto* a = s_start->as<ob_::SE2StateSpace::StateType>();
-    a->setXY(start.x, start.y);
-    a->setYaw(start.theta);
-    auto* b = s_goal->as<ob_::SE2StateSpace::StateType>();
-    b->setXY(goal.x, goal.y);
-    b->setYaw(goal.theta);
-  } else {
-    s_start[0] = start.x;
-    s_start[1] = start.y;
-    s_goal[0] = goal.x;
-    s_goal[1] = goal.y;
-  }
+  setState(s_start, start, se2);
+  setState(s_goal, goal, se2);
   if (!si->isValid(s_start.get())) return finish(PlanStatus::kStartOccupied, "start state is in collision");
   if (!si->isValid(s_goal.get())) return finish(PlanStatus::kGoalOccupied, "goal state is in collision");
 
@@ -506,15 +521,7 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
     simplifier.simplifyMax(solution);
   }
   result.cost = solution.cost(objective).value();
-  solution.interpolate();
-  for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
-    msgs::Pose2D p;
-    positionOf(solution.getState(i), se2, p.x, p.y);
-    p.theta = yawOf(solution.getState(i), se2);
-    result.path.poses.push_back(p);
-  }
-  if (!se2) setHeadingsAlongPath(result.path.poses, goal.theta);
-  if (se2 && !result.path.poses.empty()) result.path.poses.back().theta = goal.theta;
+  appendPoses(solution, se2, goal.theta, result.path.poses);
   result.length = pathLength(result.path);
   return finish(result.status, std::string(status.asString()));
 }
