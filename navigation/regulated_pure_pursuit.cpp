@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "common/error.hpp"
 #include "planner/footprint_cost.hpp"
@@ -31,6 +33,60 @@ msgs::Pose2D circleSegmentIntersection(const msgs::Pose2D& p1, const msgs::Pose2
   p.y = (-d * dx + std::copysign(1.0, dd) * dy * sqrt_term) / dr2;
   p.theta = p2.theta;
   return p;
+}
+
+//! calculateCurvature: curvature [1/m] of the arc from the robot through `carrot` (robot frame),
+//! k = 2y / L^2; 0 when the carrot is on the robot.
+double calculateCurvature(const msgs::Pose2D& carrot) {
+  const double carrot_dist2 = carrot.x * carrot.x + carrot.y * carrot.y;
+  return carrot_dist2 > 0.001 ? 2.0 * carrot.y / carrot_dist2 : 0.0;
+}
+
+// The regulation heuristics of Nav2's RPP (nav2_regulated_pure_pursuit_controller/
+// regulation_functions.hpp, namespace heuristics), each the linear velocity [m/s] after one term.
+
+//! heuristics::curvatureConstraint: slower on arcs tighter than min_radius [m].
+double curvatureConstraint(double raw_linear_vel, double curvature, double min_radius) {
+  double vel = raw_linear_vel;
+  const double radius = std::abs(1.0 / curvature);
+  if (radius < min_radius) vel *= 1.0 - (std::abs(radius - min_radius) / min_radius);
+  return vel;
+}
+
+//! heuristics::costConstraint: slower near obstacles, the distance to the nearest one recovered
+//! from the inflation cost at the robot (the local costmap's inflation decay).
+double costConstraint(double raw_linear_vel, double pose_cost, const CostmapInterface& local,
+                      const RegulatedPurePursuitConfig& config) {
+  double vel = raw_linear_vel;
+  if (pose_cost != costmap::NO_INFORMATION && pose_cost != costmap::FREE_SPACE) {
+    const double min_distance_to_obstacle =
+        (-1.0 / config.inflation_cost_scaling_factor) *
+            std::log(pose_cost / (costmap::INSCRIBED_INFLATED_OBSTACLE - 1)) +
+        local.inscribedRadius();
+    if (min_distance_to_obstacle < config.cost_scaling_dist) {
+      vel *= config.cost_scaling_gain * min_distance_to_obstacle / config.cost_scaling_dist;
+    }
+  }
+  return vel;
+}
+
+//! heuristics::approachVelocityConstraint: within approach_velocity_scaling_dist [m] of the goal
+//! (integrated along `path`, robot frame), scaled by the straight distance to the path's end, but
+//! not below min_approach_velocity [m/s].
+double approachVelocityConstraint(double constrained_linear_vel, const std::vector<msgs::Pose2D>& path,
+                                  double min_approach_velocity, double approach_velocity_scaling_dist) {
+  double vel = constrained_linear_vel;
+  if (planner::pathLength(path) < approach_velocity_scaling_dist) {
+    const double scaling = std::hypot(path.back().x, path.back().y) / approach_velocity_scaling_dist;
+    double approach_vel = vel;
+    if (approach_vel * scaling < min_approach_velocity) {
+      approach_vel = min_approach_velocity;
+    } else {
+      approach_vel *= scaling;
+    }
+    vel = std::min(vel, approach_vel);
+  }
+  return vel;
 }
 
 ControlResult failure(ControlResult::Status status, std::string message) {
@@ -106,12 +162,49 @@ ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& 
                                                             const msgs::Twist& speed,
                                                             const CostmapInterface& local_costmap,
                                                             double goal_xy_tolerance) {
-  const costmap::Costmap2D& costmap = local_costmap.costmap();
   if (global_plan_.poses.empty())
     return failure(ControlResult::Status::kFailed, "Received plan with zero length");
+  const std::vector<msgs::Pose2D> plan = transformGlobalPlan(pose, local_costmap.costmap());
+  if (plan.empty()) return failure(ControlResult::Status::kFailed, "Resulting plan has 0 poses in it.");
 
-  // transformGlobalPlan: the part of the plan from the pose closest to the robot to the local
-  // costmap's edge, in the robot frame; the part already passed is pruned.
+  const double lookahead_dist = getLookAheadDistance(speed);
+  const msgs::Pose2D carrot = getLookAheadPoint(lookahead_dist, plan);
+  const double curvature = calculateCurvature(carrot);
+  double linear_vel = config_.desired_linear_vel;
+  double angular_vel = 0.0;
+
+  double angle_to_heading = 0.0;
+  if (shouldRotateToGoalHeading(carrot, goal_xy_tolerance)) {
+    rotateToHeading(linear_vel, angular_vel, plan.back().theta, speed);  // at the goal: turn to its heading
+  } else if (shouldRotateToPath(carrot, angle_to_heading)) {
+    rotateToHeading(linear_vel, angular_vel, angle_to_heading, speed);
+  } else {
+    const std::optional<double> pose_cost = costAtPose(pose.x, pose.y, local_costmap.costmap());
+    if (!pose_cost) {
+      return failure(ControlResult::Status::kFailed,
+                     "Dimensions of the costmap are too small to encapsulate the robot footprint");
+    }
+    applyConstraints(curvature, *pose_cost, plan, local_costmap, linear_vel);
+    angular_vel = linear_vel * curvature;
+  }
+
+  const double carrot_dist = std::hypot(carrot.x, carrot.y);
+  if (config_.use_collision_detection &&
+      isCollisionImminent(pose, linear_vel, angular_vel, carrot_dist, local_costmap)) {
+    ControlResult r = failure(ControlResult::Status::kCollisionAhead,
+                              "RegulatedPurePursuitController detected collision ahead!");
+    r.carrot = carrot;
+    return r;
+  }
+  ControlResult r;
+  r.cmd.linear.x = linear_vel;
+  r.cmd.angular.z = angular_vel;
+  r.carrot = carrot;
+  return r;
+}
+
+std::vector<msgs::Pose2D> RegulatedPurePursuit::transformGlobalPlan(const msgs::Pose2D& pose,
+                                                                    const costmap::Costmap2D& costmap) {
   const double max_extent = std::max(costmap.getSizeInMetersX(), costmap.getSizeInMetersY()) / 2.0;
   const double search_dist =
       config_.max_robot_pose_search_dist < 0.0 ? max_extent : config_.max_robot_pose_search_dist;
@@ -141,101 +234,75 @@ ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& 
     plan.push_back(toRobotFrame(poses[i], pose));
   }
   poses.erase(poses.begin(), poses.begin() + static_cast<std::ptrdiff_t>(closest));
-  if (plan.empty()) return failure(ControlResult::Status::kFailed, "Resulting plan has 0 poses in it.");
+  return plan;
+}
 
-  // Lookahead point (carrot).
-  double lookahead = config_.lookahead_dist;
+double RegulatedPurePursuit::getLookAheadDistance(const msgs::Twist& speed) const {
+  double lookahead_dist = config_.lookahead_dist;
   if (config_.use_velocity_scaled_lookahead_dist) {
-    lookahead = std::clamp(std::abs(speed.linear.x) * config_.lookahead_time, config_.min_lookahead_dist,
-                           config_.max_lookahead_dist);
+    lookahead_dist = std::clamp(std::abs(speed.linear.x) * config_.lookahead_time, config_.min_lookahead_dist,
+                                config_.max_lookahead_dist);
   }
+  return lookahead_dist;
+}
+
+msgs::Pose2D RegulatedPurePursuit::getLookAheadPoint(double lookahead_dist,
+                                                     const std::vector<msgs::Pose2D>& plan) const {
   auto it = std::find_if(plan.begin(), plan.end(),
-                         [&](const msgs::Pose2D& p) { return std::hypot(p.x, p.y) >= lookahead; });
-  msgs::Pose2D carrot;
-  if (it == plan.end()) {
-    carrot = plan.back();
-  } else if (config_.use_interpolation && it != plan.begin()) {
-    carrot = circleSegmentIntersection(*(it - 1), *it, lookahead);
-  } else {
-    carrot = *it;
+                         [&](const msgs::Pose2D& p) { return std::hypot(p.x, p.y) >= lookahead_dist; });
+  if (it == plan.end()) return plan.back();
+  if (config_.use_interpolation && it != plan.begin()) {
+    return circleSegmentIntersection(*(it - 1), *it, lookahead_dist);
   }
+  return *it;
+}
 
-  const double carrot_dist2 = carrot.x * carrot.x + carrot.y * carrot.y;
-  const double curvature = carrot_dist2 > 0.001 ? 2.0 * carrot.y / carrot_dist2 : 0.0;
-  double linear_vel = config_.desired_linear_vel;
-  double angular_vel = 0.0;
+bool RegulatedPurePursuit::shouldRotateToGoalHeading(const msgs::Pose2D& carrot,
+                                                     double goal_xy_tolerance) const {
+  return config_.use_rotate_to_heading && std::hypot(carrot.x, carrot.y) < goal_xy_tolerance;
+}
 
-  auto rotateToHeading = [&](double angle) {
-    linear_vel = 0.0;
-    const double sign = angle > 0.0 ? 1.0 : -1.0;
-    angular_vel = sign * config_.rotate_to_heading_angular_vel;
-    const double lo = speed.angular.z - config_.max_angular_accel * control_duration_;
-    const double hi = speed.angular.z + config_.max_angular_accel * control_duration_;
-    angular_vel = std::clamp(angular_vel, lo, hi);
-    const double max_vel_to_stop = std::sqrt(2.0 * config_.max_angular_accel * std::abs(angle));
-    if (std::abs(angular_vel) > max_vel_to_stop) angular_vel = sign * max_vel_to_stop;
-  };
+bool RegulatedPurePursuit::shouldRotateToPath(const msgs::Pose2D& carrot, double& angle_to_path) const {
+  angle_to_path = std::atan2(carrot.y, carrot.x);
+  return config_.use_rotate_to_heading && std::abs(angle_to_path) > config_.rotate_to_heading_min_angle;
+}
 
-  const double angle_to_path = std::atan2(carrot.y, carrot.x);
-  if (config_.use_rotate_to_heading && std::hypot(carrot.x, carrot.y) < goal_xy_tolerance) {
-    rotateToHeading(plan.back().theta);  // at the goal: turn to its heading
-  } else if (config_.use_rotate_to_heading && std::abs(angle_to_path) > config_.rotate_to_heading_min_angle) {
-    rotateToHeading(angle_to_path);
-  } else {
-    // applyConstraints: curvature and proximity regulation, minimum speed, approach scaling.
-    double curvature_vel = linear_vel, cost_vel = linear_vel;
-    const double radius = std::abs(1.0 / curvature);
-    const double min_rad = config_.regulated_linear_scaling_min_radius;
-    if (config_.use_regulated_linear_velocity_scaling && radius < min_rad) {
-      curvature_vel *= 1.0 - (std::abs(radius - min_rad) / min_rad);
-    }
-    unsigned int mx = 0, my = 0;
-    if (!costmap.worldToMap(pose.x, pose.y, mx, my)) {
-      return failure(ControlResult::Status::kFailed,
-                     "Dimensions of the costmap are too small to encapsulate the robot footprint");
-    }
-    const double pose_cost = costmap.getCost(mx, my);
-    if (config_.use_cost_regulated_linear_velocity_scaling && pose_cost != costmap::NO_INFORMATION &&
-        pose_cost != costmap::FREE_SPACE) {
-      const double min_distance_to_obstacle =
-          (-1.0 / config_.inflation_cost_scaling_factor) *
-              std::log(pose_cost / (costmap::INSCRIBED_INFLATED_OBSTACLE - 1)) +
-          local_costmap.inscribedRadius();
-      if (min_distance_to_obstacle < config_.cost_scaling_dist) {
-        cost_vel *= config_.cost_scaling_gain * min_distance_to_obstacle / config_.cost_scaling_dist;
-      }
-    }
-    linear_vel = std::min(cost_vel, curvature_vel);
-    linear_vel = std::max(linear_vel, config_.regulated_linear_scaling_min_speed);
-    // Approach: scale by the remaining distance over the last approach_velocity_scaling_dist.
-    if (planner::pathLength(plan) < config_.approach_velocity_scaling_dist) {
-      const double scaling =
-          std::hypot(plan.back().x, plan.back().y) / config_.approach_velocity_scaling_dist;
-      double approach_vel = linear_vel;
-      if (approach_vel * scaling < config_.min_approach_linear_velocity) {
-        approach_vel = config_.min_approach_linear_velocity;
-      } else {
-        approach_vel *= scaling;
-      }
-      linear_vel = std::min(linear_vel, approach_vel);
-    }
-    linear_vel = std::clamp(std::abs(linear_vel), 0.0, config_.desired_linear_vel);
-    angular_vel = linear_vel * curvature;
+void RegulatedPurePursuit::rotateToHeading(double& linear_vel, double& angular_vel, double angle_to_path,
+                                           const msgs::Twist& curr_speed) const {
+  linear_vel = 0.0;
+  const double sign = angle_to_path > 0.0 ? 1.0 : -1.0;
+  angular_vel = sign * config_.rotate_to_heading_angular_vel;
+  const double lo = curr_speed.angular.z - config_.max_angular_accel * control_duration_;
+  const double hi = curr_speed.angular.z + config_.max_angular_accel * control_duration_;
+  angular_vel = std::clamp(angular_vel, lo, hi);
+  // Slow down so as not to overshoot the heading.
+  const double max_vel_to_stop = std::sqrt(2.0 * config_.max_angular_accel * std::abs(angle_to_path));
+  if (std::abs(angular_vel) > max_vel_to_stop) angular_vel = sign * max_vel_to_stop;
+}
+
+void RegulatedPurePursuit::applyConstraints(double curvature, double pose_cost,
+                                            const std::vector<msgs::Pose2D>& path,
+                                            const CostmapInterface& local, double& linear_vel) const {
+  double curvature_vel = linear_vel, cost_vel = linear_vel;
+  if (config_.use_regulated_linear_velocity_scaling) {
+    curvature_vel = curvatureConstraint(linear_vel, curvature, config_.regulated_linear_scaling_min_radius);
   }
-
-  const double carrot_dist = std::hypot(carrot.x, carrot.y);
-  if (config_.use_collision_detection &&
-      isCollisionImminent(pose, linear_vel, angular_vel, carrot_dist, local_costmap)) {
-    ControlResult r = failure(ControlResult::Status::kCollisionAhead,
-                              "RegulatedPurePursuitController detected collision ahead!");
-    r.carrot = carrot;
-    return r;
+  if (config_.use_cost_regulated_linear_velocity_scaling) {
+    cost_vel = costConstraint(linear_vel, pose_cost, local, config_);
   }
-  ControlResult r;
-  r.cmd.linear.x = linear_vel;
-  r.cmd.angular.z = angular_vel;
-  r.carrot = carrot;
-  return r;
+  // The lower of the two, but not below the minimum speed; then the approach to the goal.
+  linear_vel = std::min(cost_vel, curvature_vel);
+  linear_vel = std::max(linear_vel, config_.regulated_linear_scaling_min_speed);
+  linear_vel = approachVelocityConstraint(linear_vel, path, config_.min_approach_linear_velocity,
+                                          config_.approach_velocity_scaling_dist);
+  linear_vel = std::clamp(std::abs(linear_vel), 0.0, config_.desired_linear_vel);
+}
+
+std::optional<double> RegulatedPurePursuit::costAtPose(double x, double y,
+                                                       const costmap::Costmap2D& costmap) const {
+  unsigned int mx = 0, my = 0;
+  if (!costmap.worldToMap(x, y, mx, my)) return std::nullopt;
+  return costmap.getCost(mx, my);
 }
 
 bool RegulatedPurePursuit::isCollisionImminent(const msgs::Pose2D& pose, double linear_vel,

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/yaml_params.hpp"
 #include "msgs/geometry.hpp"
@@ -72,6 +74,30 @@ class RegulatedPurePursuit {
   const RegulatedPurePursuitConfig& config() const { return config_; }
 
  private:
+  // The steps of computeVelocityCommands, named and cut as in Nav2's RegulatedPurePursuitController.
+
+  //! The part of the plan from the pose nearest the robot (searched within
+  //! max_robot_pose_search_dist along the plan) to the local costmap's half extent, in the robot
+  //! frame; the part already passed is pruned from the stored plan. Requires a non-empty plan.
+  std::vector<msgs::Pose2D> transformGlobalPlan(const msgs::Pose2D& pose, const costmap::Costmap2D& costmap);
+  //! [m]: lookahead_dist, or |v| * lookahead_time clamped when velocity scaled.
+  double getLookAheadDistance(const msgs::Twist& speed) const;
+  //! The carrot (robot frame): the first pose at least lookahead_dist away, interpolated onto the
+  //! circle of that radius when use_interpolation, else the plan's last pose.
+  msgs::Pose2D getLookAheadPoint(double lookahead_dist, const std::vector<msgs::Pose2D>& plan) const;
+  //! Carrot within the goal checker's xy tolerance [m]: turn in place to the goal's heading.
+  bool shouldRotateToGoalHeading(const msgs::Pose2D& carrot, double goal_xy_tolerance) const;
+  //! Carrot more than rotate_to_heading_min_angle off the robot's heading; angle_to_path [rad].
+  bool shouldRotateToPath(const msgs::Pose2D& carrot, double& angle_to_path) const;
+  //! In-place turn toward angle_to_path [rad] within max_angular_accel of the current speed.
+  void rotateToHeading(double& linear_vel, double& angular_vel, double angle_to_path,
+                       const msgs::Twist& curr_speed) const;
+  //! Curvature, proximity and approach regulation of linear_vel [m/s], clamped to
+  //! [0, desired_linear_vel]; `path` in the robot frame.
+  void applyConstraints(double curvature, double pose_cost, const std::vector<msgs::Pose2D>& path,
+                        const CostmapInterface& local, double& linear_vel) const;
+  //! Cost of the cell under (x, y) [m, costmap frame]; none off the costmap (Nav2 throws there).
+  std::optional<double> costAtPose(double x, double y, const costmap::Costmap2D& costmap) const;
   bool isCollisionImminent(const msgs::Pose2D& pose, double linear_vel, double angular_vel,
                            double carrot_dist, const CostmapInterface& local) const;
   bool inCollision(double x, double y, double theta, const CostmapInterface& local) const;
