@@ -29,6 +29,7 @@ inline constexpr const char* kGlobalCostmap = "costmap_global.png";  //!< final 
 inline constexpr const char* kPerception = "perception.json";        //!< the pipeline's counters
 inline constexpr const char* kRecords = "records.jsonl";             //!< one GoalRecord per goal
 inline constexpr const char* kSnapshots = "snapshots";               //!< folder of --snapshots
+inline constexpr const char* kLog = "log.txt";  //!< the run's stdout and stderr (suite runs)
 }  // namespace run_file
 
 //! File names of a suite's result folder OUT (docs/runner.md, "Outputs").

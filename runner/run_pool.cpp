@@ -55,7 +55,7 @@ struct Child {
 pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir) {
   fs::remove_all(run_dir);  // a folder left by a killed run is never trusted
   fs::create_directories(run_dir);
-  const std::string log = (fs::path(run_dir) / "log.txt").string();
+  const std::string log = (fs::path(run_dir) / records::run_file::kLog).string();
   const std::string seed = std::to_string(spec.seed);
   std::vector<std::string> args = {o.self_exe, "run",       spec.scenario_path, "--seed",
                                    seed,       "--variant", spec.variant,       "--out",

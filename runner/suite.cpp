@@ -236,7 +236,7 @@ std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string
   // The child's own last line says why (its UserError, for instance).
   std::string last;
   try {
-    std::istringstream log(readFile((run_dir / "log.txt").string()));
+    std::istringstream log(readFile((run_dir / records::run_file::kLog).string()));
     for (std::string l; std::getline(log, l);) {
       if (!l.empty()) last = l;
     }
