@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -83,8 +84,9 @@ double number(const std::string& cell, const std::string& where, const std::stri
   throw UserError(where + ": " + column + ": expected a number, got \"" + cell + "\"");
 }
 
-}  // namespace
-
+//! Reads a CSV whose header holds `columns` (in any order) and calls `row` with their values per
+//! line. A missing file reads as nothing; a missing column or a cell that is not a number is a
+//! UserError naming file and line.
 void readCsvColumns(const std::string& path, const std::vector<std::string>& columns,
                     const std::function<void(const std::vector<double>&)>& row) {
   if (!fs::exists(path)) return;
@@ -114,6 +116,8 @@ void readCsvColumns(const std::string& path, const std::vector<std::string>& col
     row(values);
   }
 }
+
+}  // namespace
 
 std::map<int, Points> readTrajectory(const std::string& csv_path) {
   std::map<int, Points> out;

@@ -5,7 +5,6 @@
 // fake it with them, so the format exists once.
 
 #include <cstdint>
-#include <functional>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -70,11 +69,6 @@ inline constexpr const char* kPlanHeader = "goal_index,x,y\n";
 std::string csvRow(std::initializer_list<double> values);
 
 using Points = std::vector<std::pair<double, double>>;  //!< [m] world frame
-//! Reads a CSV whose header holds `columns` (in any order) and calls `row` with their values per
-//! line. A missing file reads as nothing; a missing column or a cell that is not a number is a
-//! UserError naming file and line.
-void readCsvColumns(const std::string& path, const std::vector<std::string>& columns,
-                    const std::function<void(const std::vector<double>&)>& row);
 //! trajectory.csv: the ground-truth positions [m] per goal index, in time order.
 std::map<int, Points> readTrajectory(const std::string& csv_path);
 //! plan.csv: the first global plan [m] of each goal index.

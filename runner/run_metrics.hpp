@@ -54,7 +54,6 @@ class SegmentationTally {
  public:
   //! `region_closing_px`: the truth is regionSegClasses() of the labels (the oracle's truth).
   explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
-  void setRegionClosing(int px) { closing_px_ = px; }
   //! Keeps the labels of a rendered frame (the newest 64) until the pipeline hands it on.
   void rememberLabels(const std::shared_ptr<const msgs::Image>& labels);
   //! Call after spinUntil(); measures the newest handed-on frame when one was added.

@@ -218,18 +218,24 @@ class Progress {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
+//! What a child that ended leaves for runs.jsonl.
+struct ChildRecords {
+  std::string lines;    //!< its records.jsonl, or one error record
+  std::string what;     //!< for the progress line
+  bool failed = false;  //!< the error record
+};
+
 //! The records of a child that ended: its records.jsonl, or one error record naming the exit
-//! code or signal and the last line of its log. `what` says it for the progress line.
-std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string& what, bool& failed) {
+//! code or signal and the last line of its log.
+ChildRecords recordsOf(const FinishedRun& f, const fs::path& run_dir) {
   const fs::path records_file = run_dir / records::run_file::kRecords;
   const int status = f.wait_status;
-  failed = false;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(records_file)) {
     const auto recs = records::readRunsJsonl(records_file.string());
     int ok = 0;
     for (const auto& r : recs) ok += r.outcome == records::Outcome::kSucceeded;
-    what = std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached";
-    return readFile(records_file.string());
+    return {readFile(records_file.string()),
+            std::to_string(ok) + "/" + std::to_string(recs.size()) + " goals reached", false};
   }
   std::string why = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                         : "exit code " + std::to_string(WEXITSTATUS(status));
@@ -243,9 +249,7 @@ std::string recordsOf(const FinishedRun& f, const fs::path& run_dir, std::string
   } catch (const UserError&) {
   }
   const std::string message = why + (last.empty() ? "" : ": " + last);
-  what = "error (" + message + ")";
-  failed = true;
-  return records::toJsonLine(errorRecord(*f.spec, message)) + "\n";
+  return {records::toJsonLine(errorRecord(*f.spec, message)) + "\n", "error (" + message + ")", true};
 }
 
 }  // namespace
@@ -367,14 +371,12 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   Progress progress(outcome, pending.size(), o.quiet);
   progress.update(nullptr, "", 0);
   outcome.interrupted = runPool(pending, o, [&](const FinishedRun& f) {
-    std::string what;
-    bool failed = false;
-    std::string lines = recordsOf(f, out / records::result_file::kRunsDir / f.spec->id(), what, failed);
-    if (failed) ++outcome.failed;
-    if (!lines.empty() && lines.back() == '\n') lines.pop_back();
-    appendLineAtomic(jsonl, lines);  // all goals of the run in one write
+    ChildRecords child = recordsOf(f, out / records::result_file::kRunsDir / f.spec->id());
+    if (child.failed) ++outcome.failed;
+    if (!child.lines.empty() && child.lines.back() == '\n') child.lines.pop_back();
+    appendLineAtomic(jsonl, child.lines);  // all goals of the run in one write
     ++outcome.ran;
-    progress.update(f.spec, what, f.seconds);
+    progress.update(f.spec, child.what, f.seconds);
   });
   progress.finish();
 
