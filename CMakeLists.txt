@@ -41,6 +41,27 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
+# OpenCV: Debian 12's 4.6 by default. OB_OPENCV_DIR points the build at another install (the
+# folder holding OpenCVConfig.cmake, e.g. /opt/opencv-4.10/lib/cmake/opencv4): with OpenCV >= 4.7
+# the yolov8-onnx segmenter loads real Ultralytics YOLOv8/11-seg exports (docs/perception.md).
+# Found once here with every component a library uses; the libraries' own find_package(OpenCV)
+# calls then load the same install (OpenCV_DIR is cached), so all of them link one OpenCV.
+set(OB_OPENCV_DIR "" CACHE PATH "Folder with OpenCVConfig.cmake of the OpenCV to build against (empty: the system's)")
+if(OB_OPENCV_DIR)
+  if(NOT EXISTS "${OB_OPENCV_DIR}/OpenCVConfig.cmake" AND NOT EXISTS "${OB_OPENCV_DIR}/opencv-config.cmake")
+    message(FATAL_ERROR "OB_OPENCV_DIR: expected a folder with OpenCVConfig.cmake, got \"${OB_OPENCV_DIR}\"")
+  endif()
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn PATHS "${OB_OPENCV_DIR}" NO_DEFAULT_PATH)
+else()
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
+endif()
+if(OpenCV_VERSION VERSION_GREATER_EQUAL 4.7)
+  set(_ob_yolo "loads Ultralytics YOLOv8/11-seg exports")
+else()
+  set(_ob_yolo "cannot load Ultralytics YOLOv8/11-seg exports (needs >= 4.7; see OB_OPENCV_DIR)")
+endif()
+message(STATUS "OpenCV ${OpenCV_VERSION} from ${OpenCV_DIR}: yolov8-onnx ${_ob_yolo}")
+
 ob_version_header()
 
 add_subdirectory(common)
