@@ -43,17 +43,19 @@ Instance makeInstance(msgs::SegClass seg_class, const PixelRect& r, const cv::Ma
   return inst;
 }
 
-//! Raster index of the first pixel of component `k` in `components` (CV_32S), within its rect.
-std::size_t firstPixel(const cv::Mat& components, int k, const PixelRect& r) {
+//! Raster index (in an image `width` wide) of the first pixel of component `k` of `components`
+//! (CV_32S, whose top-left pixel is the image's pixel (x0, y0)), within its rectangle `r`.
+std::size_t firstPixel(const cv::Mat& components, int k, const PixelRect& r, int x0, int y0, int width) {
   const int* row = components.ptr<int>(r.y);
-  for (int u = r.x; u < r.x + r.width; ++u)
-    if (row[u] == k) return static_cast<std::size_t>(r.y) * components.cols + u;
-  return static_cast<std::size_t>(r.y) * components.cols + r.x;  // not reached: row r.y holds k
+  int u = r.x;
+  while (u < r.x + r.width - 1 && row[u] != k) ++u;  // row r.y holds k: the loop stops on it
+  return static_cast<std::size_t>(y0 + r.y) * width + x0 + u;
 }
 
-//! One instance per 8-connected component of `binary` with at least `min_area` px.
-void componentInstances(const cv::Mat& binary, msgs::SegClass seg_class, int min_area,
-                        std::vector<std::pair<std::size_t, Instance>>& out) {
+//! One instance per 8-connected component of `binary` with at least `min_area` px; `binary` is the
+//! part of an image `width` wide whose top-left pixel is (x0, y0).
+void componentInstances(const cv::Mat& binary, msgs::SegClass seg_class, int min_area, int x0, int y0,
+                        int width, std::vector<std::pair<std::size_t, Instance>>& out) {
   cv::Mat components, stats, centroids;
   const int n = cv::connectedComponentsWithStats(binary, components, stats, centroids, 8, CV_32S);
   for (int k = 1; k < n; ++k) {
@@ -61,7 +63,42 @@ void componentInstances(const cv::Mat& binary, msgs::SegClass seg_class, int min
     const PixelRect r{stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
                       stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)};
     const cv::Mat mask = components(cv::Rect(r.x, r.y, r.width, r.height)) == k;
-    out.emplace_back(firstPixel(components, k, r), makeInstance(seg_class, r, mask));
+    out.emplace_back(firstPixel(components, k, r, x0, y0, width),
+                     makeInstance(seg_class, {x0 + r.x, y0 + r.y, r.width, r.height}, mask));
+  }
+}
+
+//! One instance per 8-connected component of each obstacle label of `ids` (msgs::Label ids). One
+//! labelling of the obstacle pixels finds the components of all labels at once; only those where
+//! two labels touch (a trunk under its canopy) are split by label, inside their rectangle.
+void labelComponentInstances(const cv::Mat& ids, const cv::Mat& classes, int min_area,
+                             std::vector<std::pair<std::size_t, Instance>>& out) {
+  cv::Mat components, stats, centroids;
+  const int n =
+      cv::connectedComponentsWithStats(classes == kObstacle, components, stats, centroids, 8, CV_32S);
+  for (int k = 1; k < n; ++k) {
+    const cv::Rect r(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                     stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    unsigned seen = 0;  // bit per label id found in component k
+    for (int v = r.y; v < r.y + r.height; ++v) {
+      const int* c = components.ptr<int>(v);
+      const std::uint8_t* l = ids.ptr<std::uint8_t>(v);
+      for (int u = r.x; u < r.x + r.width; ++u)
+        if (c[u] == k) seen |= 1U << l[u];
+    }
+    const cv::Mat in_k = components(r) == k;
+    for (int label = 0; label < msgs::kLabelCount; ++label) {
+      if ((seen & (1U << label)) == 0) continue;
+      if (seen == (1U << label)) {
+        // The whole component is one label: it is the instance.
+        if (stats.at<int>(k, cv::CC_STAT_AREA) < min_area) continue;
+        out.emplace_back(firstPixel(components, k, {r.x, r.y, r.width, r.height}, 0, 0, ids.cols),
+                         makeInstance(msgs::SegClass::kObstacle, {r.x, r.y, r.width, r.height}, in_k));
+      } else {
+        componentInstances(in_k & (ids(r) == label), msgs::SegClass::kObstacle, min_area, r.x, r.y, ids.cols,
+                           out);
+      }
+    }
   }
 }
 
@@ -129,12 +166,10 @@ Annotation annotateFrame(const msgs::Image& labels, const std::vector<std::uint3
   if (objects != nullptr) {
     objectInstances(classes, *objects, min_area, found);
   } else {
-    const cv::Mat ids = toCvMat(labels);
-    for (const auto& info : msgs::kLabelTable)
-      if (info.seg_class == msgs::SegClass::kObstacle)
-        componentInstances(ids == static_cast<int>(info.id), msgs::SegClass::kObstacle, min_area, found);
+    labelComponentInstances(toCvMat(labels), classes, min_area, found);
   }
-  componentInstances(classes == kTraversable, msgs::SegClass::kTraversable, min_area, found);
+  componentInstances(classes == kTraversable, msgs::SegClass::kTraversable, min_area, 0, 0, classes.cols,
+                     found);
 
   // Distinct instances never share a pixel, so their first pixels order them totally.
   std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });

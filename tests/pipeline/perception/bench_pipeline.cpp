@@ -7,12 +7,16 @@
 //   BM_YoloFixtureSegment             the yolov8-onnx back-end on the 160x160 test fixture
 //                                     (letterbox, OpenCV DNN forward, decode, masks)
 //   BM_OracleSegment                  the oracle with every degradation on
+//   BM_AnnotateFrame                  the ground truth (annotateFrame, 4 px closing) the runner
+//                                     scores each segmented frame against; /0 without object
+//                                     ids, /1 with one id per label component
 // CPU time is the whole process's (OpenCV may use worker threads). Figures: results/BENCHMARKS.md.
 // Never asserted on.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 #include "pipeline/perception/oracle_segmenter.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
@@ -123,6 +127,31 @@ void BM_OracleSegment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(oracle.segment({&f.rgb, nullptr, &f.labels}));
 }
 BENCHMARK(BM_OracleSegment)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
+void BM_AnnotateFrame(benchmark::State& state) {
+  const auto& f = frame640();
+  // The synthetic frame has no object ids: one id per instance of the id-less annotation stands
+  // in for the simulator's (an object per label component, a region per vegetation patch).
+  std::vector<std::uint32_t> objects(static_cast<std::size_t>(kWidth) * kHeight, 0);
+  const Annotation components = annotateFrame(f.labels, nullptr);
+  for (std::size_t k = 0; k < components.instances.size(); ++k) {
+    const Instance& inst = components.instances[k];
+    for (int v = 0; v < inst.mask_roi.height; ++v)
+      for (int u = 0; u < inst.mask_roi.width; ++u)
+        if (inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] != 0)
+          objects[static_cast<std::size_t>(inst.mask_roi.y + v) * kWidth + inst.mask_roi.x + u] =
+              static_cast<std::uint32_t>(k + 1);
+  }
+  const std::vector<std::uint32_t>* ids = state.range(0) ? &objects : nullptr;
+  std::size_t instances = 0;
+  for (auto _ : state) {
+    const Annotation a = annotateFrame(f.labels, ids);
+    instances = a.instances.size();
+    benchmark::DoNotOptimize(a.classes.data.data());
+  }
+  state.counters["instances"] = static_cast<double>(instances);
+}
+BENCHMARK(BM_AnnotateFrame)->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ob::perception
