@@ -19,7 +19,6 @@ ob_add_library(ob_sim
     camera_model.cpp
     collision_world.cpp
     config_read.cpp
-    dataset.cpp
     ground_truth.cpp
     lidar.cpp
     mesh.cpp

@@ -1,5 +1,6 @@
 // orchard-bench dataset SCENARIO --frames N --out DIR: an Ultralytics YOLO-seg dataset of the
-// scenario's world from random robot poses (layout in sim/dataset.hpp and docs/sim.md).
+// scenario's world from random robot poses, annotated with the one ground truth (layout in
+// runner/dataset_writer.hpp and docs/sim.md).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -7,7 +8,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "common/error.hpp"
-#include "sim/dataset.hpp"
+#include "runner/dataset_writer.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/simulator.hpp"
 
@@ -18,7 +19,7 @@ struct DatasetArgs {
   std::string scenario;
   std::string out;
   std::optional<unsigned long long> seed;
-  sim::DatasetOptions options;
+  runner::DatasetOptions options;
   int threads = 0;
 };
 
@@ -33,7 +34,7 @@ int runDataset(const DatasetArgs& a) {
     throw UserError(a.scenario + ": sensors.camera.enabled: expected true for a dataset");
   const std::uint64_t seed = a.seed.value_or(sc.seed);
   sim::Simulator sim(sc.world, sc.sensors, seed, {a.threads});
-  const sim::DatasetSummary s = sim::writeYoloDataset(sim, a.out, a.options, seed);
+  const runner::DatasetSummary s = runner::writeYoloDataset(sim, a.out, a.options, seed);
   std::printf("dataset: %d train, %d val, %d test images, %zu polygon rows in %s\n", s.train, s.val, s.test,
               s.rows, a.out.c_str());
   return 0;

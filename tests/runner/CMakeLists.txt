@@ -4,6 +4,17 @@ if(OB_BUILD_TESTS)
     LIBS ob_runner)
 endif()
 
+# The dataset writer (runner/dataset_writer.hpp): rows from the annotation, the folder layout,
+# and polygons against masks/ on rendered orchard frames (OSMesa, headless).
+if(OB_BUILD_TESTS)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  ob_add_gtest(runner_dataset_test
+    SOURCES dataset_writer_test.cpp ../sim/lsan_suppressions.cpp
+    LIBS ob_runner ${OpenCV_LIBS}
+    LABELS sim)
+  target_include_directories(runner_dataset_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
+
 # Synthetic result folders and ob_fake_engine, a stand-in for `orchard-bench run` with made-up
 # numbers: the report, compare and check tests (tests/report) and the scale-out test run on
 # folders with known content. Both run suites, hence ob_runner.

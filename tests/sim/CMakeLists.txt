@@ -11,7 +11,6 @@ if(OB_BUILD_TESTS)
       scheduler_test.cpp
       ground_truth_test.cpp
       determinism_test.cpp
-      dataset_test.cpp
       camera_model_test.cpp
       lazy_camera_test.cpp
       simulator_test.cpp
