@@ -1,13 +1,17 @@
 #pragma once
 // Reading an Ultralytics YOLO-seg dataset, as `orchard-bench dataset` writes it:
-//   data.yaml                      names {0: obstacle, 1: traversable} (a list works too)
+//   data.yaml                      names {0: obstacle, 1: traversable} (a list works too); its
+//                                  `path:` is not read: the dataset is the folder given, so a
+//                                  moved dataset reads, with or without (an old absolute) path:
 //   images/<split>/<stem>.png      RGB
 //   labels/<split>/<stem>.txt      one instance per row: <class> x1 y1 ... xn yn, normalised [0, 1]
-//   masks/<split>/<stem>.png       8-bit msgs::Label ids (optional; exact, preferred over polygons)
+//   masks/<split>/<stem>.png       8-bit msgs::Label ids (optional, preferred over polygons;
+//                                  `orchard-bench dataset` writes the region-level ids of the
+//                                  one ground truth, runner/dataset_writer.hpp)
 //   depth/<split>/<stem>.png       16-bit depth [mm] (optional)
 // The truth of a frame is the masks when present, otherwise the polygons rasterised (traversable
-// first, obstacles over them, since polygons have no holes and an obstacle usually stands in
-// front of the vegetation around it).
+// first, obstacles over them, since an obstacle usually stands in front of the vegetation around
+// it; each polygon filled even-odd, so bridged-in holes stay holes).
 
 #include <map>
 #include <string>
