@@ -49,7 +49,6 @@ class RunLoop {
         local_if_(parts_.local),
         global_if_(parts_.global),
         false_clears_(sim_.groundTruth(), parts_.local.getCostmap().getResolution()),
-        segmentation_(parts_.perception.segmenter.oracle.region_closing_px),
         pipeline_(parts_.perception, std::move(parts_.segmenter), &fan_out_),
         camera_(sim_, pipeline_, segmentation_) {
     parts_.global.setMap(solidGrid(sim_.groundTruth(), rc.known_map.resolution, rc.known_map.kinds));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pipeline/costmap/traversability_layer.hpp"
+#include "pipeline/perception/annotation.hpp"
 
 namespace ob::runner {
 
@@ -60,7 +61,7 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   const auto it = labels_.find(frame->segmentation.header.stamp.ns);
   if (it == labels_.end()) return;
   perception::ConfusionMatrix m;
-  m.addFrameClasses(frame->segmentation.classes, perception::regionSegClasses(*it->second, closing_px_));
+  m.addFrameClasses(frame->segmentation.classes, perception::annotateFrame(*it->second, nullptr).classes);
   total_ += m;
   ++frames_;
 }

@@ -52,8 +52,8 @@ class FalseClearCounter {
 //! ground-truth labels of the same RGB stamp.
 class SegmentationTally {
  public:
-  //! `region_closing_px`: the truth is regionSegClasses() of the labels (the oracle's truth).
-  explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
+  //! The truth is the one ground truth, perception::annotateFrame() of the labels.
+  SegmentationTally() = default;
   //! Keeps the labels of a rendered frame (the newest 64) until the pipeline hands it on.
   void rememberLabels(const std::shared_ptr<const msgs::Image>& labels);
   //! Call after spinUntil(); measures the newest handed-on frame when one was added.
@@ -63,7 +63,6 @@ class SegmentationTally {
 
  private:
   std::map<std::int64_t, std::shared_ptr<const msgs::Image>> labels_;  // by stamp [ns]
-  int closing_px_ = 0;
   std::uint64_t delivered_ = 0;
   std::uint64_t frames_ = 0;
   perception::ConfusionMatrix total_;

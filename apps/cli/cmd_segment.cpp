@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
 #include "msgs/image_png.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/image_io.hpp"
 #include "pipeline/perception/overlay.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
@@ -163,9 +164,9 @@ int runSegment(const SegmentOptions& o) {
       const fs::path label_path = labels_dir / (stem + ".png");
       label_ids = readImage(label_path.string(), ImageKind::kLabels);
       expectSizeOf(rgb, *label_ids, label_path);
-      // The runner's truth (runner/engine.cpp, SegmentationTally): region-level with the params'
-      // closing radius, so `segment` and `run`/`report` give the same segmenter the same numbers.
-      truth_classes = regionSegClasses(*label_ids, config.oracle.region_closing_px);
+      // The one ground truth (annotation.hpp), as the runner's SegmentationTally scores, so
+      // `segment` and `run`/`report` give the same segmenter the same numbers.
+      truth_classes = annotateFrame(*label_ids, nullptr).classes;
     } else if (dataset) {
       // Polygon labels (labels/*.txt) are drawn as regions already: no closing.
       truth_classes = loadDatasetFrame(*dataset, split, stem).classes;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/yaml_params.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/segmentation.hpp"
 
 namespace ob::perception {
@@ -30,9 +31,11 @@ struct OracleParams {
   std::uint64_t seed = 0;
   //! Smallest instance reported [px].
   int min_instance_area = 1;
-  //! The truth the degradations start from: regionSegClasses() with this closing radius [px]
-  //! (0: the pixel-exact labels). The runner measures every segmenter against the same truth.
-  int region_closing_px = 0;
+  //! The truth the degradations start from: regionSegClasses() with this closing radius [px].
+  //! The default is the project's one ground truth (annotateFrame, kAnnotationClosingPx), which
+  //! the runner and `segment` score every segmenter against; other values (0: the pixel-exact
+  //! labels) make an oracle that degrades from another truth, for experiments.
+  int region_closing_px = kAnnotationClosingPx;
 
   //! Throws UserError (naming the field) when a value is out of range.
   void validate() const;

@@ -1,6 +1,7 @@
 // The oracle's degradations hit their configured rates (within a tolerance set by the number of
 // tiles and instances drawn), its boundary operations move edges by exactly the set pixels, its
-// truth is region-level when region_closing_px is set, and it is deterministic per (seed, stamp).
+// truth is the one ground truth (annotateFrame) by default and regionSegClasses() of another
+// region_closing_px when set, and it is deterministic per (seed, stamp).
 #include "pipeline/perception/oracle_segmenter.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
 #include "tests/pipeline/perception/label_art.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
@@ -48,11 +50,13 @@ Counts countAgainstTruth(const msgs::Image& classes, const msgs::Image& labels) 
 }
 
 TEST(OracleSegmenter, DefaultsReproduceTheTruth) {
+  // The truth is the one ground truth the runner scores against (annotation.hpp).
   OracleSegmenter oracle({});
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const auto f = test::makeSyntheticFrame({}, seed);
     const Segmentation seg = oracle.segment({&f.rgb, &f.depth, &f.labels});
-    EXPECT_EQ(seg.classes.data, segClassesOfLabels(f.labels).data);
+    EXPECT_EQ(seg.classes.data, annotateFrame(f.labels, nullptr).classes.data);
+    EXPECT_NE(seg.classes.data, segClassesOfLabels(f.labels).data) << "the closing has ground to fill";
     EXPECT_EQ(seg.header.stamp, f.rgb.header.stamp);
     EXPECT_EQ(seg.latency, msgs::Duration{0});
     for (const auto& inst : seg.instances) EXPECT_FLOAT_EQ(inst.confidence, 1.0F);
@@ -97,6 +101,7 @@ TEST(OracleSegmenter, InstanceDropRateHitsItsTarget) {
   OracleParams p;
   p.instance_drop_rate = 0.25;
   p.seed = 3;
+  p.region_closing_px = 0;  // the squares are 3 and 7 px apart: the default closing joins them
   OracleSegmenter oracle(p);
   int kept = 0, total = 0;
   for (int frame = 0; frame < 20; ++frame) {
@@ -122,7 +127,11 @@ TEST(OracleSegmenter, BoundaryDilationAndErosionMoveEdgesByThoseManyPixels) {
       "..............",
   });
   auto rgb = msgs::Image::make(labels.width, labels.height, msgs::encodings::kRgb8);
-  OracleParams grow;
+  // Edges move from the pixel-exact rectangle: the default closing would first fill the two rows
+  // of ground between it and the image's top and bottom borders.
+  OracleParams exact;
+  exact.region_closing_px = 0;
+  OracleParams grow = exact;
   grow.boundary_px = 1;
   // A disk of radius 1 is the 4-neighbourhood: the rectangle grows by one pixel on each side,
   // not at the corners.
@@ -136,7 +145,7 @@ TEST(OracleSegmenter, BoundaryDilationAndErosionMoveEdgesByThoseManyPixels) {
       "....gggggg....\n"
       "..............\n";
   EXPECT_EQ(classArt(OracleSegmenter(grow).segment({&rgb, nullptr, &labels}).classes), grown);
-  OracleParams shrink;
+  OracleParams shrink = exact;
   shrink.boundary_px = -1;
   const std::string shrunk =
       "..............\n"
@@ -151,7 +160,7 @@ TEST(OracleSegmenter, BoundaryDilationAndErosionMoveEdgesByThoseManyPixels) {
   // The trunk is 3 px from the grass: radius 2 stops short of it, radius 3 paints it
   // traversable (the false clears at obstacle edges that dilation stands for).
   for (const int r : {2, 3}) {
-    OracleParams p;
+    OracleParams p = exact;
     p.boundary_px = r;
     const auto classes = OracleSegmenter(p).segment({&rgb, nullptr, &labels}).classes;
     const auto want = static_cast<std::uint8_t>(r == 3 ? SegClass::kTraversable : SegClass::kObstacle);
@@ -236,11 +245,12 @@ TEST(OracleSegmenter, RegionClosingIsTheTruthTheDegradationsStartFrom) {
 }
 
 TEST(OracleSegmenter, RegionClosingParamsAreReadAndChecked) {
-  EXPECT_EQ(OracleParams{}.region_closing_px, 0) << "the pixel-exact truth by default";
-  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("{}\n", "params.yaml")).region_closing_px, 0);
-  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("region_closing_px: 4\n", "params.yaml"))
+  EXPECT_EQ(OracleParams{}.region_closing_px, kAnnotationClosingPx) << "the one ground truth by default";
+  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("{}\n", "params.yaml")).region_closing_px,
+            kAnnotationClosingPx);
+  EXPECT_EQ(OracleParams::fromYaml(YamlParams::fromString("region_closing_px: 0\n", "params.yaml"))
                 .region_closing_px,
-            4);
+            0);
   const struct {
     std::string yaml, error;
   } bad[] = {
