@@ -16,6 +16,7 @@ ob_add_library(ob_perception
     forest_segmenter.cpp
     image_cv.cpp
     image_io.cpp
+    instance_metrics.cpp
     masked_depth.cpp
     onnx_model_info.cpp
     oracle_segmenter.cpp
