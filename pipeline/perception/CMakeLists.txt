@@ -7,6 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 
 ob_add_library(ob_perception
   SOURCES
+    annotation.cpp
     approximate_time.cpp
     frame_sync.cpp
     depth_cloud.cpp

@@ -15,7 +15,7 @@ if(OB_BUILD_TESTS)
     LIBS ob_perception)
   # The segmenters train and run models: their own binary, so the fast tests stay fast.
   ob_add_gtest(perception_segmenter_test
-    SOURCES forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
+    SOURCES annotation_test.cpp forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
             perception_costmap_test.cpp perception_pipeline_test.cpp yolo_segmenter_test.cpp
     # ob_runner: the pipeline into costmap stacks through the runner's CostmapFanOut.
     LIBS ob_test_synthetic_scene ob_runner nlohmann_json::nlohmann_json)
