@@ -69,7 +69,48 @@ std::optional<E> enumField(const ordered_json& j, const char* key, const E (&all
                   "\"");
 }
 
+//! Instance counts as runs.jsonl holds them: per class {"ground_truth": n, "bins": [[bin, tp, fp],
+//! ...]} with bin = confidence * 1000 (common/detection_metrics.hpp), only bins with a prediction.
+ordered_json instancesJson(const DetectionCounts& counts) {
+  ordered_json classes = ordered_json::array();
+  for (const auto& c : counts.classes) {
+    ordered_json bins = ordered_json::array();
+    for (const auto& [bin, b] : c.bins) bins.push_back({bin, b.tp, b.fp});
+    classes.push_back({{"ground_truth", c.ground_truth}, {"bins", bins}});
+  }
+  return classes;
+}
+
+DetectionCounts instancesFromJson(const ordered_json& j, const std::string& where) {
+  DetectionCounts counts;
+  for (const auto& c : j) {
+    ClassDetections cd;
+    cd.ground_truth = c.at("ground_truth").get<std::uint64_t>();
+    for (const auto& b : c.at("bins")) {
+      const int bin = b.at(0).get<int>();
+      if (bin < 0 || bin > kScoreBins)
+        throw UserError(where +
+                        ": malformed run record: segmentation.instances: expected a confidence bin in 0.." +
+                        std::to_string(kScoreBins) + ", got " + std::to_string(bin));
+      cd.bins[bin] = {b.at(1).get<std::uint64_t>(), b.at(2).get<std::uint64_t>()};
+    }
+    counts.classes.push_back(std::move(cd));
+  }
+  return counts;
+}
+
 }  // namespace
+
+SegmentationCounts& SegmentationCounts::operator+=(const SegmentationCounts& other) {
+  for (int k = 0; k < 2; ++k) {
+    tp[k] += other.tp[k];
+    fp[k] += other.fp[k];
+    fn[k] += other.fn[k];
+  }
+  frames += other.frames;
+  instances += other.instances;
+  return *this;
+}
 
 const char* toString(Outcome o) {
   switch (o) {
@@ -156,7 +197,8 @@ std::string toJsonLine(const GoalRecord& r) {
   j["segmentation"] = {{"frames", s.frames},
                        {"tp", {s.tp[0], s.tp[1]}},
                        {"fp", {s.fp[0], s.fp[1]}},
-                       {"fn", {s.fn[0], s.fn[1]}}};
+                       {"fn", {s.fn[0], s.fn[1]}},
+                       {"instances", instancesJson(s.instances)}};
   j["sim_time"] = r.sim_time;
   j["wall_time"] = r.wall_time;
   j["rtf"] = r.rtf;
@@ -220,6 +262,7 @@ GoalRecord fromJsonLine(const std::string& line, const std::string& where) {
         r.segmentation.fp[c] = s.at("fp").at(c);
         r.segmentation.fn[c] = s.at("fn").at(c);
       }
+      if (s.contains("instances")) r.segmentation.instances = instancesFromJson(s["instances"], where);
     }
     r.sim_time = j.value("sim_time", 0.0);
     r.wall_time = j.value("wall_time", 0.0);

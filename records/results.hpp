@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "common/detection_metrics.hpp"
+
 namespace ob::records {
 
 //! How a goal ended: reached, aborted by the navigator (or, in static mode, no plan), or the run
@@ -35,14 +37,19 @@ struct CollisionEvent {
   bool hidden = false;  // a rock lower than the grass around it
 };
 
-//! Segmentation counts of one run, accumulated over the frames the segmenter saw: per class of
+//! Segmentation counts of one goal, accumulated over the frames the segmenter saw: per class of
 //! the paper's two (0 obstacle, 1 traversable), true positives, false positives, false negatives
-//! in pixels.
+//! in pixels; and the instance-level counts (ground-truth instances, predictions by confidence
+//! bin and match) that the report pools over goals and seeds into Table I's P, R and mAP@0.5.
 struct SegmentationCounts {
   std::uint64_t tp[2] = {0, 0};
   std::uint64_t fp[2] = {0, 0};
   std::uint64_t fn[2] = {0, 0};
   std::uint64_t frames = 0;
+  DetectionCounts instances;  //!< by class id as above; empty when no frame was scored
+
+  //! Adds another goal's counts (pixels and instances).
+  SegmentationCounts& operator+=(const SegmentationCounts& other);
 };
 
 //! One line of runs.jsonl: one goal of one run. Deterministic fields first; `wall_time_s` and

@@ -171,12 +171,7 @@ VariantSummary summarise(const std::vector<const GoalRecord*>& records) {
     s.sim_time += r->sim_time;
     s.wall_time += r->wall_time;
     if (r->rtf > 0 && std::isfinite(r->rtf)) s.rtf_min = s.rtf_min ? std::min(*s.rtf_min, r->rtf) : r->rtf;
-    for (int k = 0; k < 2; ++k) {
-      s.segmentation.tp[k] += r->segmentation.tp[k];
-      s.segmentation.fp[k] += r->segmentation.fp[k];
-      s.segmentation.fn[k] += r->segmentation.fn[k];
-    }
-    s.segmentation.frames += r->segmentation.frames;
+    s.segmentation += r->segmentation;
   }
   s.runs = static_cast<int>(seeds.size());
   s.success_ci = wilsonInterval(s.succeeded, s.goals);

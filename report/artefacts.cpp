@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
@@ -67,6 +69,17 @@ std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_pa
   }
   flatten(n, "", out);
   return out;
+}
+
+std::string readSegmenterName(const std::string& perception_json_path) {
+  std::ifstream in(perception_json_path, std::ios::binary);
+  if (!in) return "";
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.contains("segmenter") && j["segmenter"].is_string() ? j["segmenter"].get<std::string>() : "";
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(perception_json_path + ": expected a JSON object with a \"segmenter\" name: " + e.what());
+  }
 }
 
 }  // namespace ob::report

@@ -20,4 +20,8 @@ std::optional<GeoImage> readGeoImage(const std::string& png_path);
 //! text ("segmenter.confidence" -> "0.4"); empty when the file or the key is missing.
 std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_path, const std::string& key);
 
+//! The "segmenter" a run's perception.json names ("oracle", "forest", ...); "" when the file or
+//! the key is missing.
+std::string readSegmenterName(const std::string& perception_json_path);
+
 }  // namespace ob::report

@@ -1,11 +1,13 @@
 #include "report/report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
 #include "common/atomic_file.hpp"
+#include "common/detection_metrics.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
 #include "records/run_folder.hpp"
@@ -552,47 +554,83 @@ void ReportWriter::scenario(const ScenarioAnalysis& sa) {
   mapFigures(sa);
 }
 
+//! The segmenter the variant's runs used (their perception.json), "" when unknown.
+std::string segmenterOf(const ResultSet& rs, const std::string& scenario, const std::string& variant) {
+  for (const auto& r : rs.records) {
+    if (r.scenario != scenario || r.variant != variant || r.outcome == records::Outcome::kError) continue;
+    return readSegmenterName(
+        (fs::path(rs.runDir(scenario, r.seed, variant)) / records::run_file::kPerception).string());
+  }
+  return "";
+}
+
 void ReportWriter::segmentation() {
   doc.heading(2, "Segmentation against the paper's Table I");
-  Table t;
-  t.header = {"source",
-              "frames",
-              "precision (mean of classes)",
-              "recall (mean of classes)",
-              "precision: traversable",
-              "recall: traversable",
-              "IoU: traversable",
-              "mAP@0.5",
-              "mAP@0.5:0.95"};
-  t.right = {false, true, true, true, true, true, true, true, true};
+  // Instance level, Table I's own measure: the counts of every goal of every seed pooled, then
+  // Ultralytics' ap_per_class (common/detection_metrics.hpp).
+  Table inst;
+  inst.header = {"source",          "segmenter",    "frames",  "instances (truth)",    "predictions",
+                 "precision (all)", "recall (all)", "mAP@0.5", "mAP@0.5: traversable", "mAP@0.5: obstacle",
+                 "mAP@0.5:0.95"};
+  inst.right = {false, false, true, true, true, true, true, true, true, true, true};
+  Table px;
+  px.header = {"source",
+               "frames",
+               "precision (mean of classes)",
+               "recall (mean of classes)",
+               "precision: traversable",
+               "recall: traversable",
+               "IoU: traversable"};
+  px.right = {false, true, true, true, true, true, true};
+  const auto num = [](double v) {
+    return fmt(std::isfinite(v) ? std::optional<double>(v) : std::nullopt, 3);
+  };
+  const auto classAp = [&](const DetectionSummary& d, std::size_t k) {
+    return k < d.classes.size() ? num(d.classes[k].ap50) : std::string(kMissing);
+  };
   for (const auto& sa : an.scenarios) {
     for (const auto& v : sa.variants) {
       if (v.segmentation.frames == 0) continue;
+      const std::string source = sa.name + " / " + v.variant;
       const auto s = segmentationScores(v.segmentation);
-      t.rows.push_back({sa.name + " / " + v.variant, std::to_string(s.frames), fmt(s.mean_precision, 3),
-                        fmt(s.mean_recall, 3), fmt(s.precision[1], 3), fmt(s.recall[1], 3), fmt(s.iou[1], 3),
-                        "not measured", "not measured"});
+      px.rows.push_back({source, std::to_string(s.frames), fmt(s.mean_precision, 3), fmt(s.mean_recall, 3),
+                         fmt(s.precision[1], 3), fmt(s.recall[1], 3), fmt(s.iou[1], 3)});
+      const DetectionSummary d = ob::summarise(v.segmentation.instances);
+      std::string segmenter = segmenterOf(rs, sa.name, v.variant);
+      if (d.scores_constant) segmenter += segmenter.empty() ? "scores constant" : " (scores constant)";
+      inst.rows.push_back({source, segmenter.empty() ? std::string(kMissing) : segmenter,
+                           std::to_string(s.frames), std::to_string(d.all.ground_truth),
+                           std::to_string(d.all.predictions), num(d.all.precision), num(d.all.recall),
+                           num(d.all.ap50), classAp(d, 1), classAp(d, 0), "not measured"});
     }
   }
-  const bool measured = !t.rows.empty();
+  const bool measured = !px.rows.empty();
   for (const auto& r : kPaperRows) {
-    t.rows.push_back({r.what, kMissing, fmt(r.precision, 3), fmt(r.recall, 3), kMissing, kMissing, kMissing,
-                      fmt(r.map50, 3), fmt(r.map50_95, 3)});
+    inst.rows.push_back({r.what, "yolov8n-seg", kMissing, kMissing, kMissing, fmt(r.precision, 3),
+                         fmt(r.recall, 3), fmt(r.map50, 3), kMissing, kMissing, fmt(r.map50_95, 3)});
   }
   if (!measured) doc.paragraph("No run of this suite recorded segmentation counts (no segmented frame).");
-  doc.table(t);
+  doc.heading(3, "Instance level (Table I's measure)");
+  doc.table(inst);
   doc.note(
-      "Ours: pixel counts summed over every segmented frame of every seed, against the simulator's "
-      "ground-truth "
-      "labels; precision = TP / (TP + FP), recall = TP / (TP + FN) per class (0 obstacle, 1 traversable), "
-      "and their "
-      "mean over the two classes. The paper's figures are YOLOv8's instance-mask validation metrics: "
-      "precision and "
-      "recall of matched instances at IoU 0.5, averaged over the classes, on its own orchard images. They "
-      "measure "
-      "related but different things, so read the rows side by side, not as a pass/fail. mAP needs "
-      "confidence-ranked "
-      "instances, which a pixel-level comparison does not have: it is not comparable and not computed here.");
+      "Ours: every segmented frame of every seed against its annotation (docs/perception.md, \"Ground "
+      "truth\": one obstacle instance per scene object, one traversable instance per vegetation region). "
+      "Predictions are the segmenter's instances (a class image's 8-connected components per class), "
+      "matched greedily by confidence to unmatched truth of their class with mask IoU >= 0.5, as COCO does; "
+      "precision and recall are read at the confidence that maximises the mean F1 over the classes, "
+      "mAP@0.5 is the 101-point area under the precision-recall curve, and \"all\" is the mean over the "
+      "classes that have truth, as Ultralytics' val computes them (docs/perception.md, \"Segmentation "
+      "metrics\"). \"scores constant\": the back-end gives every instance the same confidence, so its "
+      "curve has one point and mAP measures that point only. The paper's rows are YOLOv8n-seg on its own "
+      "orchard images: read the rows side by side, not as a pass/fail.");
+  doc.heading(3, "Pixel level");
+  doc.table(px);
+  doc.note(
+      "Pixel counts summed over the same frames against the annotation's classes; precision = TP / (TP + "
+      "FP), "
+      "recall = TP / (TP + FN) per class (0 obstacle, 1 traversable), and their mean over the two classes. "
+      "A segmenter can be exact per pixel and still score low per instance: touching objects merge into "
+      "one component, an object seen through grass splits into several.");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "pipeline/costmap/traversability_layer.hpp"
+#include "pipeline/perception/annotation.hpp"
+#include "pipeline/perception/instance_metrics.hpp"
 
 namespace ob::runner {
 
@@ -45,9 +47,10 @@ void FalseClearCounter::count(const costmap::CostmapStack& stack,
   }
 }
 
-void SegmentationTally::rememberLabels(const std::shared_ptr<const msgs::Image>& labels) {
-  labels_[labels->header.stamp.ns] = labels;
-  while (labels_.size() > 64) labels_.erase(labels_.begin());
+void SegmentationTally::rememberFrame(const std::shared_ptr<const msgs::Image>& labels,
+                                      const std::shared_ptr<const std::vector<std::uint32_t>>& objects) {
+  truth_[labels->header.stamp.ns] = {labels, objects};
+  while (truth_.size() > 64) truth_.erase(truth_.begin());
 }
 
 void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
@@ -57,11 +60,16 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   delivered_ = delivered;
   const auto& frame = pipeline.lastFrame();
   if (!frame) return;
-  const auto it = labels_.find(frame->segmentation.header.stamp.ns);
-  if (it == labels_.end()) return;
+  const auto it = truth_.find(frame->segmentation.header.stamp.ns);
+  if (it == truth_.end()) return;
+  const Truth& t = it->second;
+  const bool have_ids = t.objects && !t.objects->empty();
+  const perception::Annotation truth =
+      perception::annotateFrame(*t.labels, have_ids ? t.objects.get() : nullptr, closing_px_);
   perception::ConfusionMatrix m;
-  m.addFrameClasses(frame->segmentation.classes, perception::regionSegClasses(*it->second, closing_px_));
+  m.addFrameClasses(frame->segmentation.classes, truth.classes);
   total_ += m;
+  perception::addInstanceFrame(instances_, perception::scoredInstances(frame->segmentation), truth.instances);
   ++frames_;
 }
 
@@ -75,11 +83,13 @@ records::SegmentationCounts SegmentationTally::counts() const {
     c.fp[k] = mk.false_positives;
     c.fn[k] = mk.false_negatives;
   }
+  c.instances = instances_;
   return c;
 }
 
 void SegmentationTally::resetGoal() {
   total_ = {};
+  instances_ = {};
   frames_ = 0;
 }
 

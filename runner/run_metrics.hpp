@@ -12,6 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "common/detection_metrics.hpp"
 #include "msgs/image.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
@@ -48,25 +49,34 @@ class FalseClearCounter {
   unsigned sx_ = 0, sy_ = 0;
 };
 
-//! Segmentation metrics of the frames the pipeline handed on: the predicted classes against the
-//! ground-truth labels of the same RGB stamp.
+//! Segmentation metrics of the frames the pipeline handed on, against the annotation
+//! (perception/annotation.hpp) of the simulator's labels and object ids of the same RGB stamp:
+//! the pixel confusion counts, and the instance counts (instance_metrics.hpp) of Table I.
 class SegmentationTally {
  public:
-  //! `region_closing_px`: the truth is regionSegClasses() of the labels (the oracle's truth).
+  //! `region_closing_px`: the closing radius of the annotation's traversable regions.
   explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
-  //! Keeps the labels of a rendered frame (the newest 64) until the pipeline hands it on.
-  void rememberLabels(const std::shared_ptr<const msgs::Image>& labels);
+  //! Keeps the ground truth of a rendered frame (the newest 64) until the pipeline hands it on:
+  //! its label image and the scene object id per pixel (row-major, the labels' size; null or empty
+  //! when the camera gave none: obstacles are then split by label components).
+  void rememberFrame(const std::shared_ptr<const msgs::Image>& labels,
+                     const std::shared_ptr<const std::vector<std::uint32_t>>& objects);
   //! Call after spinUntil(); measures the newest handed-on frame when one was added.
   void update(const perception::PerceptionPipeline& pipeline);
   records::SegmentationCounts counts() const;
   void resetGoal();
 
  private:
-  std::map<std::int64_t, std::shared_ptr<const msgs::Image>> labels_;  // by stamp [ns]
+  struct Truth {
+    std::shared_ptr<const msgs::Image> labels;
+    std::shared_ptr<const std::vector<std::uint32_t>> objects;
+  };
+  std::map<std::int64_t, Truth> truth_;  // by stamp [ns]
   int closing_px_ = 0;
   std::uint64_t delivered_ = 0;
   std::uint64_t frames_ = 0;
   perception::ConfusionMatrix total_;
+  DetectionCounts instances_;
 };
 
 //! Fills the record's measured fields from a goal's tallies; `sim_time` [s] is the goal's sim

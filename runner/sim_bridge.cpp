@@ -67,7 +67,7 @@ void CameraFeed::add(sim::CameraFrame frame) {
     return;
   }
   auto labels = std::make_shared<const msgs::Image>(std::move(frame.labels));
-  tally_.rememberLabels(labels);
+  tally_.rememberFrame(labels, std::make_shared<const std::vector<std::uint32_t>>(std::move(frame.objects)));
   sync_.addImage(std::make_shared<const msgs::Image>(std::move(frame.rgb)));
   sync_.addDepth(std::make_shared<const msgs::Image>(std::move(frame.depth)));
   sync_.addLabels(labels);
@@ -92,7 +92,8 @@ void CameraFeed::onSynced(const perception::ImageConstPtr& rgb, const perception
   }
   Unrendered& color = renderedWith(rgb->header.stamp, false);
   auto truth = std::make_shared<const msgs::Image>(std::move(color.frame.labels));
-  tally_.rememberLabels(truth);
+  tally_.rememberFrame(truth,
+                       std::make_shared<const std::vector<std::uint32_t>>(std::move(color.frame.objects)));
   const auto rendered_rgb = std::make_shared<const msgs::Image>(std::move(color.frame.rgb));
   Unrendered& range = renderedWith(depth->header.stamp, true);
   const auto rendered_depth = std::make_shared<const msgs::Image>(std::move(range.frame.depth));

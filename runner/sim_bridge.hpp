@@ -76,7 +76,8 @@ class CostmapFanOut : public perception::CostmapSink {
 //! not 10; sync and gate look at stamps only, so the pipeline sees what an eager camera gives.
 class CameraFeed {
  public:
-  //! `tally` gets the labels of every frame that is rendered (the segmentation's ground truth).
+  //! `tally` gets the labels and object ids of every frame that is rendered (the segmentation's
+  //! ground truth); they are moved, not copied.
   CameraFeed(sim::Simulator& sim, perception::PerceptionPipeline& pipeline, SegmentationTally& tally);
 
   //! One frame of the simulator (its camera info to the pipeline, its images to the sync).

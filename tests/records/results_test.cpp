@@ -31,6 +31,9 @@ GoalRecord sample() {
   r.min_clearance = 0.0;
   r.segmentation.tp[1] = 1000;
   r.segmentation.frames = 4;
+  r.segmentation.instances.at(1).ground_truth = 3;
+  r.segmentation.instances.at(1).add(0.875F, true);
+  r.segmentation.instances.at(1).add(0.25F, false);
   r.sim_time = 20;
   r.wall_time = 0.5;
   r.rtf = 40;
@@ -47,6 +50,30 @@ TEST(Results, JsonRoundTrip) {
   EXPECT_FALSE(back.optimal_length.has_value());
   ASSERT_EQ(back.collisions.size(), 1U);
   EXPECT_TRUE(back.collisions[0].hidden);
+}
+
+TEST(Results, InstanceCountsRoundTripAndAnOutOfRangeBinIsNamed) {
+  const auto back = fromJsonLine(toJsonLine(sample()), "x:1");
+  ASSERT_EQ(back.segmentation.instances.classes.size(), 2U);
+  EXPECT_EQ(back.segmentation.instances.classes[0].ground_truth, 0U);
+  const ClassDetections& t = back.segmentation.instances.classes[1];
+  EXPECT_EQ(t.ground_truth, 3U);
+  ASSERT_EQ(t.bins.size(), 2U);
+  EXPECT_EQ(t.bins.at(875).tp, 1U);
+  EXPECT_EQ(t.bins.at(250).fp, 1U);
+  std::string line = toJsonLine(sample());
+  const std::string bin = "[875,1,0]";
+  ASSERT_NE(line.find(bin), std::string::npos) << line;
+  line.replace(line.find(bin), bin.size(), "[1875,1,0]");
+  try {
+    fromJsonLine(line, "runs.jsonl:3");
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "runs.jsonl:3: malformed run record: segmentation.instances: expected a confidence bin in 0..1000, "
+        "got 1875");
+  }
 }
 
 TEST(Results, MalformedLineNamesItsPlace) {

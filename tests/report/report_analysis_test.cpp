@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/detection_metrics.hpp"
 #include "common/error.hpp"
 #include "common/random.hpp"
 #include "report/analysis.hpp"
@@ -189,6 +190,26 @@ TEST(ReportAnalysis, SegmentationScoresFromCounts) {
   EXPECT_DOUBLE_EQ(*s.iou[1], 90.0 / 130.0);
   EXPECT_FALSE(s.precision[0].has_value());  // no obstacle pixels at all
   EXPECT_DOUBLE_EQ(*s.mean_precision, 0.9);  // mean over the classes that have a value
+}
+
+TEST(ReportAnalysis, InstanceCountsPoolOverSeedsBeforeTheMetrics) {
+  // Seed 0: one traversable patch, found at confidence 1 (alone: AP 0.995). Seed 1: one patch,
+  // missed (alone: AP 0). Pooled: 2 patches, one TP at 1.0: recall 0.5 at precision 1. The
+  // envelope [1, 1, 0] over mrec [0, 0.5, 1] is 1 up to 0.5, then 2 - 2 x, so the trapezoids give
+  // 0.5 + 0.25 = 0.75 — not the mean of the seeds' APs (0.4975). P and R at the max F1: 1, 0.5.
+  GoalRecord a = goal("x", 0, "on", true, true), b = goal("x", 1, "on", true, true);
+  a.segmentation.instances.at(1).ground_truth = 1;
+  a.segmentation.instances.at(1).add(1.0F, true);
+  b.segmentation.instances.at(1).ground_truth = 1;
+  const auto s = summarise({&a, &b});
+  ASSERT_EQ(s.segmentation.instances.classes.size(), 2U);
+  EXPECT_EQ(s.segmentation.instances.classes[1].ground_truth, 2U);
+  const DetectionSummary d = ob::summarise(s.segmentation.instances);
+  EXPECT_NEAR(d.classes[1].ap50, 0.75, 1e-12);
+  EXPECT_NEAR(d.all.precision, 1.0, 1e-12);
+  EXPECT_NEAR(d.all.recall, 0.5, 1e-12);
+  EXPECT_TRUE(std::isnan(d.classes[0].ap50));  // no obstacle truth: out of "all"
+  EXPECT_NEAR(d.all.ap50, 0.75, 1e-12);
 }
 
 TEST(ReportAnalysis, BaselineIsTheLayerOffVariantUnlessAsked) {

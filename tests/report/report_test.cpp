@@ -48,9 +48,18 @@ TEST(Report, WritesMarkdownHtmlAndEveryFigure) {
     const std::string rel = fs::relative(f, dir).string();
     EXPECT_NE(md.find("](" + rel + ")"), std::string::npos) << rel;
   }
-  // The paper's Table I row and test-set figures beside ours, with the mAP caveat.
-  for (const char* v : {"0.827", "0.773", "0.822", "0.832", "0.783", "0.810", "not comparable"})
+  // The paper's Table I row and test-set figures beside our instance-level and pixel-level tables.
+  for (const char* v : {"0.827", "0.773", "0.822", "0.832", "0.783", "0.810",
+                        "### Instance level (Table I's measure)", "### Pixel level"})
     EXPECT_NE(md.find(v), std::string::npos) << v;
+  // A measured row (tests/runner/support: per goal one obstacle, found at 0.8, and a false one
+  // at 0.3). Pooled over the seeds: recall 1 at precision 1 from the first point, so the obstacle
+  // AP is Ultralytics' perfect 0.995 whatever comes after.
+  const std::size_t row = md.find("| grass_crossing / layer_on | oracle");
+  ASSERT_NE(row, std::string::npos);
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  EXPECT_NE(line.find("| 0.995 | not measured |"), std::string::npos) << line;
+  EXPECT_EQ(line.find("scores constant"), std::string::npos) << line;
   EXPECT_NE(md.find("#### Segmenter sweep"), std::string::npos);
   EXPECT_NE(md.find("`segmenter.confidence=0.45`"), std::string::npos);
 }

@@ -364,6 +364,16 @@ std::vector<GoalRecord> syntheticRun(const std::string& scenario, const std::str
       r.segmentation.tp[0] = static_cast<std::uint64_t>(obst * 0.9);
       r.segmentation.fn[0] = static_cast<std::uint64_t>(obst * 0.1);
       r.segmentation.fp[0] = static_cast<std::uint64_t>(obst * 0.9 * 0.12);
+      // Instances per goal: four vegetation patches, of which the segmenter finds round(4 recall)
+      // at confidence 0.9 and invents one at 0.4; one obstacle, found at 0.8, and a false one at 0.3.
+      ClassDetections& trav_inst = r.segmentation.instances.at(1);
+      trav_inst.ground_truth = 4;
+      trav_inst.bins[900].tp = static_cast<std::uint64_t>(std::lround(4.0 * recall));
+      trav_inst.bins[400].fp = 1;
+      ClassDetections& obst_inst = r.segmentation.instances.at(0);
+      obst_inst.ground_truth = 1;
+      obst_inst.bins[800].tp = 1;
+      obst_inst.bins[300].fp = 1;
     }
     r.rtf = 38.0 + uniform(own, 0.0, 14.0);
     r.wall_time = r.sim_time / r.rtf;
@@ -413,6 +423,12 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
   writeFile(at(records::run_file::kTrajectory), traj.str());
   writeFile(at(records::run_file::kPlan), plan.str());
   writeFile(at(records::run_file::kScenario), scenario_yaml);
+  // The pipeline's counters as the engine writes them (runner/run_artefacts.cpp); the report reads
+  // the segmenter's name.
+  std::uint64_t segmented = 0;
+  for (const auto& r : records) segmented += r.segmentation.frames;
+  writeFile(at(records::run_file::kPerception),
+            nlohmann::ordered_json{{"segmenter", "oracle"}, {"segmented", segmented}}.dump(2) + "\n");
   const cv::Mat top = drawTopDown(w, records.empty() ? 0 : records.front().seed);
   writePng(at(records::run_file::kTopDown), top);
   writeGeometry(at(records::run_file::kTopDown), top, 0.0, 0.0, w.resolution, msgs::frames::kMap);
