@@ -11,10 +11,13 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
+#include "common/detection_metrics.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
 #include "msgs/image_png.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/image_io.hpp"
+#include "pipeline/perception/instance_metrics.hpp"
 #include "pipeline/perception/overlay.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
@@ -116,9 +119,11 @@ int runSegment(const SegmentOptions& o) {
   fs::path labels_dir = o.labels, depth_dir = o.depth;
   std::optional<DatasetInfo> dataset;
   std::string split;
+  fs::path dataset_root;
   if (const auto layout = datasetLayout(images)) {
     const auto& [root, s] = *layout;
     split = s;
+    dataset_root = root;
     if (labels_dir.empty() && fs::is_directory(root / "masks" / split)) labels_dir = root / "masks" / split;
     if (depth_dir.empty() && fs::is_directory(root / "depth" / split)) depth_dir = root / "depth" / split;
     if (fs::exists(root / "data.yaml")) dataset = readDatasetInfo(root.string());
@@ -150,6 +155,7 @@ int runSegment(const SegmentOptions& o) {
   // has been segmented: a frame that fails half-way leaves --out as it was (not even created).
   StagedOutput staged(o.out);
   ConfusionMatrix total;
+  DetectionCounts instances;
   nlohmann::json frames = nlohmann::json::array();
   double total_ms = 0.0;
   for (std::size_t k = 0; k < stems.size(); ++k) {
@@ -195,6 +201,21 @@ int runSegment(const SegmentOptions& o) {
       cm.addFrameClasses(seg.classes, truth_classes);
       total += cm;
       f["metrics"] = metricsJson(cm);
+      // Instance truth: the dataset's polygons (one row, one instance) when it has them, else the
+      // annotation of the label image (no object ids in a file: obstacles by label components).
+      const fs::path polygons = dataset_root / "labels" / split / (stem + ".txt");
+      const std::vector<Instance> truth =
+          dataset && fs::exists(polygons) ? polygonInstances(readFile(polygons.string()), polygons.string(),
+                                                             rgb.width, rgb.height, dataset->classes)
+                                          : annotateFrame(*label_ids, nullptr).instances;
+      const std::vector<Instance> predicted = scoredInstances(seg);
+      DetectionCounts frame_counts;
+      addInstanceFrame(frame_counts, predicted, truth);
+      instances += frame_counts;
+      std::uint64_t matched = 0;
+      for (const auto& c : frame_counts.classes)
+        for (const auto& [bin, b] : c.bins) matched += b.tp;
+      f["instance_level"] = {{"truth", truth.size()}, {"predicted", predicted.size()}, {"matched", matched}};
     }
     frames.push_back(f);
   }
@@ -205,7 +226,8 @@ int runSegment(const SegmentOptions& o) {
               {"images", o.images},
               {"seed", o.seed},
               {"frames", frames},
-              {"accumulated", metricsJson(total)}};
+              {"accumulated", metricsJson(total)},
+              {"instance_level", instanceMetricsJson(instances)}};
     writeFileAtomic((staged.dir() / "metrics.json").string(), report.dump(1) + "\n");
   }
   staged.commit();
@@ -213,7 +235,7 @@ int runSegment(const SegmentOptions& o) {
             << total_ms / static_cast<double>(stems.size()) << " ms per image; overlays in " << o.out << "\n";
   if (have_truth) {
     const std::string path = (fs::path(o.out) / "metrics.json").string();
-    std::cout << metricsTable(total) << "metrics: " << path << "\n";
+    std::cout << instanceMetricsTable(instances) << metricsTable(total) << "metrics: " << path << "\n";
   }
   return 0;
 }

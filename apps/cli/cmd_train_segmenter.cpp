@@ -9,6 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
+#include "pipeline/perception/instance_metrics.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
 
@@ -59,13 +60,20 @@ int runTrain(const TrainOptions& o) {
   // Held-out evaluation with the saved model, as `segment --backend forest` would run it.
   ForestSegmenter segmenter(ForestModel::load(o.out));
   ConfusionMatrix cm;
-  for (const auto& frame : held_out) {
+  DetectionCounts instances;
+  const std::vector<std::string> stems = datasetStems(info, val_split);
+  for (std::size_t k = 0; k < held_out.size(); ++k) {
+    const LabelledFrame& frame = held_out[k];
     SegmenterInput input;
     input.rgb = &frame.rgb;
     input.depth = params.use_depth ? &frame.depth : nullptr;
-    cm.addFrameClasses(segmenter.segment(input).classes, frame.classes);
+    const Segmentation seg = segmenter.segment(input);
+    cm.addFrameClasses(seg.classes, frame.classes);
+    addInstanceFrame(instances, scoredInstances(seg),
+                     loadDatasetInstances(info, val_split, stems[k], frame.rgb.width, frame.rgb.height));
   }
-  std::cout << "held-out (" << val_split << "):\n" << metricsTable(cm) << "model: " << o.out << "\n";
+  std::cout << "held-out (" << val_split << "):\n"
+            << instanceMetricsTable(instances) << metricsTable(cm) << "model: " << o.out << "\n";
   if (!o.metrics_json.empty()) {
     nlohmann::json report = {{"data", o.data},
                              {"model", o.out},
@@ -77,7 +85,8 @@ int runTrain(const TrainOptions& o) {
                              {"trees", params.trees},
                              {"max_depth", params.max_depth},
                              {"seed", params.seed},
-                             {"held_out", metricsJson(cm)}};
+                             {"held_out", metricsJson(cm)},
+                             {"held_out_instance_level", instanceMetricsJson(instances)}};
     writeFileAtomic(o.metrics_json, report.dump(1) + "\n");
   }
   return 0;

@@ -8,6 +8,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/image_cv.hpp"
 #include "pipeline/perception/image_io.hpp"
 #include "pipeline/perception/segmentation.hpp"
@@ -61,12 +62,20 @@ std::vector<std::string> datasetStems(const DatasetInfo& info, const std::string
   return stems;
 }
 
-msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
-                              std::uint32_t height, const std::map<int, msgs::SegClass>& classes) {
-  msgs::Image out = msgs::Image::make(width, height, msgs::encodings::k8UC1);
-  std::fill(out.data.begin(), out.data.end(), static_cast<std::uint8_t>(msgs::SegClass::kBackground));
-  constexpr int kShift = 4;  // sub-pixel vertices: 1/16 px
-  std::vector<std::vector<cv::Point>> traversable, obstacle;
+namespace {
+
+constexpr int kShift = 4;  // sub-pixel polygon vertices: 1/16 px
+
+//! One row of a labels/*.txt file: its class and its polygon in 1/16 px.
+struct PolygonRow {
+  msgs::SegClass seg_class = msgs::SegClass::kBackground;
+  std::vector<cv::Point> polygon;
+};
+
+std::vector<PolygonRow> parsePolygonRows(const std::string& text, const std::string& file,
+                                         std::uint32_t width, std::uint32_t height,
+                                         const std::map<int, msgs::SegClass>& classes) {
+  std::vector<PolygonRow> rows;
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -89,14 +98,28 @@ msgs::Image rasterisePolygons(const std::string& text, const std::string& file, 
     if (it == classes.end())
       throw UserError(file + ":" + std::to_string(line_no) + ": class " + std::to_string(cls) +
                       " is not in data.yaml's names");
-    std::vector<cv::Point> poly;
+    PolygonRow row;
+    row.seg_class = it->second;
     for (std::size_t k = 0; k < xy.size(); k += 2) {
       // Normalised coordinates put pixel centres at (u + 0.5) / W.
-      poly.emplace_back(static_cast<int>(std::lround((xy[k] * width - 0.5) * (1 << kShift))),
-                        static_cast<int>(std::lround((xy[k + 1] * height - 0.5) * (1 << kShift))));
+      row.polygon.emplace_back(static_cast<int>(std::lround((xy[k] * width - 0.5) * (1 << kShift))),
+                               static_cast<int>(std::lround((xy[k + 1] * height - 0.5) * (1 << kShift))));
     }
-    if (it->second == msgs::SegClass::kTraversable) traversable.push_back(poly);
-    if (it->second == msgs::SegClass::kObstacle) obstacle.push_back(poly);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
+                              std::uint32_t height, const std::map<int, msgs::SegClass>& classes) {
+  msgs::Image out = msgs::Image::make(width, height, msgs::encodings::k8UC1);
+  std::fill(out.data.begin(), out.data.end(), static_cast<std::uint8_t>(msgs::SegClass::kBackground));
+  std::vector<std::vector<cv::Point>> traversable, obstacle;
+  for (auto& row : parsePolygonRows(text, file, width, height, classes)) {
+    if (row.seg_class == msgs::SegClass::kTraversable) traversable.push_back(std::move(row.polygon));
+    if (row.seg_class == msgs::SegClass::kObstacle) obstacle.push_back(std::move(row.polygon));
   }
   cv::Mat mat = toCvMat(out);
   if (!traversable.empty())
@@ -105,6 +128,64 @@ msgs::Image rasterisePolygons(const std::string& text, const std::string& file, 
   if (!obstacle.empty())
     cv::fillPoly(mat, obstacle, cv::Scalar(static_cast<int>(msgs::SegClass::kObstacle)), cv::LINE_8, kShift);
   return out;
+}
+
+std::vector<Instance> polygonInstances(const std::string& text, const std::string& file, std::uint32_t width,
+                                       std::uint32_t height, const std::map<int, msgs::SegClass>& classes) {
+  std::vector<PolygonRow> rows = parsePolygonRows(text, file, width, height, classes);
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [](const PolygonRow& r) { return r.seg_class == msgs::SegClass::kBackground; }),
+             rows.end());
+  const cv::Size size(static_cast<int>(width), static_cast<int>(height));
+  std::vector<cv::Mat> masks;
+  std::vector<int> area;
+  for (const auto& row : rows) {
+    cv::Mat m = cv::Mat::zeros(size, CV_8UC1);
+    cv::fillPoly(m, std::vector<std::vector<cv::Point>>{row.polygon}, cv::Scalar(255), cv::LINE_8, kShift);
+    area.push_back(cv::countNonZero(m));
+    masks.push_back(std::move(m));
+  }
+  // Ultralytics' polygons2masks_overlap: drawn largest first, so a smaller instance lies on top.
+  std::vector<std::size_t> order(rows.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+  cv::Mat owner(size, CV_32SC1, cv::Scalar(-1));
+  for (const std::size_t k : order) owner.setTo(static_cast<int>(k), masks[k]);
+  std::vector<Instance> out;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    Instance inst;
+    inst.seg_class = rows[k].seg_class;
+    inst.confidence = 1.0F;
+    const cv::Mat mine = owner == static_cast<int>(k);
+    const cv::Rect roi = cv::boundingRect(mine);
+    inst.mask_roi = {roi.x, roi.y, roi.width, roi.height};
+    inst.box = {static_cast<float>(roi.x), static_cast<float>(roi.y), static_cast<float>(roi.x + roi.width),
+                static_cast<float>(roi.y + roi.height)};
+    // An instance hidden under smaller ones keeps an empty mask: it still counts as truth.
+    if (!roi.empty()) inst.mask = fromCvMat(mine(roi).clone(), msgs::encodings::k8UC1);
+    out.push_back(std::move(inst));
+  }
+  return out;
+}
+
+std::vector<Instance> loadDatasetInstances(const DatasetInfo& info, const std::string& split,
+                                           const std::string& stem, std::uint32_t width,
+                                           std::uint32_t height) {
+  const fs::path root(info.root);
+  const fs::path labels = root / "labels" / split / (stem + ".txt");
+  if (fs::exists(labels))
+    return polygonInstances(readFile(labels.string()), labels.string(), width, height, info.classes);
+  const fs::path mask = root / "masks" / split / (stem + ".png");
+  if (!fs::exists(mask))
+    throw UserError(mask.string() + ": expected the instance truth in " + labels.string() +
+                    " or here, found neither");
+  const msgs::Image label_ids = readImage(mask.string(), ImageKind::kLabels);
+  if (label_ids.width != width || label_ids.height != height)
+    throw UserError(mask.string() + ": expected the image's size " + std::to_string(width) + "x" +
+                    std::to_string(height) + ", got " + std::to_string(label_ids.width) + "x" +
+                    std::to_string(label_ids.height));
+  return annotateFrame(label_ids, nullptr).instances;
 }
 
 LabelledFrame loadDatasetFrame(const DatasetInfo& info, const std::string& split, const std::string& stem) {

@@ -15,6 +15,7 @@
 
 #include "msgs/labels.hpp"
 #include "pipeline/perception/forest_model.hpp"
+#include "pipeline/perception/segmentation.hpp"
 
 namespace ob::perception {
 
@@ -34,5 +35,17 @@ LabelledFrame loadDatasetFrame(const DatasetInfo& info, const std::string& split
 //! image; `file` names the source in errors (FILE:LINE: ...).
 msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
                               std::uint32_t height, const std::map<int, msgs::SegClass>& classes);
+//! The ground-truth instances of YOLO-seg polygon rows: one per row of a class data.yaml maps to
+//! obstacle or traversable, confidence 1. Overlaps are resolved as Ultralytics rasterises masks
+//! (polygons2masks_overlap): drawn largest first, so the smaller instance owns the shared pixels;
+//! an instance left with no pixel keeps an empty mask and still counts as truth.
+std::vector<Instance> polygonInstances(const std::string& text, const std::string& file, std::uint32_t width,
+                                       std::uint32_t height, const std::map<int, msgs::SegClass>& classes);
+//! The instance truth of one frame of a width x height image: its polygons (labels/<split>/<stem>.txt)
+//! when present, else annotateFrame() of its masks/ label image (no object ids: obstacles split by
+//! label components). Throws UserError when neither exists or the mask has another size.
+std::vector<Instance> loadDatasetInstances(const DatasetInfo& info, const std::string& split,
+                                           const std::string& stem, std::uint32_t width,
+                                           std::uint32_t height);
 
 }  // namespace ob::perception

@@ -35,7 +35,7 @@ if(OB_BUILD_TESTS)
   add_test(NAME perception_cli.make_dataset COMMAND make_synthetic_dataset ${cli_dir}/data 12 4)
   set_tests_properties(perception_cli.make_dataset PROPERTIES FIXTURES_SETUP perception_cli_data LABELS "unit;cli")
   ob_add_cli_test(perception_cli.train_segmenter RC 0
-    REGEX "held-out \\(val\\):.*traversable +[0-9.]+ +[0-9.]+ +[0-9.]+"
+    REGEX "held-out \\(val\\):.instance level.*all +[0-9]+ +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*paper \\(all\\) +0.832 +0.783 +0.810.*traversable +[0-9.]+ +[0-9.]+ +[0-9.]+"
     COMMAND ${ob} train-segmenter --data ${cli_dir}/data --out ${cli_dir}/forest.yml
             --metrics-json ${cli_dir}/train_metrics.json
     FIXTURES_REQUIRED perception_cli_data FIXTURES_SETUP perception_cli_model)
@@ -56,6 +56,19 @@ if(OB_BUILD_TESTS)
     COMMAND ${ob} segment --backend oracle --params scenarios/params/orchard_nav2_params.yaml
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_oracle_region
     FIXTURES_REQUIRED perception_cli_data)
+  # Outside a dataset the instance truth is the annotation of the label images: the oracle with
+  # the project's params gives the annotation's classes, so its traversable components are the
+  # truth's regions one for one (AP 0.995, Ultralytics' perfect score with one confidence).
+  add_test(NAME perception_cli.make_plain_frames
+           COMMAND sh -c [=[set -e; rm -rf "$1"; mkdir -p "$1"; cp -r "$2/images/val" "$1/images"; cp -r "$2/masks/val" "$1/labels"]=]
+                   sh ${cli_dir}/plain ${cli_dir}/data)
+  set_tests_properties(perception_cli.make_plain_frames PROPERTIES
+    FIXTURES_REQUIRED perception_cli_data FIXTURES_SETUP perception_cli_plain LABELS "unit;cli")
+  ob_add_cli_test(perception_cli.segment_oracle_instances RC 0
+    REGEX "one confidence for all.*traversable +[0-9]+ +[0-9]+ +1.000 +1.000 +0.995.*scores constant"
+    COMMAND ${ob} segment --backend oracle --params scenarios/params/orchard_nav2_params.yaml
+            --images ${cli_dir}/plain/images --labels ${cli_dir}/plain/labels --out ${cli_dir}/plain/out
+    FIXTURES_REQUIRED perception_cli_data perception_cli_plain)
   ob_add_cli_test(perception_cli.segment_yolo RC 0
     REGEX "4 images with 'yolov8-onnx'"
     COMMAND ${ob} segment --backend yolov8-onnx --model tests/fixtures/perception/yolov8_seg_fixture.onnx

@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "pipeline/perception/instance_metrics.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
 
@@ -70,6 +71,35 @@ TEST(SegmentationDataset, PolygonRowsAreRasterisedAndCheckedLineByLine) {
   expectError("\n1 0.1 0.1 0.2 0.2 1.5 0.3\n", "x.txt:2:");
   expectError("1 0.1 0.1 0.2 abc 0.3 0.3\n", "x.txt:1:");
   expectError("7 0.1 0.1 0.2 0.2 0.3 0.3\n", "class 7 is not in data.yaml");
+}
+
+TEST(SegmentationDataset, PolygonRowsAreInstancesWithTheSmallerOnTop) {
+  const std::map<int, msgs::SegClass> classes{{0, msgs::SegClass::kObstacle},
+                                              {1, msgs::SegClass::kTraversable}};
+  // Pixel centres at (u + 0.5) / 10. Row 1: traversable, columns 0..4 of every row (50 px);
+  // row 2: obstacle, columns 0..1 of rows 0..1 (4 px), inside the first.
+  const std::string rows =
+      "1 0.05 0.05 0.45 0.05 0.45 0.95 0.05 0.95\n0 0.05 0.05 0.15 0.05 0.15 0.15 0.05 0.15\n";
+  const std::vector<Instance> inst = polygonInstances(rows, "a.txt", 10, 10, classes);
+  ASSERT_EQ(inst.size(), 2U);  // one per row, in row order
+  EXPECT_EQ(inst[0].seg_class, msgs::SegClass::kTraversable);
+  EXPECT_EQ(inst[1].seg_class, msgs::SegClass::kObstacle);
+  // The smaller obstacle owns the 4 shared pixels (Ultralytics' overlap masks): 50 - 4 and 4.
+  EXPECT_EQ(maskArea(inst[0]), 46U);
+  EXPECT_EQ(maskArea(inst[1]), 4U);
+  EXPECT_EQ(maskOverlap(inst[0], inst[1]).intersection, 0U);
+  EXPECT_EQ(inst[1].mask_roi.x, 0);
+  EXPECT_EQ(inst[1].mask_roi.width, 2);
+  EXPECT_FLOAT_EQ(inst[0].confidence, 1.0F);
+  // Two equal polygons: drawn in row order (a stable sort by area), the second covers the first,
+  // which keeps no pixel and an empty mask but stays truth.
+  const std::vector<Instance> hidden = polygonInstances(
+      "0 0.05 0.05 0.15 0.05 0.15 0.15 0.05 0.15\n1 0.05 0.05 0.15 0.05 0.15 0.15 0.05 0.15\n", "b.txt", 10,
+      10, classes);
+  ASSERT_EQ(hidden.size(), 2U);
+  EXPECT_TRUE(hidden[0].mask.empty());
+  EXPECT_EQ(maskArea(hidden[0]), 0U);
+  EXPECT_EQ(maskArea(hidden[1]), 4U);
 }
 
 TEST(SegmentationDataset, MissingOrForeignDataYamlIsAUserError) {
