@@ -72,6 +72,18 @@ TEST(Engine, TheLayerLetsTheRobotThroughTheGrassItOtherwiseAvoids) {
   EXPECT_EQ(off.false_clears, 0);  // nothing clears with the layer off
   EXPECT_GT(on.segmentation.frames, 0U);
   EXPECT_GT(on.segmentation.tp[1], 0U);
+  // Instance level against the annotation of the same frames: the oracle's traversable components
+  // are the annotation's vegetation regions one for one (pixel-exact classes, same closing).
+  ASSERT_EQ(on.segmentation.instances.classes.size(), 2U);
+  const ClassDetections& trav = on.segmentation.instances.classes[1];
+  EXPECT_GT(trav.ground_truth, 0U);
+  std::uint64_t tp = 0, fp = 0;
+  for (const auto& [bin, b] : trav.bins) {
+    tp += b.tp;
+    fp += b.fp;
+  }
+  EXPECT_EQ(tp, trav.ground_truth) << records::toJsonLine(on);
+  EXPECT_EQ(fp, 0U) << records::toJsonLine(on);
   ASSERT_TRUE(on.optimal_length.has_value());
   EXPECT_NEAR(*on.optimal_length, on.straight_line, 0.5);  // the ground truth has no SOLID here
 }
