@@ -15,6 +15,7 @@
 #include "common/detection_metrics.hpp"
 #include "msgs/image.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
 #include "records/results.hpp"
@@ -54,8 +55,9 @@ class FalseClearCounter {
 //! the pixel confusion counts, and the instance counts (instance_metrics.hpp) of Table I.
 class SegmentationTally {
  public:
-  //! `region_closing_px`: the closing radius of the annotation's traversable regions.
-  explicit SegmentationTally(int region_closing_px = 0) : closing_px_(region_closing_px) {}
+  //! `region_closing_px`: the closing radius of the annotation's traversable regions [px].
+  explicit SegmentationTally(int region_closing_px = perception::kAnnotationClosingPx)
+      : closing_px_(region_closing_px) {}
   //! Keeps the ground truth of a rendered frame (the newest 64) until the pipeline hands it on:
   //! its label image and the scene object id per pixel (row-major, the labels' size; null or empty
   //! when the camera gave none: obstacles are then split by label components).
@@ -72,7 +74,7 @@ class SegmentationTally {
     std::shared_ptr<const std::vector<std::uint32_t>> objects;
   };
   std::map<std::int64_t, Truth> truth_;  // by stamp [ns]
-  int closing_px_ = 0;
+  int closing_px_ = perception::kAnnotationClosingPx;
   std::uint64_t delivered_ = 0;
   std::uint64_t frames_ = 0;
   perception::ConfusionMatrix total_;
