@@ -53,6 +53,7 @@ add_subdirectory(records)
 add_subdirectory(report)
 add_subdirectory(runner)
 add_subdirectory(apps)
+add_subdirectory(tools/segmenters)
 
 # Tests and Google Benchmarks live side by side under tests/, mirroring the source tree; every
 # benchmark also runs once as a ctest smoke test (ob_add_benchmark).

@@ -1,5 +1,5 @@
 # ob_perception: sync (message_filters semantics), pose buffer, segmenters (oracle, forest,
-# YOLOv8-seg ONNX), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and
+# YOLOv8-seg ONNX, external process), masked depth -> cloud (depth_image_proc semantics), segmentation metrics, and
 # the PerceptionPipeline that feeds a costmap through CostmapSink. OpenCV (with dnn and ml) stays
 # PRIVATE: no public header includes it (adapters are named *_cv.hpp and only .cpp files include
 # them).
@@ -11,6 +11,7 @@ ob_add_library(ob_perception
     frame_sync.cpp
     depth_cloud.cpp
     exact_time.cpp
+    external_segmenter.cpp
     forest_features.cpp
     forest_model.cpp
     forest_segmenter.cpp
@@ -27,8 +28,9 @@ ob_add_library(ob_perception
     segmentation_dataset.cpp
     segmentation_metrics.cpp
     segmenter_factory.cpp
+    segmenter_protocol.cpp
     yolo_decode.cpp
     yolo_segmenter.cpp
   PUBLIC_LIBS ob_msgs ob_common
-  PRIVATE_LIBS ${OpenCV_LIBS} spdlog::spdlog)
+  PRIVATE_LIBS ${OpenCV_LIBS} spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(ob_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

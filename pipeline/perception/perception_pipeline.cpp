@@ -96,6 +96,7 @@ PerceptionPipeline::~PerceptionPipeline() = default;
 void PerceptionPipeline::setCameraInfo(const msgs::CameraInfo& info) {
   pinholeFromCameraInfo(info);  // a camera info without focal length is an error now, not later
   camera_info_ = info;
+  segmenter_->setCameraInfo(info);
 }
 
 void PerceptionPipeline::addOdometry(const msgs::Odometry& odom) { addPose(odom.header.stamp, odom.pose); }

@@ -2,7 +2,7 @@
 // The segmenter interface: RGB (optionally depth, and for the oracle the ground-truth labels) in;
 // a per-pixel class image (the paper's traversable / obstacle, plus background) and instances
 // with confidence out. Back-ends: oracle_segmenter.hpp, forest_segmenter.hpp,
-// yolo_segmenter.hpp; makeSegmenter() (segmenter_factory.hpp) picks one by name.
+// yolo_segmenter.hpp, external_segmenter.hpp; makeSegmenter() (segmenter_factory.hpp) picks one by name.
 
 #include <cstdint>
 #include <string>
@@ -69,12 +69,15 @@ struct SegmenterInput {
 class Segmenter {
  public:
   virtual ~Segmenter() = default;
-  //! Back-end name as makeSegmenter() takes it ("oracle", "forest", "yolov8-onnx").
+  //! Back-end name as makeSegmenter() takes it ("oracle", "forest", "yolov8-onnx", "external").
   virtual std::string name() const = 0;
   //! True when segment() needs SegmenterInput::labels (the oracle).
   virtual bool needsLabels() const { return false; }
   //! True when the back-end uses depth when it is given.
   virtual bool usesDepth() const { return false; }
+  //! The RGB camera's intrinsics, when the caller knows them (PerceptionPipeline::setCameraInfo
+  //! forwards them). Back-ends that hand them on (external) keep them; the others ignore them.
+  virtual void setCameraInfo(const msgs::CameraInfo& /*info*/) {}
   //! Segments one frame. Throws UserError for input it cannot work with (encoding, a size that
   //! does not match, labels missing for the oracle), naming what was expected.
   virtual Segmentation segment(const SegmenterInput& input) = 0;

@@ -8,7 +8,7 @@
 namespace ob::perception {
 
 const std::vector<std::string>& segmenterBackends() {
-  static const std::vector<std::string> names = {"oracle", "forest", "yolov8-onnx"};
+  static const std::vector<std::string> names = {"oracle", "forest", "yolov8-onnx", "external"};
   return names;
 }
 
@@ -22,6 +22,7 @@ SegmenterConfig SegmenterConfig::fromParams(const YamlParams& p, const std::stri
   }
   c.oracle = OracleParams::fromYaml(p.child("oracle"));
   c.yolo = YoloParams::fromYaml(p.child("yolov8_onnx"));
+  c.external = ExternalParams::fromYaml(p.child("external"), base_dir, c.backend == "external");
   c.forest_min_instance_area =
       p.child("forest").getInRange("min_instance_area", c.forest_min_instance_area, 1, 1 << 24);
   if ((c.backend == "forest" || c.backend == "yolov8-onnx") && c.model.empty())
@@ -40,6 +41,7 @@ std::unique_ptr<Segmenter> makeSegmenter(const SegmenterConfig& config) {
     yolo.model = config.model;
     return std::make_unique<YoloSegmenter>(yolo);
   }
+  if (config.backend == "external") return std::make_unique<ExternalSegmenter>(config.external);
   std::string known;
   for (const auto& n : segmenterBackends()) known += (known.empty() ? "" : ", ") + n;
   throw UserError("segmenter: expected one of " + known + ", got '" + config.backend + "'");

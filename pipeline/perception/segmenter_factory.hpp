@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/yaml_params.hpp"
+#include "pipeline/perception/external_segmenter.hpp"
 #include "pipeline/perception/oracle_segmenter.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "pipeline/perception/yolo_segmenter.hpp"
@@ -18,13 +19,18 @@ struct SegmenterConfig {
   OracleParams oracle;
   YoloParams yolo;                    // yolo.model is ignored: `model` is used
   int forest_min_instance_area = 20;  // [px]
+  //! The `external` back-end's command and settings; its files are checked only when `backend`
+  //! is "external". Its seed is the run's (set it as the oracle's).
+  ExternalParams external;
 
   //! Reads `segmenter`, `model` (relative to `base_dir`, normally the params file's folder) and
-  //! the `oracle`, `forest`, `yolov8_onnx` sub-sections of a `ros__parameters` mapping.
+  //! the `oracle`, `forest`, `yolov8_onnx`, `external` sub-sections of a `ros__parameters`
+  //! mapping. With `segmenter: external`, a command or model file that does not exist is a
+  //! UserError here, before any run starts.
   static SegmenterConfig fromParams(const YamlParams& p, const std::string& base_dir);
 };
 
-//! "oracle", "forest", "yolov8-onnx".
+//! "oracle", "forest", "yolov8-onnx", "external".
 const std::vector<std::string>& segmenterBackends();
 
 //! Builds the back-end `config.backend`. UserError for an unknown name (listing the known ones),

@@ -22,6 +22,19 @@ if(OB_BUILD_TESTS)
 endif()
 
 if(OB_BUILD_TESTS)
+  # The external segmenter: protocol, failure modes, config, and the reference clients in
+  # tools/segmenters/ (the C++ peer; the Python ones skip without python3-numpy).
+  ob_add_gtest(external_segmenter_test
+    SOURCES external_segmenter_test.cpp
+    LIBS ob_test_synthetic_scene)
+  add_dependencies(external_segmenter_test segmenter_peer)
+  target_compile_definitions(external_segmenter_test PRIVATE
+    OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>"
+    OB_TOOLS_SEGMENTERS="${PROJECT_SOURCE_DIR}/tools/segmenters"
+    OB_FAKE_ULTRALYTICS="${CMAKE_CURRENT_SOURCE_DIR}/fake_ultralytics")
+endif()
+
+if(OB_BUILD_TESTS)
   add_executable(make_synthetic_dataset make_synthetic_dataset.cpp)
   target_link_libraries(make_synthetic_dataset PRIVATE ob_test_synthetic_scene)
   ob_set_warnings(make_synthetic_dataset)
