@@ -131,6 +131,11 @@ ChildProcess::ChildProcess(ChildProcessOptions options) : options_(std::move(opt
   stdout_fd_ = out[0];
   stderr_fd_ = err[0];
   for (int fd : {stdin_fd_, stdout_fd_, stderr_fd_}) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+#ifdef F_SETPIPE_SZ
+  // Linux: 1 MiB pipes (the default pipe-max-size) instead of 64 KiB, so a 640x400 frame goes
+  // in two writes rather than thirty wake-ups of each side. Best effort: a smaller limit stays.
+  for (int fd : {stdin_fd_, stdout_fd_}) ::fcntl(fd, F_SETPIPE_SZ, options_.pipe_bytes);
+#endif
 
   char msg[1 + sizeof(int)];
   ssize_t r;

@@ -44,6 +44,8 @@ struct ChildProcessOptions {
   double exit_grace = 0.5;
   //! After SIGTERM, how long before SIGKILL [s].
   double kill_grace = 0.5;
+  //! Capacity asked for the stdin and stdout pipes [bytes] (Linux F_SETPIPE_SZ; best effort).
+  int pipe_bytes = 1 << 20;
   //! Longer stderr lines are cut to this many bytes (the rest of the line is dropped).
   std::size_t max_line_bytes = 4096;
 };

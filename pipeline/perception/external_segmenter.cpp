@@ -272,6 +272,7 @@ Segmentation ExternalSegmenter::segment(const SegmenterInput& input) {
     fail("sent a " + std::to_string(result.width) + "x" + std::to_string(result.height) + " " + what +
          ", expected " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height));
 
+  const auto t_received = Clock::now();
   Segmentation seg;
   seg.header = rgb.header;
   if (type == static_cast<std::uint16_t>(MessageType::kResultClasses)) {
@@ -286,7 +287,9 @@ Segmentation ExternalSegmenter::segment(const SegmenterInput& input) {
   seg.classes.header = rgb.header;
   seg.latency = msgs::Duration::fromSeconds(params_.latency);
 
-  const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+  const auto t1 = Clock::now();
+  const double dt = std::chrono::duration<double>(t1 - t0).count();
+  stats_.convert_s += std::chrono::duration<double>(t1 - t_received).count();
   ++stats_.frames;
   stats_.total_s += dt;
   stats_.max_s = std::max(stats_.max_s, dt);

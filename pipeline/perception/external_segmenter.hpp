@@ -71,11 +71,15 @@ std::vector<std::string> modelFileHashes(const ExternalParams& params);
 //! For the suite identity and the report. Reads the model files.
 std::string externalSegmenterIdentity(const ExternalParams& params);
 
-//! Wall time of the round trips [s] (FRAME written to RESULT decoded), the handshake apart.
+//! Wall time per frame [s]: from encoding the FRAME to the Segmentation built (the child's
+//! time included), the handshake apart.
 struct ExternalSegmenterStats {
   std::uint64_t frames = 0;
   double total_s = 0.0;
   double max_s = 0.0;
+  //! The part of total_s spent turning the reply into the other form (class image ->
+  //! instances by connected components, or instances -> class image), in this process.
+  double convert_s = 0.0;
   double startup_s = 0.0;  // spawn to READY
   double mean_s() const { return frames > 0 ? total_s / static_cast<double>(frames) : 0.0; }
 };

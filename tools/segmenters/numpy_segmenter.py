@@ -26,7 +26,8 @@ import ob_segmenter as obs
 
 
 class ColourDepthSegmenter:
-    def __init__(self, grass_height, obstacle_height, min_green):
+    def __init__(self, grass_height, obstacle_height, min_green, null=False):
+        self.null = null  # reply background without looking: the protocol's cost alone
         self.grass_height = grass_height  # [m] above the ground plane
         self.obstacle_height = obstacle_height  # [m]
         self.min_green = min_green  # excess green, 0..510
@@ -66,6 +67,8 @@ class ColourDepthSegmenter:
         return heights.astype(np.float32)
 
     def segment(self, frame):
+        if self.null:
+            return np.full((frame.height, frame.width), obs.BACKGROUND, np.uint8)
         rgb = frame.rgb.astype(np.int16)
         r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
         exg = 2 * g - r - b
@@ -99,9 +102,13 @@ def main(argv=None):
     ap.add_argument("--grass-height", type=float, default=0.45, help="[m] green above this is an obstacle")
     ap.add_argument("--obstacle-height", type=float, default=0.12, help="[m] non-green above this is an obstacle")
     ap.add_argument("--min-green", type=int, default=12, help="excess green 2G-R-B of vegetation")
+    ap.add_argument("--null", action="store_true",
+                    help="reply all background without segmenting (measures the protocol's cost from Python)")
+    ap.add_argument("--timing", action="store_true", help="write each frame's segment() time to stderr")
     args = ap.parse_args(argv)
-    seg = ColourDepthSegmenter(args.grass_height, args.obstacle_height, args.min_green)
-    return obs.serve(seg.segment, name="numpy-colour-depth", reply="classes", on_hello=seg.on_hello)
+    seg = ColourDepthSegmenter(args.grass_height, args.obstacle_height, args.min_green, args.null)
+    return obs.serve(seg.segment, name="numpy-colour-depth", reply="classes", on_hello=seg.on_hello,
+                     timing=args.timing)
 
 
 if __name__ == "__main__":

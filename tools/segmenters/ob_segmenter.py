@@ -22,6 +22,7 @@ import json
 import os
 import struct
 import sys
+import time
 import traceback
 
 import numpy as np
@@ -164,13 +165,15 @@ def _private_stdout():
     return out
 
 
-def serve(segment, name, reply="classes", classes=None, on_hello=None, stdin=None, stdout=None):
+def serve(segment, name, reply="classes", classes=None, on_hello=None, stdin=None, stdout=None, timing=False):
     """Runs the protocol until BYE or EOF; returns the exit code (0, or 1 after sending ERROR).
 
     segment(frame) returns a class image (reply="classes") or a list of Instance
     (reply="instances"). classes: the model's class names -> "obstacle" | "traversable" |
     "background", sent in READY (or a function returning them, called after on_hello). on_hello(hello) runs before READY (load the model there); an
     exception in it or in segment() is sent as ERROR with its text and the client exits 1.
+    timing: write "ob_segmenter: frame SEQ segment_ms=X" to stderr after each frame (the
+    model's own time, which the harness's benchmark subtracts from the round trip).
     """
     if reply not in ("classes", "instances"):
         raise ValueError("reply is 'classes' or 'instances'")
@@ -207,7 +210,11 @@ def serve(segment, name, reply="classes", classes=None, on_hello=None, stdin=Non
             raise ProtocolError("expected FRAME, got type %d" % msg[0])
         frame = parse_frame(msg[1])
         try:
+            t0 = time.perf_counter()
             result = segment(frame)
+            if timing:
+                sys.stderr.write("ob_segmenter: frame %d segment_ms=%.3f\n" % (frame.seq, 1e3 * (time.perf_counter() - t0)))
+                sys.stderr.flush()
             if reply == "classes":
                 parts = encode_classes(frame.seq, result)
                 mtype = RESULT_CLASSES

@@ -108,4 +108,8 @@ if(OB_BUILD_BENCHMARKS)
   ob_add_benchmark(bench_pipeline
     SOURCES bench_pipeline.cpp
     LIBS ob_test_synthetic_scene)
+  add_dependencies(bench_pipeline segmenter_peer)
+  target_compile_definitions(bench_pipeline PRIVATE
+    OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>"
+    OB_TOOLS_SEGMENTERS="${PROJECT_SOURCE_DIR}/tools/segmenters")
 endif()

@@ -7,12 +7,22 @@
 //   BM_YoloFixtureSegment             the yolov8-onnx back-end on the 160x160 test fixture
 //                                     (letterbox, OpenCV DNN forward, decode, masks)
 //   BM_OracleSegment                  the oracle with every degradation on
+//   BM_ExternalSegmenterRoundTrip     the external back-end, 640x400 RGB + 32FC1 depth out, a
+//                                     class image back (wall time, the child's included):
+//                                     /0 the C++ peer replying "all background" (the protocol's
+//                                     own cost), /1 the NumPy client with --null (the same from
+//                                     Python), /2 the NumPy client segmenting. Counters: model_ms
+//                                     (the client's own segment() time, from its --timing
+//                                     stderr lines), overhead_ms = round trip - model_ms
+//                                     (goal: <= 3 ms), and convert_ms, the part of it spent
+//                                     making instances of the class image (connected components)
 // CPU time is the whole process's (OpenCV may use worker threads). Figures: results/BENCHMARKS.md.
 // Never asserted on.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 
+#include "pipeline/perception/external_segmenter.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 #include "pipeline/perception/oracle_segmenter.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
@@ -123,6 +133,62 @@ void BM_OracleSegment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(oracle.segment({&f.rgb, nullptr, &f.labels}));
 }
 BENCHMARK(BM_OracleSegment)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
+//! A python3 that imports numpy, "" if none.
+std::string pythonWithNumpy() {
+  for (const std::string cand : {"python3", "/usr/bin/python3"})
+    if (std::system((cand + " -c 'import numpy' >/dev/null 2>&1").c_str()) == 0) return cand;
+  return "";
+}
+
+void BM_ExternalSegmenterRoundTrip(benchmark::State& state) {
+  ExternalParams p;
+  p.send_depth = true;
+  p.timeout = 30.0;
+  if (state.range(0) == 0) {
+    p.command = {OB_SEGMENTER_PEER, "--mode", "null"};
+  } else {
+    const std::string python = pythonWithNumpy();
+    if (python.empty()) {
+      state.SkipWithError("no python3 with numpy");
+      return;
+    }
+    p.command = {python, "-B", "numpy_segmenter.py", "--timing"};
+    if (state.range(0) == 1) p.command.push_back("--null");
+    p.working_dir = OB_TOOLS_SEGMENTERS;
+  }
+  // The client's own segment() time per frame, from its stderr (--timing).
+  double model_ms = 0.0;
+  int model_frames = 0;
+  ExternalSegmenter seg(p, [&](const std::string& line) {
+    const auto at = line.find("segment_ms=");
+    if (at == std::string::npos) return;
+    model_ms += std::stod(line.substr(at + 11));
+    ++model_frames;
+  });
+  const auto& f = frame640();
+  seg.setCameraInfo(f.camera_info);
+  seg.segment({&f.rgb, &f.depth, nullptr});  // start and handshake outside the timing
+  const double warm_total = seg.stats().total_s, warm_convert = seg.stats().convert_s;
+  model_ms = 0.0;
+  model_frames = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(seg.segment({&f.rgb, &f.depth, nullptr}));
+  const auto& st = seg.stats();
+  const double frames = static_cast<double>(st.frames - 1);
+  const double round_trip_ms = frames > 0 ? 1e3 * (st.total_s - warm_total) / frames : 0.0;
+  // The last frame's timing line may still be in the pipe: average over the lines that came.
+  const double mean_model_ms = model_frames > 0 ? model_ms / model_frames : 0.0;
+  state.counters["startup_s"] = st.startup_s;
+  state.counters["model_ms"] = mean_model_ms;
+  state.counters["overhead_ms"] = round_trip_ms - mean_model_ms;
+  state.counters["convert_ms"] = frames > 0 ? 1e3 * (st.convert_s - warm_convert) / frames : 0.0;
+}
+BENCHMARK(BM_ExternalSegmenterRoundTrip)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ob::perception

@@ -290,7 +290,7 @@ class ExternalSegmenterFailure : public testing::TestWithParam<FailureCase> {};
 TEST_P(ExternalSegmenterFailure, ThrowsNamingWhatHappenedQuickly) {
   const FailureCase& c = GetParam();
   ExternalSegmenter seg(peerParams(c.mode, c.extra));
-  const msgs::Image rgb = patternRgb(320, 240);  // 230 kB: more than a pipe holds
+  const msgs::Image rgb = patternRgb(1024, 768);  // 2.4 MB: more than a pipe holds (1 MiB)
   const auto t0 = Clock::now();
   const std::string message = processErrorOf(seg, rgb, c.frames);
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -328,12 +328,12 @@ INSTANTIATE_TEST_SUITE_P(
             1,
             "sent a malformed message instead of RESULT of frame 0: expected a message starting with the "
             "magic 'OBSG', got bytes 54 72 61 63"},
-        FailureCase{"wrong-size", {}, 1, "sent a 160x120 RESULT of frame 0, expected 320x240"},
+        FailureCase{"wrong-size", {}, 1, "sent a 512x384 RESULT of frame 0, expected 1024x768"},
         FailureCase{"wrong-seq", {}, 1, "sent the RESULT of frame 1, expected frame 0"},
         FailureCase{"bad-class",
                     {},
                     1,
-                    "sent a malformed RESULT of frame 0: RESULT_CLASSES: pixel 38400: expected a class 0, 1 "
+                    "sent a malformed RESULT of frame 0: RESULT_CLASSES: pixel 393216: expected a class 0, 1 "
                     "or 2, got 7"},
         FailureCase{
             "error-message", {}, 1, "sent ERROR instead of RESULT of frame 0: model exploded: out of memory"},

@@ -5,6 +5,8 @@
 //   segmenter_peer [--mode MODE] [--frames N] [--name NAME]
 //
 //   ok-classes     class image: pixel class = red % 3; background where depth is sent and NaN
+//   null           class image, all background, without looking at the frame (the protocol's
+//                  own cost, for the benchmark)
 //   ok-instances   the same as instance masks: one traversable (score 0.75) and one obstacle
 //                  (score 0.5) instance, ROI the tight box of their pixels
 //   exit-after     answers N frames, then writes a line to stderr and exits with status 3
@@ -81,12 +83,12 @@ T get(const std::uint8_t* p) {
 }
 
 void sendMessage(std::uint16_t type, const std::vector<std::uint8_t>& payload) {
-  std::vector<std::uint8_t> m = {'O', 'B', 'S', 'G'};
-  put<std::uint16_t>(m, kVersion);
-  put<std::uint16_t>(m, type);
-  put<std::uint32_t>(m, static_cast<std::uint32_t>(payload.size()));
-  m.insert(m.end(), payload.begin(), payload.end());
-  writeAll(m.data(), m.size());
+  std::vector<std::uint8_t> h = {'O', 'B', 'S', 'G'};
+  put<std::uint16_t>(h, kVersion);
+  put<std::uint16_t>(h, type);
+  put<std::uint32_t>(h, static_cast<std::uint32_t>(payload.size()));
+  writeAll(h.data(), h.size());
+  writeAll(payload.data(), payload.size());
 }
 
 //! One message from stdin; false on EOF. Exits 5 on a bad header.
@@ -155,6 +157,7 @@ int main(int argc, char** argv) {
   if (mode == "no-read") sleepForever();
 
   long answered = 0;
+  std::vector<std::uint8_t> cls, out;  // kept across frames: no fresh pages to fault in each time
   while (receive(type, payload)) {
     if (type == kBye) break;
     if (type != kFrame || payload.size() < 32) {
@@ -196,13 +199,15 @@ int main(int argc, char** argv) {
 
     const std::uint8_t* rgb = payload.data() + 32;
     const std::uint8_t* depth = depth_len ? rgb + rgb_len : nullptr;
-    std::vector<std::uint8_t> cls(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      cls[i] = static_cast<std::uint8_t>(rgb[3 * i] % 3);
-      if (depth != nullptr && std::isnan(get<float>(depth + 4 * i))) cls[i] = 2;
-      if (mode == "bad-class" && i == n / 2) cls[i] = 7;
+    cls.assign(n, 2);
+    if (mode != "null") {
+      for (std::size_t i = 0; i < n; ++i) {
+        cls[i] = static_cast<std::uint8_t>(rgb[3 * i] % 3);
+        if (depth != nullptr && std::isnan(get<float>(depth + 4 * i))) cls[i] = 2;
+      }
     }
-    std::vector<std::uint8_t> out;
+    if (mode == "bad-class") cls[n / 2] = 7;
+    out.clear();
     put<std::uint64_t>(out, mode == "wrong-seq" ? seq + 1 : seq);
     if (mode == "ok-instances") {
       put<std::uint32_t>(out, w);
