@@ -133,6 +133,7 @@ int runSegment(const SegmentOptions& o) {
   config.backend = o.backend;
   if (!o.model.empty()) config.model = o.model;
   config.oracle.seed = o.seed;
+  config.external.seed = o.seed;
   if (o.confidence) config.yolo.decode.confidence = *o.confidence;
   if (o.iou) config.yolo.decode.iou = *o.iou;
   std::unique_ptr<Segmenter> segmenter = makeSegmenter(config);
@@ -225,7 +226,9 @@ void addSegmentCommand(CommandRegistry& registry) {
   CLI::App* app =
       registry.add("segment", "Segment a folder of images: mask overlays, and metrics when labels exist",
                    [o] { return runSegment(*o); });
-  app->add_option("--backend", o->backend, "oracle, forest or yolov8-onnx")
+  app->add_option(
+         "--backend", o->backend,
+         "oracle, forest, yolov8-onnx or external (its command from --params: docs/segmenter-protocol.md)")
       ->required()
       ->check(CLI::IsMember(segmenterBackends()));
   app->add_option("--model", o->model, "model file: forest .yml (train-segmenter) or YOLOv8-seg .onnx");
@@ -238,7 +241,8 @@ void addSegmentCommand(CommandRegistry& registry) {
   app->add_option("--depth", o->depth, "folder of 16-bit depth PNGs [mm], for models that use depth");
   app->add_option("--params", o->params,
                   "params file whose perception section sets the back-end's parameters");
-  app->add_option("--seed", o->seed, "seed of the oracle's degradations")->capture_default_str();
+  app->add_option("--seed", o->seed, "seed of the oracle's degradations (and the external segmenter's HELLO)")
+      ->capture_default_str();
   app->add_option("--confidence", o->confidence, "yolov8-onnx confidence threshold (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
   app->add_option("--iou", o->iou, "yolov8-onnx NMS IoU threshold (default 0.7)")

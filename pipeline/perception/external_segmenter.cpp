@@ -143,10 +143,9 @@ void ExternalSegmenter::fail(const std::string& what) {
 }
 
 void ExternalSegmenter::send(std::uint16_t type, const std::uint8_t* payload, std::size_t n,
-                             const std::string& what, double timeout_s) {
+                             const std::string& what, Clock::time_point deadline, double timeout_s) {
   std::uint8_t h[protocol::kHeaderBytes];
   protocol::encodeHeader({protocol::kVersion, type, static_cast<std::uint32_t>(n)}, h);
-  const auto deadline = after(timeout_s);
   auto st = child_->writeAll(h, sizeof h, deadline);
   if (st == ChildProcess::IoStatus::kOk && n > 0) st = child_->writeAll(payload, n, deadline);
   if (st == ChildProcess::IoStatus::kTimeout)
@@ -158,9 +157,8 @@ void ExternalSegmenter::send(std::uint16_t type, const std::uint8_t* payload, st
   }
 }
 
-std::uint16_t ExternalSegmenter::receive(const std::string& what, double timeout_s,
-                                         std::uint32_t max_length) {
-  const auto deadline = after(timeout_s);
+std::uint16_t ExternalSegmenter::receive(const std::string& what, Clock::time_point deadline,
+                                         double timeout_s, std::uint32_t max_length) {
   std::uint8_t h[protocol::kHeaderBytes];
   auto onStatus = [&](ChildProcess::IoStatus st) {
     if (st == ChildProcess::IoStatus::kTimeout)
@@ -217,9 +215,10 @@ void ExternalSegmenter::start(std::uint32_t width, std::uint32_t height) {
     hello.cy = camera_info_->cy();
   }
   const std::string json = protocol::encodeHello(hello);
+  const auto deadline = after(params_.startup_timeout);
   send(static_cast<std::uint16_t>(MessageType::kHello), reinterpret_cast<const std::uint8_t*>(json.data()),
-       json.size(), "HELLO", params_.startup_timeout);
-  const std::uint16_t type = receive("READY", params_.startup_timeout, protocol::kMaxTextBytes);
+       json.size(), "HELLO", deadline, params_.startup_timeout);
+  const std::uint16_t type = receive("READY", deadline, params_.startup_timeout, protocol::kMaxTextBytes);
   if (type != static_cast<std::uint16_t>(MessageType::kReady))
     fail("sent " + protocol::messageTypeName(type) + ", expected READY");
   try {
@@ -249,13 +248,14 @@ Segmentation ExternalSegmenter::segment(const SegmenterInput& input) {
     throw UserError("external segmenter: depth: expected 16UC1 [mm] or 32FC1 [m], got " + depth->encoding);
 
   const auto t0 = Clock::now();
+  const auto deadline = after(params_.timeout);  // one budget for writing the FRAME and reading its RESULT
   child_->pumpStderr();
   const std::uint64_t seq = next_seq_++;
   protocol::encodeFrame(seq, rgb, depth, frame_);
   const std::string what = "RESULT of frame " + std::to_string(seq);
   send(static_cast<std::uint16_t>(MessageType::kFrame), frame_.data(), frame_.size(),
-       "FRAME " + std::to_string(seq), params_.timeout);
-  const std::uint16_t type = receive(what, params_.timeout, protocol::kMaxPayloadBytes);
+       "FRAME " + std::to_string(seq), deadline, params_.timeout);
+  const std::uint16_t type = receive(what, deadline, params_.timeout, protocol::kMaxPayloadBytes);
   if (type != static_cast<std::uint16_t>(MessageType::kResultClasses) &&
       type != static_cast<std::uint16_t>(MessageType::kResultInstances))
     fail("sent " + protocol::messageTypeName(type) + ", expected " + what);

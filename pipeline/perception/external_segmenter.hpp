@@ -4,6 +4,7 @@
 // to it over its stdin/stdout in the protocol of docs/segmenter-protocol.md
 // (segmenter_protocol.hpp); reference clients are in tools/segmenters/.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -108,7 +109,9 @@ class ExternalSegmenter : public Segmenter {
   //! What the child said in READY (empty before the first frame).
   const std::string& childName() const { return child_name_; }
   const std::string& replyForm() const { return reply_form_; }
-  //! Where the child's stderr lines go (the runner's log); call before the first frame.
+  //! Where the child's stderr lines go (the runner's log); call before the first frame. Lines
+  //! are delivered on the thread that calls segment() (or the destructor, for the last ones),
+  //! so the callback must outlive the segmenter.
   void setStderrCallback(std::function<void(const std::string&)> on_stderr_line) {
     on_stderr_line_ = std::move(on_stderr_line);
   }
@@ -120,10 +123,13 @@ class ExternalSegmenter : public Segmenter {
  private:
   void start(std::uint32_t width, std::uint32_t height);
   [[noreturn]] void fail(const std::string& what);
+  using TimePoint = std::chrono::steady_clock::time_point;
+  //! Writes one message before `deadline` (`timeout_s`, the budget, is for the message only).
   void send(std::uint16_t type, const std::uint8_t* payload, std::size_t n, const std::string& what,
-            double timeout_s);
-  //! Reads one message; its type, and its payload in `payload_`.
-  std::uint16_t receive(const std::string& what, double timeout_s, std::uint32_t max_length);
+            TimePoint deadline, double timeout_s);
+  //! Reads one message before `deadline`; its type, and its payload in `payload_`.
+  std::uint16_t receive(const std::string& what, TimePoint deadline, double timeout_s,
+                        std::uint32_t max_length);
   std::string commandText() const;
 
   ExternalParams params_;

@@ -74,6 +74,22 @@ if(OB_BUILD_TESTS)
     COMMAND ${ob} segment --backend yolov8-onnx --model tests/fixtures/perception/yolov8_seg_fixture.onnx
             --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_yolo
     FIXTURES_REQUIRED perception_cli_data)
+  # The external back-end through the CLI, with the C++ peer (no Python needed): the params
+  # name the peer by absolute path; a command that does not exist is exit 2 before any frame.
+  file(GENERATE OUTPUT ${cli_dir}/external_peer.yaml CONTENT
+"perception:\n  ros__parameters:\n    segmenter: external\n    external:\n      command: [\"$<TARGET_FILE:segmenter_peer>\", --mode, ok-instances]\n      timeout: 5.0\n")
+  file(GENERATE OUTPUT ${cli_dir}/external_missing.yaml CONTENT
+"perception:\n  ros__parameters:\n    segmenter: external\n    external:\n      command: [./no_such_segmenter.py]\n")
+  ob_add_cli_test(perception_cli.segment_external RC 0
+    REGEX "4 images with 'external'.*metrics: .*metrics.json"
+    COMMAND ${ob} segment --backend external --params ${cli_dir}/external_peer.yaml
+            --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_external
+    FIXTURES_REQUIRED perception_cli_data)
+  ob_add_cli_test(perception_cli.segment_external_missing_command RC 2 ABSENT ${cli_dir}/segment_external_missing
+    REGEX "external_missing.yaml:5: perception.ros__parameters.external.command: expected an executable file at"
+    COMMAND ${ob} segment --backend external --params ${cli_dir}/external_missing.yaml
+            --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_external_missing
+    FIXTURES_REQUIRED perception_cli_data)
   # Bad input: one line on stderr, exit code 2, nothing written.
   ob_add_cli_test(perception_cli.segment_bad_model RC 2 ABSENT ${cli_dir}/segment_bad_model
     REGEX "dynamic_input.onnx"
