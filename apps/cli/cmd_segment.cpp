@@ -1,5 +1,6 @@
 // orchard-bench segment: runs a segmenter over a folder of images, writes mask overlays (like the
 // paper's figures) and, when ground-truth labels are there, a metrics JSON.
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -137,6 +138,8 @@ int runSegment(const SegmentOptions& o) {
   if (o.confidence) config.yolo.decode.confidence = *o.confidence;
   if (o.iou) config.yolo.decode.iou = *o.iou;
   std::unique_ptr<Segmenter> segmenter = makeSegmenter(config);
+  if (auto* external = dynamic_cast<ExternalSegmenter*>(segmenter.get()))
+    external->setStderrCallback([](const std::string& line) { spdlog::info("segmenter: {}", line); });
   const bool have_truth = !labels_dir.empty() || (dataset && !split.empty());
   if (segmenter->needsLabels() && labels_dir.empty())
     throw UserError(

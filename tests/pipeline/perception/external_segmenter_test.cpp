@@ -65,8 +65,11 @@ ExternalParams peerParams(const std::string& mode, std::vector<std::string> extr
   ExternalParams p;
   p.command = {kPeer, "--mode", mode};
   p.command.insert(p.command.end(), extra.begin(), extra.end());
-  p.timeout = 0.2;
-  p.startup_timeout = 0.2;
+  // Small timeouts only where the test waits for them: elsewhere a loaded CI box must not turn
+  // a slow good frame into a failure (the failures themselves come at once).
+  const bool waits = mode == "hang" || mode == "hang-hello" || mode == "no-read";
+  p.timeout = waits ? 0.2 : 5.0;
+  p.startup_timeout = waits ? 0.2 : 5.0;
   return p;
 }
 
