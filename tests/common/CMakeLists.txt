@@ -1,5 +1,5 @@
 ob_add_gtest(common_test
-  SOURCES yaml_params_test.cpp atomic_file_test.cpp random_test.cpp
+  SOURCES yaml_params_test.cpp atomic_file_test.cpp random_test.cpp child_process_test.cpp
   LIBS ob_common)
 # Output folders and YAML paths that cannot be used, through the CLI: exit 2 and one line.
 add_test(NAME common.cli_user_paths
