@@ -67,9 +67,10 @@ struct ExternalParams {
 //! SHA-256 of every model file, as "path sha256:HEX" in the order given. UserError for a file
 //! that cannot be read.
 std::vector<std::string> modelFileHashes(const ExternalParams& params);
-//! One line that says which external segmenter this is: the command, then each model file's
+//! One line that says which external segmenter this is: the command (command[0] by its file name
+//! alone, so the same program installed elsewhere is the same segmenter), then each model file's
 //! name and SHA-256 (`external: python3 my_seg.py --weights best.pt; best.pt sha256:1f2e...`).
-//! For the suite identity and the report. Reads the model files.
+//! For the suite identity and the report. Reads the model files (UserError if one is gone).
 std::string externalSegmenterIdentity(const ExternalParams& params);
 
 //! Wall time per frame [s]: from encoding the FRAME to the Segmentation built (the child's
@@ -115,7 +116,7 @@ class ExternalSegmenter : public Segmenter {
   void setStderrCallback(std::function<void(const std::string&)> on_stderr_line) {
     on_stderr_line_ = std::move(on_stderr_line);
   }
-  //! The child's pid, -1 when none is running.
+  //! The child's pid; -1 before the first frame. After a failure, the pid it had (reaped).
   int childPid() const;
   //! The child's last stderr line ("" if none).
   std::string lastStderrLine() const;
