@@ -114,19 +114,21 @@ std::vector<PolygonRow> parsePolygonRows(const std::string& text, const std::str
 
 msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
                               std::uint32_t height, const std::map<int, msgs::SegClass>& classes) {
+  // The class image of the instances as Ultralytics rasterises them (the smaller on top), so a
+  // trainer reading polygons learns what a YOLO model trained on them learns. Their masks are
+  // disjoint: the order of painting does not matter.
   msgs::Image out = msgs::Image::make(width, height, msgs::encodings::k8UC1);
   std::fill(out.data.begin(), out.data.end(), static_cast<std::uint8_t>(msgs::SegClass::kBackground));
-  std::vector<std::vector<cv::Point>> traversable, obstacle;
-  for (auto& row : parsePolygonRows(text, file, width, height, classes)) {
-    if (row.seg_class == msgs::SegClass::kTraversable) traversable.push_back(std::move(row.polygon));
-    if (row.seg_class == msgs::SegClass::kObstacle) obstacle.push_back(std::move(row.polygon));
+  for (const Instance& inst : polygonInstances(text, file, width, height, classes)) {
+    if (inst.mask.data.empty()) continue;
+    for (int v = 0; v < inst.mask_roi.height; ++v) {
+      const std::uint8_t* m = inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v));
+      std::uint8_t* o =
+          out.row<std::uint8_t>(static_cast<std::uint32_t>(inst.mask_roi.y + v)) + inst.mask_roi.x;
+      for (int u = 0; u < inst.mask_roi.width; ++u)
+        if (m[u] != 0) o[u] = static_cast<std::uint8_t>(inst.seg_class);
+    }
   }
-  cv::Mat mat = toCvMat(out);
-  if (!traversable.empty())
-    cv::fillPoly(mat, traversable, cv::Scalar(static_cast<int>(msgs::SegClass::kTraversable)), cv::LINE_8,
-                 kShift);
-  if (!obstacle.empty())
-    cv::fillPoly(mat, obstacle, cv::Scalar(static_cast<int>(msgs::SegClass::kObstacle)), cv::LINE_8, kShift);
   return out;
 }
 

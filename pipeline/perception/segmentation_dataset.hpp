@@ -36,7 +36,8 @@ std::vector<std::string> datasetStems(const DatasetInfo& info, const std::string
 //! One frame with its truth (8UC1 SegClass) and, when present, depth.
 LabelledFrame loadDatasetFrame(const DatasetInfo& info, const std::string& split, const std::string& stem);
 //! Rasterises YOLO-seg polygon rows (the text of a labels/*.txt file) into an 8UC1 SegClass
-//! image; `file` names the source in errors (FILE:LINE: ...).
+//! image, overlaps resolved as polygonInstances() resolves them (the smaller polygon on top);
+//! `file` names the source in errors (FILE:LINE: ...).
 msgs::Image rasterisePolygons(const std::string& text, const std::string& file, std::uint32_t width,
                               std::uint32_t height, const std::map<int, msgs::SegClass>& classes);
 //! The ground-truth instances of YOLO-seg polygon rows: one per row of a class data.yaml maps to

@@ -73,6 +73,24 @@ TEST(SegmentationDataset, PolygonRowsAreRasterisedAndCheckedLineByLine) {
   expectError("7 0.1 0.1 0.2 0.2 0.3 0.3\n", "class 7 is not in data.yaml");
 }
 
+TEST(SegmentationDataset, OverlapsAreRasterisedAsUltralyticsDrawsThemTheSmallerOnTop) {
+  const std::map<int, msgs::SegClass> classes{{0, msgs::SegClass::kObstacle},
+                                              {1, msgs::SegClass::kTraversable}};
+  // Two traversable squares overlapping in columns 3..4 (one fill of both would cancel there,
+  // even-odd), and a small traversable square drawn over an obstacle: the smaller one wins.
+  const std::string rows =
+      "1 0.05 0.05 0.45 0.05 0.45 0.45 0.05 0.45\n1 0.35 0.05 0.75 0.05 0.75 0.45 0.35 0.45\n"
+      "0 0.05 0.55 0.95 0.55 0.95 0.95 0.05 0.95\n1 0.45 0.65 0.55 0.65 0.55 0.75 0.45 0.75\n";
+  const msgs::Image im = rasterisePolygons(rows, "a.txt", 10, 10, classes);
+  auto cls = [&](int u, int v) { return static_cast<msgs::SegClass>(im.row<std::uint8_t>(v)[u]); };
+  EXPECT_EQ(cls(4, 2), msgs::SegClass::kTraversable);  // the overlap of the two squares
+  EXPECT_EQ(cls(1, 2), msgs::SegClass::kTraversable);
+  EXPECT_EQ(cls(7, 2), msgs::SegClass::kTraversable);
+  EXPECT_EQ(cls(9, 2), msgs::SegClass::kBackground);
+  EXPECT_EQ(cls(5, 7), msgs::SegClass::kTraversable);  // smaller, on top of the obstacle
+  EXPECT_EQ(cls(2, 8), msgs::SegClass::kObstacle);
+}
+
 TEST(SegmentationDataset, PolygonRowsAreInstancesWithTheSmallerOnTop) {
   const std::map<int, msgs::SegClass> classes{{0, msgs::SegClass::kObstacle},
                                               {1, msgs::SegClass::kTraversable}};
