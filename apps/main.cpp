@@ -9,6 +9,7 @@
 #include "apps/cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "pipeline/perception/external_segmenter.hpp"
 
 namespace {
 
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
   } catch (const ob::UserError& e) {
     std::cerr << "orchard-bench: error: " << e.what() << "\n";
     return ob::kExitBadInput;
+  } catch (const ob::perception::SegmenterProcessError& e) {
+    // Not our bug and not the user's input: the run failed; the suite records it as an error.
+    std::cerr << "orchard-bench: error: " << e.what() << "\n";
+    return ob::kExitRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "orchard-bench: internal error: " << e.what() << "\n";
     return 3;

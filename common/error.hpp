@@ -15,5 +15,9 @@ class UserError : public std::runtime_error {
 
 //! Exit code of the CLI for a UserError (bad input). 1 is kept for "ran, but a check failed".
 inline constexpr int kExitBadInput = 2;
+//! Exit code of the CLI when a run could not be finished for a reason outside this program:
+//! the external segmenter process failed (exited, timed out, answered malformed data). 3 is an
+//! internal error.
+inline constexpr int kExitRunFailed = 4;
 
 }  // namespace ob

@@ -71,15 +71,28 @@ std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_pa
   return out;
 }
 
-std::string readSegmenterName(const std::string& perception_json_path) {
+SegmenterInfo readSegmenterInfo(const std::string& perception_json_path) {
+  SegmenterInfo info;
   std::ifstream in(perception_json_path, std::ios::binary);
-  if (!in) return "";
+  if (!in) return info;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    return j.contains("segmenter") && j["segmenter"].is_string() ? j["segmenter"].get<std::string>() : "";
+    if (!j.is_object()) throw nlohmann::json::type_error::create(302, "not an object", &j);
+    const auto text = [&](const char* key) {
+      return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+    };
+    info.name = text("segmenter");
+    info.identity = text("segmenter_identity");
+    if (j.contains("external") && j["external"].is_object()) {
+      const nlohmann::json& x = j["external"];
+      info.external =
+          SegmenterInfo::External{x.at("latency_s").get<double>(), x.at("wall_mean_ms").get<double>(),
+                                  x.at("wall_max_ms").get<double>(), x.at("frames").get<std::uint64_t>()};
+    }
   } catch (const nlohmann::json::exception& e) {
     throw UserError(perception_json_path + ": expected a JSON object with a \"segmenter\" name: " + e.what());
   }
+  return info;
 }
 
 }  // namespace ob::report

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,8 +21,22 @@ std::optional<GeoImage> readGeoImage(const std::string& png_path);
 //! text ("segmenter.confidence" -> "0.4"); empty when the file or the key is missing.
 std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_path, const std::string& key);
 
-//! The "segmenter" a run's perception.json names ("oracle", "forest", ...); "" when the file or
-//! the key is missing.
-std::string readSegmenterName(const std::string& perception_json_path);
+//! What a run's perception.json says of its segmenter.
+struct SegmenterInfo {
+  std::string name;      //!< "oracle", "forest", "yolov8-onnx", "external"; "" when unknown
+  std::string identity;  //!< the back-end with its model files' SHA-256 ("" in older files)
+  //! The external back-end's simulated latency and measured wall time per frame.
+  struct External {
+    double latency_s = 0.0;
+    double wall_mean_ms = 0.0;
+    double wall_max_ms = 0.0;
+    std::uint64_t frames = 0;
+  };
+  std::optional<External> external;
+};
+
+//! The segmenter a run's perception.json names; empty fields when the file or a key is missing,
+//! UserError naming the file when it is not such a JSON object.
+SegmenterInfo readSegmenterInfo(const std::string& perception_json_path);
 
 }  // namespace ob::report

@@ -554,14 +554,30 @@ void ReportWriter::scenario(const ScenarioAnalysis& sa) {
   mapFigures(sa);
 }
 
-//! The segmenter the variant's runs used (their perception.json), "" when unknown.
-std::string segmenterOf(const ResultSet& rs, const std::string& scenario, const std::string& variant) {
+//! The segmenter of the variant's runs (their perception.json): the first finished run's name
+//! and identity, and for an external one its wall time per frame over every run (frames pooled).
+SegmenterInfo segmenterOf(const ResultSet& rs, const std::string& scenario, const std::string& variant) {
+  SegmenterInfo out;
+  std::set<std::uint64_t> seeds;
+  double wall_total_ms = 0.0;
   for (const auto& r : rs.records) {
     if (r.scenario != scenario || r.variant != variant || r.outcome == records::Outcome::kError) continue;
-    return readSegmenterName(
+    if (!seeds.insert(r.seed).second) continue;  // one perception.json per run, not per goal
+    const SegmenterInfo info = readSegmenterInfo(
         (fs::path(rs.runDir(scenario, r.seed, variant)) / records::run_file::kPerception).string());
+    if (out.name.empty()) {
+      out.name = info.name;
+      out.identity = info.identity;
+    }
+    if (!info.external) continue;
+    if (!out.external) out.external = SegmenterInfo::External{info.external->latency_s, 0.0, 0.0, 0};
+    out.external->frames += info.external->frames;
+    out.external->wall_max_ms = std::max(out.external->wall_max_ms, info.external->wall_max_ms);
+    wall_total_ms += info.external->wall_mean_ms * static_cast<double>(info.external->frames);
   }
-  return "";
+  if (out.external && out.external->frames > 0)
+    out.external->wall_mean_ms = wall_total_ms / static_cast<double>(out.external->frames);
+  return out;
 }
 
 void ReportWriter::segmentation() {
@@ -582,6 +598,14 @@ void ReportWriter::segmentation() {
                "recall: traversable",
                "IoU: traversable"};
   px.right = {false, true, true, true, true, true, true};
+  Table seg;
+  seg.header = {"source",
+                "segmenter (model files, SHA-256)",
+                "simulated latency [ms]",
+                "wall time per frame: mean [ms]",
+                "max [ms]",
+                "frames"};
+  seg.right = {false, false, true, true, true, true};
   const auto num = [](double v) {
     return fmt(std::isfinite(v) ? std::optional<double>(v) : std::nullopt, 3);
   };
@@ -596,7 +620,16 @@ void ReportWriter::segmentation() {
       px.rows.push_back({source, std::to_string(s.frames), fmt(s.mean_precision, 3), fmt(s.mean_recall, 3),
                          fmt(s.precision[1], 3), fmt(s.recall[1], 3), fmt(s.iou[1], 3)});
       const DetectionSummary d = ob::summarise(v.segmentation.instances);
-      std::string segmenter = segmenterOf(rs, sa.name, v.variant);
+      const SegmenterInfo info = segmenterOf(rs, sa.name, v.variant);
+      if (!info.identity.empty() && info.identity != "oracle") {
+        const auto ms = [](double v_ms) { return fmt(std::optional<double>(v_ms), 1); };
+        seg.rows.push_back({source, info.identity,
+                            info.external ? ms(info.external->latency_s * 1e3) : kMissing,
+                            info.external ? ms(info.external->wall_mean_ms) : kMissing,
+                            info.external ? ms(info.external->wall_max_ms) : kMissing,
+                            info.external ? std::to_string(info.external->frames) : kMissing});
+      }
+      std::string segmenter = info.name;
       if (d.scores_constant) segmenter += segmenter.empty() ? "scores constant" : " (scores constant)";
       inst.rows.push_back({source, segmenter.empty() ? std::string(kMissing) : segmenter,
                            std::to_string(s.frames), std::to_string(d.all.ground_truth),
@@ -623,6 +656,16 @@ void ReportWriter::segmentation() {
       "metrics\"). \"scores constant\": the back-end gives every instance the same confidence, so its "
       "curve has one point and mAP measures that point only. The paper's rows are YOLOv8n-seg on its own "
       "orchard images: read the rows side by side, not as a pass/fail.");
+  if (!seg.rows.empty()) {
+    doc.heading(3, "Segmenters");
+    doc.table(seg);
+    doc.note(
+        "Which model each variant ran: the back-end with the SHA-256 of every model file (as sha256sum "
+        "prints it; for an external segmenter its command and the `model_files` of the params). The "
+        "costmap saw the simulated latency, so the numbers do not depend on this machine; the wall time "
+        "is what the segmenter process took per frame here, the round trip included (docs/perception.md, "
+        "\"external\").");
+  }
   doc.heading(3, "Pixel level");
   doc.table(px);
   doc.note(

@@ -73,8 +73,22 @@ class RunLoop {
     perception::PerceptionStats stats = pipeline_.stats();
     stats.synced_sets = camera_.syncedSets();
     stats.skipped_by_rate = camera_.skippedByRate();
-    writeRunArtefacts(req_.out_dir, {rc_.nav2.yaml(), &log_, &sim_, &footprint_, &parts_.local,
-                                     &parts_.global, pipeline_.segmenter().name(), stats, &records});
+    RunArtefacts artefacts{rc_.nav2.yaml(),
+                           &log_,
+                           &sim_,
+                           &footprint_,
+                           &parts_.local,
+                           &parts_.global,
+                           pipeline_.segmenter().name(),
+                           parts_.segmenter_identity,
+                           std::nullopt,
+                           stats,
+                           &records};
+    if (const auto* external = dynamic_cast<const perception::ExternalSegmenter*>(&pipeline_.segmenter())) {
+      artefacts.external = RunArtefacts::ExternalTiming{external->childName(), external->replyForm(),
+                                                        external->params().latency, external->stats()};
+    }
+    writeRunArtefacts(req_.out_dir, artefacts);
     return records;
   }
 

@@ -63,9 +63,11 @@ void drawPath(msgs::Image& img, const std::vector<sim::Vec2>& path, double min_x
   }
 }
 
-std::string perceptionJson(const std::string& segmenter, const perception::PerceptionStats& st) {
+std::string perceptionJson(const RunArtefacts& a) {
+  const perception::PerceptionStats& st = a.perception;
   nlohmann::ordered_json pj;
-  pj["segmenter"] = segmenter;
+  pj["segmenter"] = a.segmenter;
+  pj["segmenter_identity"] = a.segmenter_identity;
   pj["synced_sets"] = st.synced_sets;
   pj["skipped_by_rate"] = st.skipped_by_rate;
   pj["segmented"] = st.segmented;
@@ -74,6 +76,18 @@ std::string perceptionJson(const std::string& segmenter, const perception::Perce
   pj["empty_masks"] = st.empty_masks;
   pj["traversable_points"] = st.traversable_points;
   pj["scans"] = st.scans;
+  if (a.external) {
+    const auto& x = a.external->stats;
+    pj["external"] = {
+        {"child_name", a.external->child_name},
+        {"reply_form", a.external->reply_form},
+        {"latency_s", a.external->latency},
+        {"frames", x.frames},
+        {"wall_mean_ms", x.mean_s() * 1e3},
+        {"wall_max_ms", x.max_s * 1e3},
+        {"convert_mean_ms", x.frames > 0 ? x.convert_s / static_cast<double>(x.frames) * 1e3 : 0.0},
+        {"startup_s", x.startup_s}};
+  }
   return pj.dump(2) + "\n";
 }
 
@@ -144,7 +158,7 @@ void writeRunArtefacts(const std::string& dir, const RunArtefacts& a) {
   writeFileAtomic(records::geometryPathOf(at(run_file::kTopDown)), records::geometryJson(g));
   writeCostmapImage(a.local->getCostmap(), a.local->getGlobalFrameID(), at(run_file::kLocalCostmap));
   writeCostmapImage(a.global->getCostmap(), a.global->getGlobalFrameID(), at(run_file::kGlobalCostmap));
-  writeFileAtomic(at(run_file::kPerception), perceptionJson(a.segmenter, a.perception));
+  writeFileAtomic(at(run_file::kPerception), perceptionJson(a));
   std::string lines;
   for (const auto& r : *a.records) lines += records::toJsonLine(r) + "\n";
   writeFileAtomic(at(run_file::kRecords), lines);  // last: marks the run as finished

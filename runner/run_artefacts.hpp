@@ -3,6 +3,7 @@
 // accumulates while it runs — events.jsonl, trajectory.csv, plan.csv — and the writers of the
 // files that need the simulator or the costmaps (top-down map, costmap PNGs, perception.json).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "navigation/nav_events.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
+#include "pipeline/perception/external_segmenter.hpp"
 #include "pipeline/perception/perception_pipeline.hpp"
 #include "planner/path.hpp"
 #include "records/results.hpp"
@@ -62,7 +64,16 @@ struct RunArtefacts {
   const std::vector<sim::Vec2>* footprint = nullptr;  //!< [m] robot frame, drawn at the final pose
   const costmap::CostmapStack* local = nullptr;
   const costmap::CostmapStack* global = nullptr;
-  std::string segmenter;                   //!< the segmenter's name
+  std::string segmenter;           //!< the segmenter's name
+  std::string segmenter_identity;  //!< perception::segmenterIdentity()
+  //! The external back-end's measured wall time per frame beside its simulated latency
+  //! (perception.json "external"; machine-dependent, like log.txt).
+  struct ExternalTiming {
+    std::string child_name, reply_form;  //!< what the child said in READY
+    double latency = 0.0;                //!< [s] the simulated delay the costmap saw
+    perception::ExternalSegmenterStats stats;
+  };
+  std::optional<ExternalTiming> external;
   perception::PerceptionStats perception;  //!< the pipeline's counters (sync: the camera feed's)
   const std::vector<records::GoalRecord>* records = nullptr;
 };

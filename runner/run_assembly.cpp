@@ -1,11 +1,14 @@
 #include "runner/run_assembly.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "common/random.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/static_layer.hpp"
+#include "pipeline/perception/external_segmenter.hpp"
 #include "planner/planner_factory.hpp"
 #include "sim/ground_truth.hpp"
 
@@ -30,13 +33,20 @@ RunParts assembleRun(const RunConfig& rc) {
                  costmap::CostmapStack::fromParams(params, kGlobalCostmap),
                  perception::PerceptionConfig::fromParams(params, rc.nav2.dir),
                  nullptr,
+                 "",
                  nullptr,
                  {}};
   parts.perception.camera_mount = rc.sim.sensors.camera.mount;
   parts.perception.laser_mount = rc.sim.sensors.lidar.mount;
   parts.perception.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
+  parts.perception.segmenter.external.seed = rc.seed;  // HELLO's seed: the run's own
   parts.perception.validate();
   parts.segmenter = perception::makeSegmenter(parts.perception.segmenter);
+  parts.segmenter_identity = perception::segmenterIdentity(parts.perception.segmenter);
+  if (auto* external = dynamic_cast<perception::ExternalSegmenter*>(parts.segmenter.get())) {
+    // The child's stderr goes to the run's log (log.txt in a suite), each line marked as its.
+    external->setStderrCallback([](const std::string& line) { spdlog::info("segmenter: {}", line); });
+  }
   parts.planner = makePlanner(params);
   parts.planner->setSeed(deriveSeed(rc.seed, "planner"));
   parts.navigator = navigation::NavigatorConfig::fromNav2Params(params);
@@ -44,10 +54,13 @@ RunParts assembleRun(const RunConfig& rc) {
   return parts;
 }
 
-void validateScenario(const Scenario& scenario) {
+std::vector<std::string> validateScenario(const Scenario& scenario) {
+  std::vector<std::string> identities;
   for (const auto& variant : scenario.variants()) {
-    assembleRun(buildRunConfig(scenario, scenario.seeds().front(), variant));
+    identities.push_back(
+        assembleRun(buildRunConfig(scenario, scenario.seeds().front(), variant)).segmenter_identity);
   }
+  return identities;
 }
 
 costmap::OccupancyGrid solidGrid(const sim::GroundTruth& truth, double resolution,

@@ -28,6 +28,8 @@ struct RunParts {
   //! simulator's; the oracle seeded from the run's seed.
   perception::PerceptionConfig perception;
   std::unique_ptr<perception::Segmenter> segmenter;
+  //! perception::segmenterIdentity(): the back-end with its model files' SHA-256.
+  std::string segmenter_identity;
   std::unique_ptr<planner::GlobalPlanner> planner;  //!< planner_server's first plugin, seeded
   navigation::NavigatorConfig navigator;            //!< max_navigation_time = limits.goal_timeout
 };
@@ -37,8 +39,9 @@ struct RunParts {
 RunParts assembleRun(const RunConfig& rc);
 
 //! buildRunConfig() and assembleRun() for every variant (first seed), so a suite stops on bad
-//! input before any run starts.
-void validateScenario(const Scenario& scenario);
+//! input before any run starts. Returns each variant's segmenter identity, in variant order
+//! (the suite identity holds them: results of another model are not resumed or merged).
+std::vector<std::string> validateScenario(const Scenario& scenario);
 
 //! An occupancy grid [map frame] of the SOLID objects whose kind is in `kinds` (all when empty),
 //! covering the world's bounds at `resolution` [m/cell].

@@ -62,8 +62,16 @@ ordered_json manifestOf(const std::vector<Scenario>& suite, const std::vector<Ru
   for (const auto& s : suite) {
     ordered_json v = ordered_json::array();
     for (const auto& var : s.variants()) v.push_back(var.name);
-    scen.push_back(
-        {{"name", s.name()}, {"path", s.path()}, {"hash", s.hash()}, {"seeds", s.seeds()}, {"variants", v}});
+    ordered_json segmenters = ordered_json::array();
+    const auto it = o.segmenters.find(s.name());
+    for (std::size_t k = 0; k < s.variants().size(); ++k)
+      segmenters.push_back(it != o.segmenters.end() && k < it->second.size() ? it->second[k] : "oracle");
+    scen.push_back({{"name", s.name()},
+                    {"path", s.path()},
+                    {"hash", s.hash()},
+                    {"seeds", s.seeds()},
+                    {"variants", v},
+                    {"segmenters", segmenters}});
   }
   m["scenarios"] = scen;
   return m;
@@ -72,8 +80,19 @@ ordered_json manifestOf(const std::vector<Scenario>& suite, const std::vector<Ru
 //! The identity of a suite in a manifest: what must agree for results to be combined.
 std::string suiteIdentity(const ordered_json& m) {
   ordered_json id = ordered_json::array();
-  for (const auto& s : m.at("scenarios"))
-    id.push_back({s.at("name"), s.at("hash"), s.at("seeds"), s.at("variants")});
+  for (const auto& s : m.at("scenarios")) {
+    ordered_json entry = {s.at("name"), s.at("hash"), s.at("seeds"), s.at("variants")};
+    // The segmenters count when one has files or a command to tell apart (not only the oracle),
+    // so manifests written before they were recorded still match suites of the oracle.
+    const ordered_json segmenters = s.value("segmenters", ordered_json::array());
+    for (const auto& seg : segmenters) {
+      if (seg != "oracle") {
+        entry.push_back(segmenters);
+        break;
+      }
+    }
+    id.push_back(entry);
+  }
   return id.dump();
 }
 
@@ -143,9 +162,11 @@ std::set<std::string> finishedRuns(const SuiteOptions& o, const ordered_json& ma
   }
   const ordered_json old = readManifest(o.out_dir);
   if (suiteIdentity(old) != suiteIdentity(manifest) || old.value("shard", "0/1") != o.shard.str()) {
-    throw UserError(o.out_dir +
-                    "/suite.json: these results belong to a different suite or shard (scenario files, "
-                    "seeds, variants or --shard changed); resume needs the same suite, or use another --out");
+    throw UserError(
+        o.out_dir +
+        "/suite.json: these results belong to a different suite or shard (scenario files, "
+        "seeds, variants, segmenter model files or --shard changed); resume needs the same suite, or use "
+        "another --out");
   }
   if (!fs::exists(jsonl)) return finished;
   dropPartialTail(jsonl);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ struct SuiteOptions {
   std::string command_line;  //!< recorded in suite.json
   std::string self_exe;      //!< the orchard-bench binary that runs one run per child process
   bool quiet = false;        //!< no progress output
+  //! Per scenario name, each variant's segmenter identity (validateScenario()); part of the
+  //! suite identity, so results made with another model or segmenter command are not resumed
+  //! or merged into these. Missing names: "oracle".
+  std::map<std::string, std::vector<std::string>> segmenters;
 };
 
 struct SuiteOutcome {

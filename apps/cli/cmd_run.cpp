@@ -45,8 +45,8 @@ void addRunCommand(CommandRegistry& registry) {
         }
         // Every variant of the seed, as a one-scenario suite (same layout as `suite`).
         scenario.setSeeds({seed});
-        runner::validateScenario(scenario);
         runner::SuiteOptions opts;
+        opts.segmenters[scenario.name()] = runner::validateScenario(scenario);
         opts.out_dir = o->out;
         opts.suite_name = o->scenario;
         opts.command_line = commandLine(registry.app());

@@ -67,7 +67,7 @@ void addSuiteCommand(CommandRegistry& registry) {
                          for (auto& s : suite) s.setSeedCount(o->seeds);
                        }
                        // Every scenario's every section, before the first run writes anything.
-                       for (const auto& s : suite) runner::validateScenario(s);
+                       for (const auto& s : suite) opts.segmenters[s.name()] = runner::validateScenario(s);
                        const auto runs = runner::enumerateRuns(suite, opts.shard);
                        const auto res = runner::runSuite(suite, runs, opts);
                        std::printf("%d runs in %s: %d done earlier, %d ran now (%d errors)%s\n", res.total,

@@ -54,7 +54,16 @@ void ExternalParams::validate() const {
 
 ExternalParams ExternalParams::fromYaml(const YamlParams& p, const std::string& base_dir, bool check_files) {
   ExternalParams e;
-  e.working_dir = base_dir;
+  // Relative paths mean what they mean in the file that wrote them: the params file (base_dir),
+  // or a scenario whose `pipeline:` section overrides the key.
+  const auto dirOf = [&](const std::string& key) {
+    if (!p.has(key)) return base_dir;
+    const std::string file = p.fileOf(p.keyPath(key));
+    return file.empty() || file == p.file() ? base_dir : std::filesystem::path(file).parent_path().string();
+  };
+  const std::string command_dir = dirOf("command");
+  const std::string model_dir = dirOf("model_files");
+  e.working_dir = command_dir;
   e.command = p.getList<std::string>("command", {});
   e.model_files = p.getList<std::string>("model_files", {});
   e.timeout = p.getInRange("timeout", e.timeout, 1e-3, 3600.0);
@@ -72,13 +81,13 @@ ExternalParams ExternalParams::fromYaml(const YamlParams& p, const std::string& 
       p.fail("command",
              "'" + e.command[0] + "' on PATH (a file beside the params file is ./" + e.command[0] + ")");
   } else {
-    const std::string exe = resolveAgainst(e.command[0], base_dir);
+    const std::string exe = resolveAgainst(e.command[0], command_dir);
     if (!isRegularFile(exe) || ::access(exe.c_str(), X_OK) != 0)
       p.fail("command", "an executable file at " + exe);
     e.command[0] = std::filesystem::absolute(exe).lexically_normal().string();
   }
   for (auto& f : e.model_files) {
-    const std::string path = resolveAgainst(f, base_dir);
+    const std::string path = resolveAgainst(f, model_dir);
     if (!isRegularFile(path)) p.fail("model_files", "a regular file at " + path);
     f = path;
   }

@@ -39,8 +39,9 @@ struct ExternalParams {
   //! Files the model is made of (weights, configs), resolved like command[0]; their SHA-256
   //! goes into identity(). Not passed to the child: name them in `command` too.
   std::vector<std::string> model_files;
-  //! The child's working directory: the params file's folder, so the command's relative
-  //! arguments ("my_seg.py", "best.pt") mean what they mean beside the params file. "" = ours.
+  //! The child's working directory: the folder of the file that set `command` (the params file,
+  //! or a scenario overriding it in `pipeline:`), so the command's relative arguments
+  //! ("my_seg.py", "best.pt") mean what they mean beside that file. "" = ours.
   std::string working_dir;
   //! Per frame: FRAME written and its RESULT read within this [s]; > 0.
   double timeout = 5.0;
@@ -58,7 +59,8 @@ struct ExternalParams {
 
   //! UserError naming the field for an empty command or a value out of range (no file checks).
   void validate() const;
-  //! Reads the keys above from `p` (`working_dir` is `base_dir`). Types and ranges are always
+  //! Reads the keys above from `p`. Relative paths resolve against the folder of the file that
+  //! set the key (p.fileOf(); `base_dir` for keys of `p`'s own file). Types and ranges are always
   //! checked; with `check_files` also that command[0] is an executable file (or on PATH) and
   //! every model file a regular file: `FILE:LINE: KEY: expected ...`.
   static ExternalParams fromYaml(const YamlParams& p, const std::string& base_dir, bool check_files);

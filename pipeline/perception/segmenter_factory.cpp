@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "common/sha256.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 
 namespace ob::perception {
@@ -28,6 +29,13 @@ SegmenterConfig SegmenterConfig::fromParams(const YamlParams& p, const std::stri
   if ((c.backend == "forest" || c.backend == "yolov8-onnx") && c.model.empty())
     p.fail("model", "a model file for the '" + c.backend + "' segmenter");
   return c;
+}
+
+std::string segmenterIdentity(const SegmenterConfig& config) {
+  if (config.backend == "external") return externalSegmenterIdentity(config.external);
+  if (config.model.empty() || config.backend == "oracle") return config.backend;
+  return config.backend + ": " + std::filesystem::path(config.model).filename().string() +
+         " sha256:" + sha256OfFile(config.model);
 }
 
 std::unique_ptr<Segmenter> makeSegmenter(const SegmenterConfig& config) {

@@ -33,6 +33,11 @@ struct SegmenterConfig {
 //! "oracle", "forest", "yolov8-onnx", "external".
 const std::vector<std::string>& segmenterBackends();
 
+//! One line that says which segmenter this is, for the suite identity (resume, merge) and the
+//! report: "oracle"; "forest: forest.yml sha256:HEX" and likewise for yolov8-onnx (the model's
+//! file name and SHA-256); externalSegmenterIdentity() for "external". Reads the model files.
+std::string segmenterIdentity(const SegmenterConfig& config);
+
 //! Builds the back-end `config.backend`. UserError for an unknown name (listing the known ones),
 //! a back-end that needs a model but has none, or a model file it cannot use.
 std::unique_ptr<Segmenter> makeSegmenter(const SegmenterConfig& config);

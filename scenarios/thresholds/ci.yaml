@@ -34,3 +34,10 @@ checks:
   # No wall-clock bound here: CI never gates on timing (a shared 2-core box is noisy). `rtf` is a
   # metric like any other for a machine of your own, e.g. `- {metric: rtf, min: 30}`; the
   # project's measured figures are in results/BENCHMARKS.md.
+
+  # The user's own segmenter as a process (the NumPy reference client): with the layer on it
+  # crosses the grass as the oracle does.
+  - metric: aborted_rate
+    scenario: ci_external_open_grass
+    layer: on
+    max: 0.10

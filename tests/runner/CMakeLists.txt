@@ -46,6 +46,7 @@ if(OB_BUILD_TESTS)
     LIBS ob_runner nlohmann_json::nlohmann_json
     LABELS integration
     TIMEOUT 600)
-  target_compile_definitions(runner_engine_test PRIVATE OB_CLI="$<TARGET_FILE:orchard-bench>")
-  add_dependencies(runner_engine_test orchard-bench)
+  target_compile_definitions(runner_engine_test PRIVATE OB_CLI="$<TARGET_FILE:orchard-bench>"
+                             OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>")
+  add_dependencies(runner_engine_test orchard-bench segmenter_peer)
 endif()

@@ -252,8 +252,13 @@ TEST(EngineCli, BadScenarioFilesGiveOneLineExitTwoAndWriteNothing) {
        "bad/planner_plugin.yaml:2: planner_server.ros__parameters.GridBased.plugin: expected "},
       {"segmenter.yaml",
        "bad/segmenter.yaml:2: perception.ros__parameters.segmenter: expected one of: oracle, forest, "
-       "yolov8-onnx, "
-       "got \"yolov9\""},
+       "yolov8-onnx, external, got \"yolov9\""},
+      {"external_command.yaml",
+       "bad/external_command.yaml:6: perception.ros__parameters.external.command: expected an executable "
+       "file at "},
+      {"external_model.yaml",
+       "bad/external_model.yaml:7: perception.ros__parameters.external.model_files: expected a regular file "
+       "at "},
       {"no_layer.yaml", "bad/no_layer.yaml:3: no orchard_bench::TraversabilityLayer in the plugins of "},
       {"traverse_one_row.yaml",
        "bad/traverse_one_row.yaml:5: goals.traverse_rows: traverse_rows needs world.rows.count >= 2"},
@@ -271,6 +276,111 @@ TEST(EngineCli, BadScenarioFilesGiveOneLineExitTwoAndWriteNothing) {
       EXPECT_FALSE(fs::exists(out)) << c.file << ": something was written";
     }
   }
+}
+
+// --- The user's own segmenter as a process (segmenter: external) -------------------------------
+
+//! A scenario file in `dir` on the tiny crossing whose segmenter is `command` (YAML flow list).
+std::string externalScenario(const fs::path& dir, const std::string& name, const std::string& command,
+                             const std::string& extra = "") {
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << "include: " << fs::absolute(kDir + "tiny_grass.yaml").string() << "\n"
+                      << "name: " << name << "\n"
+                      << "pipeline:\n  segmenter: external\n  external:\n    command: " << command << "\n"
+                      << extra;
+  return file.string();
+}
+
+bool debianPythonHasNumpy() { return test::runCommand("/usr/bin/python3 -c 'import numpy'").exit_code == 0; }
+
+const std::string kNumpyClient =
+    "[/usr/bin/python3, " + fs::absolute("tools/segmenters/numpy_segmenter.py").string() + "]";
+
+TEST(EngineCli, TheNumpySegmenterProcessGivesTheSameNumbersWhateverJobs) {
+  if (!debianPythonHasNumpy()) GTEST_SKIP() << "/usr/bin/python3 without NumPy (Debian: python3-numpy)";
+  const fs::path suite = freshDir("ext_suite");
+  externalScenario(suite, "tiny_numpy", kNumpyClient,
+                   "    send_depth: true\n    latency: 0.0329\n    model_files: [" +
+                       fs::absolute("tools/segmenters/numpy_segmenter.py").string() + "]\nseeds: [1, 2]\n");
+  const fs::path a = freshDir("ext_jobs1"), b = freshDir("ext_jobs2");
+  const auto r1 = test::runCommand(std::string(OB_CLI) + " suite " + suite.string() + " --out " + a.string() +
+                                   " --jobs 1 -q");
+  ASSERT_EQ(r1.exit_code, 0) << r1.out << r1.err;
+  const auto r2 = test::runCommand(std::string(OB_CLI) + " suite " + suite.string() + " --out " + b.string() +
+                                   " --jobs 2 -q");
+  ASSERT_EQ(r2.exit_code, 0) << r2.out << r2.err;
+  const auto ra = deterministicRecords(a);
+  EXPECT_EQ(ra.size(), 4U);  // 2 seeds x the layer on / off
+  EXPECT_EQ(ra, deterministicRecords(b));
+  // The run says which segmenter it was (its files' SHA-256) and what it cost per frame.
+  const auto pj =
+      nlohmann::json::parse(test::slurp((a / "runs/tiny_numpy/seed_1/layer_on/perception.json").string()));
+  EXPECT_EQ(pj.at("segmenter"), "external");
+  EXPECT_NE(pj.at("segmenter_identity").get<std::string>().find("numpy_segmenter.py sha256:"),
+            std::string::npos);
+  EXPECT_GT(pj.at("segmented").get<int>(), 0);
+  EXPECT_EQ(pj.at("external").at("frames"), pj.at("segmented"));
+  EXPECT_DOUBLE_EQ(pj.at("external").at("latency_s").get<double>(), 0.0329);
+  EXPECT_EQ(pj.at("external").at("child_name"), "numpy-colour-depth");
+}
+
+TEST(EngineCli, ResumeRefusesResultsOfAnotherModelFile) {
+  const fs::path suite = freshDir("ext_model_suite"), out = freshDir("ext_model_out");
+  const fs::path model = suite / "weights.bin";
+  fs::create_directories(suite);
+  std::ofstream(model) << "weights v1";
+  externalScenario(suite, "tiny_peer", "[" + std::string(OB_SEGMENTER_PEER) + ", --mode, ok-instances]",
+                   "    model_files: [weights.bin]\nvariants:\n  - {name: layer_on, layer: on}\n");
+  const std::string cmd =
+      std::string(OB_CLI) + " suite " + suite.string() + " --jobs 1 -q --out " + out.string();
+  const auto first = test::runCommand(cmd);
+  ASSERT_EQ(first.exit_code, 0) << first.out << first.err;
+  const auto manifest = nlohmann::json::parse(test::slurp((out / "suite.json").string()));
+  EXPECT_NE(
+      manifest.at("scenarios").at(0).at("segmenters").at(0).get<std::string>().find("weights.bin sha256:"),
+      std::string::npos)
+      << manifest.dump();
+  // The same files: --resume has nothing to do. Another model file: refused, nothing run.
+  EXPECT_EQ(test::runCommand(cmd + " --resume").exit_code, 0);
+  std::ofstream(model) << "weights v2";
+  const auto refused = test::runCommand(cmd + " --resume");
+  EXPECT_EQ(refused.exit_code, 2) << refused.out << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_NE(refused.err.find("segmenter model files"), std::string::npos) << refused.err;
+}
+
+TEST(EngineCli, AFailingSegmenterProcessIsAnErrorRecordAndTheSuiteGoesOn) {
+  const fs::path suite = freshDir("ext_fail_suite"), out = freshDir("ext_fail_out");
+  externalScenario(suite, "tiny_dies",
+                   "[" + std::string(OB_SEGMENTER_PEER) + ", --mode, exit-after, --frames, 2]",
+                   "variants:\n  - {name: layer_on, layer: on}\n");
+  externalScenario(suite, "tiny_fine", "[" + std::string(OB_SEGMENTER_PEER) + ", --mode, ok-instances]",
+                   "variants:\n  - {name: layer_on, layer: on}\n");
+  const auto r = test::runCommand(std::string(OB_CLI) + " suite " + suite.string() + " --jobs 2 -q --out " +
+                                  out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;  // ran, with an error record
+  const auto recs = records::readRunsJsonl((out / "runs.jsonl").string());
+  ASSERT_EQ(recs.size(), 2U);
+  for (const auto& rec : recs) {
+    if (rec.scenario == "tiny_fine") {
+      EXPECT_NE(rec.outcome, records::Outcome::kError) << rec.error;
+      continue;
+    }
+    EXPECT_EQ(rec.outcome, records::Outcome::kError);
+    // The segmenter, what happened, and its last stderr line, in one line.
+    EXPECT_NE(rec.error.find("external segmenter '" + std::string(OB_SEGMENTER_PEER) + " --mode exit-after"),
+              std::string::npos)
+        << rec.error;
+    EXPECT_NE(rec.error.find("while the harness waited for RESULT of frame 2"), std::string::npos)
+        << rec.error;
+    EXPECT_NE(rec.error.find("segmenter_peer: giving up after 2 frames"), std::string::npos) << rec.error;
+  }
+  // The run's own exit code says "the run failed", not "internal error".
+  const auto one = test::runCommand(std::string(OB_CLI) + " run " + (suite / "tiny_dies.yaml").string() +
+                                    " --variant layer_on --out " + freshDir("ext_fail_run").string());
+  EXPECT_EQ(one.exit_code, 4) << one.err;
+  EXPECT_EQ(one.err.find("internal error"), std::string::npos) << one.err;
 }
 
 }  // namespace

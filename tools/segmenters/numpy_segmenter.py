@@ -18,9 +18,15 @@ It replies a class image. It need not be good: it is the test client and a templ
 """
 
 import argparse
+import os
 import sys
 
-import numpy as np
+# One BLAS thread, set before NumPy loads: the plane fit's SVD then sums in one order whatever the
+# machine's core count, so the masks (and the harness's numbers) are the same with any --jobs.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import numpy as np  # noqa: E402
 
 import ob_segmenter as obs
 
