@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/pipeline/perception/label_art.hpp"
+
 namespace ob::perception {
 namespace {
 
@@ -15,16 +17,7 @@ using msgs::SegClass;
 
 //! An instance whose mask is the '#' of `rows`, placed with its top-left pixel at (x, y).
 Instance art(SegClass cls, float confidence, int x, int y, const std::vector<std::string>& rows) {
-  Instance inst;
-  inst.seg_class = cls;
-  inst.confidence = confidence;
-  inst.mask_roi = {x, y, static_cast<int>(rows[0].size()), static_cast<int>(rows.size())};
-  inst.mask = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
-                                static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
-  for (std::size_t v = 0; v < rows.size(); ++v)
-    for (std::size_t u = 0; u < rows[v].size(); ++u)
-      inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] = rows[v][u] == '#' ? 255 : 0;
-  return inst;
+  return test::instanceArt(cls, confidence, x, y, rows);
 }
 
 //! A one-row instance covering columns [x0, x1) of row 0.

@@ -4,6 +4,7 @@
 //   label art:  '.' ground  's' sky  'g' grass  'w' weeds  'b' bush  't' trunk  'c' canopy
 //               'r' rock  'o' obstacle (msgs::Label)
 //   class art:  'g' traversable  't' obstacle  '.' background (msgs::SegClass)
+//   mask art:   '#' inside an instance's mask, anything else outside
 
 #include <cstdint>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "msgs/image.hpp"
 #include "msgs/labels.hpp"
+#include "pipeline/perception/segmentation.hpp"
 
 namespace ob::test {
 
@@ -71,6 +73,21 @@ inline std::string joinRows(const std::vector<std::string>& rows) {
   std::string s;
   for (const auto& r : rows) s += r + "\n";
   return s;
+}
+
+//! An instance of `cls` whose mask is the '#' of `rows`, its top-left pixel at (x, y).
+inline perception::Instance instanceArt(msgs::SegClass cls, float confidence, int x, int y,
+                                        const std::vector<std::string>& rows) {
+  perception::Instance inst;
+  inst.seg_class = cls;
+  inst.confidence = confidence;
+  inst.mask_roi = {x, y, static_cast<int>(rows[0].size()), static_cast<int>(rows.size())};
+  inst.mask = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
+                                static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
+  for (std::size_t v = 0; v < rows.size(); ++v)
+    for (std::size_t u = 0; u < rows[v].size(); ++u)
+      inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] = rows[v][u] == '#' ? 255 : 0;
+  return inst;
 }
 
 }  // namespace ob::test

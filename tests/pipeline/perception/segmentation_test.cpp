@@ -18,16 +18,7 @@ using msgs::SegClass;
 
 //! A full-image instance of `cls` from ASCII art ('#' inside).
 Instance instanceFromArt(SegClass cls, const std::vector<std::string>& rows) {
-  Instance inst;
-  inst.seg_class = cls;
-  inst.confidence = 0.9F;
-  inst.mask_roi = {0, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size())};
-  inst.mask = msgs::Image::make(static_cast<std::uint32_t>(rows[0].size()),
-                                static_cast<std::uint32_t>(rows.size()), msgs::encodings::k8UC1);
-  for (std::size_t v = 0; v < rows.size(); ++v)
-    for (std::size_t u = 0; u < rows[v].size(); ++u)
-      inst.mask.row<std::uint8_t>(static_cast<std::uint32_t>(v))[u] = rows[v][u] == '#' ? 255 : 0;
-  return inst;
+  return test::instanceArt(cls, 0.9F, 0, 0, rows);
 }
 
 std::string maskArt(const msgs::Image& m) {
