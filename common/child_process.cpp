@@ -1,6 +1,9 @@
 #include "common/child_process.hpp"
 
 #include <fcntl.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -94,6 +97,22 @@ ChildProcess::ChildProcess(ChildProcessOptions options) : options_(std::move(opt
     closeAll();
     throw ChildProcessError(errnoText("pipe", e));
   }
+  // A harness started with 0, 1 or 2 closed gets pipe ends with those numbers; the child's dup2
+  // onto them would then clobber one end or keep CLOEXEC on it. Move every end above 2 first.
+  for (int* p : {in, out, err, status}) {
+    for (int i = 0; i < 2; ++i) {
+      if (p[i] > 2) continue;
+      const int moved = ::fcntl(p[i], F_DUPFD_CLOEXEC, 3);
+      if (moved < 0) {
+        const int e = errno;
+        closeAll();
+        throw ChildProcessError(errnoText("fcntl", e));
+      }
+      ::close(p[i]);
+      p[i] = moved;
+    }
+  }
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int e = errno;
@@ -108,14 +127,24 @@ ChildProcess::ChildProcess(ChildProcessOptions options) : options_(std::move(opt
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
     ::signal(SIGPIPE, SIG_DFL);
+#ifdef __linux__
+    // Its own group keeps a terminal's Ctrl-C away from it, so it must not outlive us either:
+    // SIGTERM when the harness dies without its destructor running (SIGKILL, a suite stopping
+    // its runs). The parent may already be gone by now.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
+#endif
     int e = 0;
+    char stage = 'x';
     if (::dup2(in[0], 0) < 0 || ::dup2(out[1], 1) < 0 || ::dup2(err[1], 2) < 0) e = errno;
-    if (e == 0 && cwd != nullptr && ::chdir(cwd) != 0) e = errno;
+    if (e == 0 && cwd != nullptr && ::chdir(cwd) != 0) {
+      e = errno;
+      stage = 'c';
+    }
     if (e == 0) {
       ::execv(exe.c_str(), argv.data());
       e = errno;
     }
-    const char stage = cwd != nullptr && e != 0 && ::access(cwd, X_OK) != 0 ? 'c' : 'x';
     char msg[1 + sizeof(int)];
     msg[0] = stage;
     std::memcpy(msg + 1, &e, sizeof(int));

@@ -87,12 +87,18 @@ DetectionCounts instancesFromJson(const ordered_json& j, const std::string& wher
     ClassDetections cd;
     cd.ground_truth = c.at("ground_truth").get<std::uint64_t>();
     for (const auto& b : c.at("bins")) {
+      const std::string expected =
+          ": malformed run record: segmentation.instances: expected bins as [bin, tp, fp] ";
+      if (!b.is_array() || b.size() != 3) throw UserError(where + expected + "(3 numbers), got " + b.dump());
       const int bin = b.at(0).get<int>();
       if (bin < 0 || bin > kScoreBins)
-        throw UserError(where +
-                        ": malformed run record: segmentation.instances: expected a confidence bin in 0.." +
-                        std::to_string(kScoreBins) + ", got " + std::to_string(bin));
-      cd.bins[bin] = {b.at(1).get<std::uint64_t>(), b.at(2).get<std::uint64_t>()};
+        throw UserError(where + expected + "with a confidence bin in 0.." + std::to_string(kScoreBins) +
+                        ", got " + std::to_string(bin));
+      const std::uint64_t tp = b.at(1).get<std::uint64_t>(), fp = b.at(2).get<std::uint64_t>();
+      if (tp + fp == 0) throw UserError(where + expected + "with at least one prediction, got " + b.dump());
+      if (cd.bins.count(bin) != 0)
+        throw UserError(where + expected + "each bin once, got bin " + std::to_string(bin) + " twice");
+      cd.bins[bin] = {tp, fp};
     }
     counts.classes.push_back(std::move(cd));
   }

@@ -36,9 +36,10 @@ namespace ob::runner {
 
 struct DatasetOptions {
   int frames = 100;
-  double val_fraction = 0.2;   // share of frames in val/
-  double test_fraction = 0.0;  // share of frames in test/
-  int min_area = 20;           // [px] smaller instances get no polygon (their pixels stay in masks/)
+  double val_fraction = 0.2;                        // share of frames in val/
+  double test_fraction = 0.0;                       // share of frames in test/
+  int min_area = perception::kAnnotationMinAreaPx;  // [px] smaller instances get no polygon (their pixels
+                                                    // stay in masks/)
   //! [px] polygon simplification tolerance (Douglas–Peucker). 1 px lost up to 12 % of the IoU
   //! of a small vegetation patch against masks/; 0.5 keeps every rendered frame >= 0.97.
   double epsilon = 0.5;

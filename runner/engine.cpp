@@ -85,8 +85,9 @@ class RunLoop {
                            stats,
                            &records};
     if (const auto* external = dynamic_cast<const perception::ExternalSegmenter*>(&pipeline_.segmenter())) {
-      artefacts.external = RunArtefacts::ExternalTiming{external->childName(), external->replyForm(),
-                                                        external->params().latency, external->stats()};
+      artefacts.external =
+          RunArtefacts::ExternalTiming{external->childName(), external->replyForm(), external->childClasses(),
+                                       external->params().latency, external->stats()};
     }
     writeRunArtefacts(req_.out_dir, artefacts);
     return records;

@@ -69,8 +69,8 @@ struct RunArtefacts {
   //! The external back-end's measured wall time per frame beside its simulated latency
   //! (perception.json "external"; machine-dependent, like log.txt).
   struct ExternalTiming {
-    std::string child_name, reply_form;  //!< what the child said in READY
-    double latency = 0.0;                //!< [s] the simulated delay the costmap saw
+    std::string child_name, reply_form, classes;  //!< what the child said in READY
+    double latency = 0.0;                         //!< [s] the simulated delay the costmap saw
     perception::ExternalSegmenterStats stats;
   };
   std::optional<ExternalTiming> external;

@@ -69,7 +69,8 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   perception::ConfusionMatrix m;
   m.addFrameClasses(frame->segmentation.classes, truth.classes);
   total_ += m;
-  perception::addInstanceFrame(instances_, perception::scoredInstances(frame->segmentation), truth.instances);
+  perception::addInstanceFrame(instances_, frame->segmentation.instances, truth.instances,
+                               perception::kInstanceMatchIou, perception::kAnnotationMinAreaPx);
   ++frames_;
 }
 

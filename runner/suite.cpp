@@ -434,7 +434,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
     } else if (suiteIdentity(m) != identity || shard.count != count) {
       throw UserError("merge: " + dir + " and " + first +
                       " are shards of different suites (scenarios, seeds, "
-                      "variants or shard count differ)");
+                      "variants, segmenter model files or shard count differ)");
     }
     if (!by_index.emplace(shard.index, dir).second) {
       throw UserError("merge: " + dir + " and " + by_index[shard.index] + " are both shard " + shard.str());

@@ -134,7 +134,11 @@ int runSegment(const SegmentOptions& o) {
   if (!o.params.empty()) {
     const YamlParams root = YamlParams::loadFile(o.params);
     config = SegmenterConfig::fromParams(root.child("perception").child("ros__parameters"),
-                                         fs::path(o.params).parent_path().string());
+                                         fs::path(o.params).parent_path().string(), o.backend);
+  } else if (o.backend == "external") {
+    throw UserError(
+        "segment: --backend external: expected --params FILE whose perception.ros__parameters.external "
+        "names the command (docs/perception.md)");
   }
   config.backend = o.backend;
   if (!o.model.empty()) config.model = o.model;
@@ -212,9 +216,9 @@ int runSegment(const SegmentOptions& o) {
           dataset && fs::exists(polygons) ? polygonInstances(readFile(polygons.string()), polygons.string(),
                                                              rgb.width, rgb.height, dataset->classes)
                                           : annotateFrame(*label_ids, nullptr).instances;
-      const std::vector<Instance> predicted = scoredInstances(seg);
+      const std::vector<Instance>& predicted = seg.instances;
       DetectionCounts frame_counts;
-      addInstanceFrame(frame_counts, predicted, truth);
+      addInstanceFrame(frame_counts, predicted, truth, kInstanceMatchIou, kAnnotationMinAreaPx);
       instances += frame_counts;
       std::uint64_t matched = 0;
       for (const auto& c : frame_counts.classes)

@@ -8,6 +8,7 @@
 #include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 #include "pipeline/perception/instance_metrics.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
@@ -69,8 +70,9 @@ int runTrain(const TrainOptions& o) {
     input.depth = params.use_depth ? &frame.depth : nullptr;
     const Segmentation seg = segmenter.segment(input);
     cm.addFrameClasses(seg.classes, frame.classes);
-    addInstanceFrame(instances, scoredInstances(seg),
-                     loadDatasetInstances(info, val_split, stems[k], frame.rgb.width, frame.rgb.height));
+    addInstanceFrame(instances, seg.instances,
+                     loadDatasetInstances(info, val_split, stems[k], frame.rgb.width, frame.rgb.height),
+                     kInstanceMatchIou, kAnnotationMinAreaPx);
   }
   std::cout << "held-out (" << val_split << "):\n"
             << instanceMetricsTable(instances) << metricsTable(cm) << "model: " << o.out << "\n";

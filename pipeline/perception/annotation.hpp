@@ -14,6 +14,9 @@ namespace ob::perception {
 //! [px] radius of the disk that closes the traversable class (regionSegClasses): the paper's
 //! annotators drew regions, not grass blades.
 inline constexpr int kAnnotationClosingPx = 4;
+//! The smallest instance an annotator draws [px]: the dataset writes no smaller polygon, and the
+//! instance metrics leave smaller truth out (and do not charge smaller unmatched predictions).
+inline constexpr int kAnnotationMinAreaPx = 20;
 
 //! What an annotator would label in one frame (docs/perception.md "Ground truth").
 struct Annotation {

@@ -190,8 +190,14 @@ std::uint16_t ExternalSegmenter::receive(const std::string& what, Clock::time_po
   if (header.length > limit)
     fail("sent a malformed message instead of " + what + ": " + protocol::messageTypeName(header.type) +
          " of " + std::to_string(header.length) + " bytes, expected at most " + std::to_string(limit));
-  payload_.resize(header.length);
-  if (header.length > 0) onStatus(child_->readExact(payload_.data(), payload_.size(), deadline));
+  // Grown as the bytes arrive: a child that announces 256 MiB and stalls costs what it sent.
+  payload_.clear();
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  while (payload_.size() < header.length) {
+    const std::size_t at = payload_.size();
+    payload_.resize(at + std::min<std::size_t>(kChunk, header.length - at));
+    onStatus(child_->readExact(payload_.data() + at, payload_.size() - at, deadline));
+  }
   if (header.type == static_cast<std::uint16_t>(MessageType::kError)) {
     std::string message(payload_.begin(), payload_.end());
     for (char& c : message)
@@ -234,6 +240,8 @@ void ExternalSegmenter::start(std::uint32_t width, std::uint32_t height) {
     const protocol::Ready ready = protocol::decodeReady(std::string(payload_.begin(), payload_.end()));
     child_name_ = ready.name;
     reply_form_ = ready.reply;
+    for (const auto& [model_class, harness_class] : ready.classes)
+      child_classes_ += (child_classes_.empty() ? "" : ", ") + model_class + "=" + harness_class;
   } catch (const protocol::ProtocolError& e) {
     fail(std::string("sent a malformed READY: ") + e.what());
   }

@@ -112,6 +112,9 @@ class ExternalSegmenter : public Segmenter {
   //! What the child said in READY (empty before the first frame).
   const std::string& childName() const { return child_name_; }
   const std::string& replyForm() const { return reply_form_; }
+  //! The model's classes as READY mapped them ("grass=traversable, trunk=obstacle"), "" if it
+  //! named none.
+  const std::string& childClasses() const { return child_classes_; }
   //! Where the child's stderr lines go (the runner's log); call before the first frame. Lines
   //! are delivered on the thread that calls segment() (or the destructor, for the last ones),
   //! so the callback must outlive the segmenter.
@@ -142,7 +145,7 @@ class ExternalSegmenter : public Segmenter {
   std::optional<SegmenterProcessError> failure_;
   std::uint32_t width_ = 0, height_ = 0;
   std::uint64_t next_seq_ = 0;
-  std::string child_name_, reply_form_;
+  std::string child_name_, reply_form_, child_classes_;
   std::vector<std::uint8_t> frame_, payload_;
   ExternalSegmenterStats stats_;
 };

@@ -83,21 +83,21 @@ std::vector<int> matchInstances(const std::vector<Instance>& predicted, const st
 }
 
 void addInstanceFrame(DetectionCounts& counts, const std::vector<Instance>& predicted,
-                      const std::vector<Instance>& truth, double iou_threshold) {
+                      const std::vector<Instance>& truth, double iou_threshold, std::uint64_t min_area) {
   counts.at(static_cast<std::size_t>(msgs::SegClass::kObstacle));
   counts.at(static_cast<std::size_t>(msgs::SegClass::kTraversable));
-  for (const Instance& g : truth)
-    if (scoredClass(g.seg_class)) ++counts.at(static_cast<std::size_t>(g.seg_class)).ground_truth;
-  const std::vector<int> match = matchInstances(predicted, truth, iou_threshold);
+  std::vector<Instance> kept;
+  for (const Instance& g : truth) {
+    if (!scoredClass(g.seg_class) || maskArea(g) < min_area) continue;
+    ++counts.at(static_cast<std::size_t>(g.seg_class)).ground_truth;
+    kept.push_back(g);
+  }
+  const std::vector<int> match = matchInstances(predicted, kept, iou_threshold);
   for (std::size_t p = 0; p < predicted.size(); ++p) {
     if (!scoredClass(predicted[p].seg_class)) continue;
+    if (match[p] < 0 && maskArea(predicted[p]) < min_area) continue;  // a speck: outside the range
     counts.at(static_cast<std::size_t>(predicted[p].seg_class)).add(predicted[p].confidence, match[p] >= 0);
   }
-}
-
-std::vector<Instance> scoredInstances(const Segmentation& seg) {
-  if (!seg.instances.empty() || seg.classes.empty()) return seg.instances;
-  return instancesFromClassImage(seg.classes, {msgs::SegClass::kTraversable, msgs::SegClass::kObstacle}, 1);
 }
 
 }  // namespace ob::perception

@@ -38,13 +38,12 @@ std::vector<int> matchInstances(const std::vector<Instance>& predicted, const st
 
 //! Adds one frame to `counts` (class id = msgs::SegClass value: 0 obstacle, 1 traversable; both
 //! present afterwards): every ground-truth instance, and every prediction with its confidence and
-//! whether it matched. Background instances are ignored.
+//! whether it matched. Background instances are ignored. `min_area` [px] is COCO's area range
+//! with a lower bound only: ground truth smaller is left out, and a prediction smaller that
+//! matches nothing is ignored rather than a false positive (an annotator draws no specks; the
+//! runner and `segment` pass kAnnotationMinAreaPx, the dataset's smallest polygon).
 void addInstanceFrame(DetectionCounts& counts, const std::vector<Instance>& predicted,
-                      const std::vector<Instance>& truth, double iou_threshold = kInstanceMatchIou);
-
-//! The instances a segmentation is scored by: its own when it has any, else (a semantic back-end
-//! that returns a class image only) the 8-connected components of each class of its class image,
-//! each of confidence 1.
-std::vector<Instance> scoredInstances(const Segmentation& seg);
+                      const std::vector<Instance>& truth, double iou_threshold = kInstanceMatchIou,
+                      std::uint64_t min_area = 1);
 
 }  // namespace ob::perception

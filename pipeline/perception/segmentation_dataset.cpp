@@ -205,7 +205,9 @@ LabelledFrame loadDatasetFrame(const DatasetInfo& info, const std::string& split
       throw UserError(mask.string() + ": expected the image's size " + std::to_string(frame.rgb.width) + "x" +
                       std::to_string(frame.rgb.height) + ", got " + std::to_string(label_ids.width) + "x" +
                       std::to_string(label_ids.height));
-    frame.classes = segClassesOfLabels(label_ids);
+    // The one ground truth's classes (annotation.hpp): the same as segClassesOfLabels() for
+    // masks this project writes (region-level already), the annotator's regions for pixel-exact ones.
+    frame.classes = regionSegClasses(label_ids, kAnnotationClosingPx);
   } else if (fs::exists(labels)) {
     frame.classes = rasterisePolygons(readFile(labels.string()), labels.string(), frame.rgb.width,
                                       frame.rgb.height, info.classes);

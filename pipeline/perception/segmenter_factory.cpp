@@ -13,9 +13,11 @@ const std::vector<std::string>& segmenterBackends() {
   return names;
 }
 
-SegmenterConfig SegmenterConfig::fromParams(const YamlParams& p, const std::string& base_dir) {
+SegmenterConfig SegmenterConfig::fromParams(const YamlParams& p, const std::string& base_dir,
+                                            const std::string& backend) {
   SegmenterConfig c;
   c.backend = p.getChoice("segmenter", c.backend, segmenterBackends());
+  if (!backend.empty()) c.backend = backend;
   const std::string model = p.get<std::string>("model", "");
   if (!model.empty()) {
     const std::filesystem::path m(model);

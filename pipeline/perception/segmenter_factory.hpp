@@ -27,7 +27,10 @@ struct SegmenterConfig {
   //! the `oracle`, `forest`, `yolov8_onnx`, `external` sub-sections of a `ros__parameters`
   //! mapping. With `segmenter: external`, a command or model file that does not exist is a
   //! UserError here, before any run starts.
-  static SegmenterConfig fromParams(const YamlParams& p, const std::string& base_dir);
+  //! `backend` (non-empty: a command line's --backend) replaces the file's `segmenter` before the
+  //! sections are checked, so the files of the back-end that will run are the ones validated.
+  static SegmenterConfig fromParams(const YamlParams& p, const std::string& base_dir,
+                                    const std::string& backend = "");
 };
 
 //! "oracle", "forest", "yolov8-onnx", "external".

@@ -184,6 +184,10 @@ Result decodeResult(MessageType type, const std::vector<std::uint8_t>& payload) 
   r.seq = get<std::uint64_t>(p);
   r.width = get<std::uint32_t>(p + 8);
   r.height = get<std::uint32_t>(p + 12);
+  // Sizes beyond any camera's are refused before they are used (and stay within int below).
+  if (r.width > kMaxImageSide || r.height > kMaxImageSide)
+    throw ProtocolError(what + ": expected an image of at most " + std::to_string(kMaxImageSide) +
+                        " px a side, got " + std::to_string(r.width) + "x" + std::to_string(r.height));
   const std::uint64_t pixels = std::uint64_t{r.width} * r.height;
   if (type == MessageType::kResultClasses) {
     if (payload.size() != kResultFixed + pixels)

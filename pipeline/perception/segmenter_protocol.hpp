@@ -22,6 +22,8 @@ inline constexpr std::size_t kHeaderBytes = 12;
 //! Largest payload the harness reads [bytes]: a 4096x4096 class image is 16 MiB; anything above
 //! this is taken for garbage rather than allocated.
 inline constexpr std::uint32_t kMaxPayloadBytes = 256u << 20;
+//! Largest width or height a RESULT may declare [px].
+inline constexpr std::uint32_t kMaxImageSide = 16384;
 //! Largest READY / ERROR payload [bytes].
 inline constexpr std::uint32_t kMaxTextBytes = 1u << 20;
 
@@ -66,7 +68,7 @@ struct Ready {
   std::uint16_t protocol = 0;
   std::string name;
   std::string reply;  // "classes" or "instances"
-  //! The child's class names and the harness class each maps to, in the child's order.
+  //! The child's class names and the harness class each maps to, sorted by name.
   std::vector<std::pair<std::string, std::string>> classes;
 };
 //! ProtocolError when the JSON is not an object with protocol, name, reply ("classes" |

@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -84,7 +88,7 @@ TEST(ChildProcess, WritingToAChildThatExitedIsClosedNotSigpipe) {
 
 TEST(ChildProcess, DeadlinesOnReadsAndWrites) {
   ChildProcessOptions o;
-  o.argv = {"sh", "-c", "sleep 30"};  // reads nothing, writes nothing
+  o.argv = {"sh", "-c", "exec sleep 30"};  // reads nothing, writes nothing
   o.kill_grace = 0.2;
   const auto t0 = Clock::now();
   {
@@ -124,6 +128,59 @@ TEST(ChildProcess, DescribesASignalledChild) {
   ChildProcess c(o);
   ASSERT_TRUE(c.waitExit(in(5)));
   EXPECT_EQ(c.describeExit(), "killed by signal 9");
+}
+
+TEST(ChildProcess, AnExecFailureInARelativeWorkingDirIsNamedAsExec) {
+  // A script whose interpreter does not exist: exec fails (ENOENT) after the chdir succeeded.
+  const std::string dir = "ob_child_rel_" + std::to_string(::getpid());
+  ASSERT_EQ(std::system(("mkdir -p " + dir + " && printf '#!/nonexistent/interp\\n' > " + dir +
+                         "/seg.sh && chmod +x " + dir + "/seg.sh")
+                            .c_str()),
+            0);
+  ChildProcessOptions o;
+  o.argv = {"./seg.sh"};  // relative to the working directory, as execv sees it after the chdir
+  o.working_dir = dir;    // relative, as a suite named by a relative path gives it
+  EXPECT_EQ(errorOf(o), "exec ./seg.sh: No such file or directory");
+  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST(ChildProcess, TheChildDoesNotOutliveAHarnessThatDiesWithoutItsDestructor) {
+  // A harness process starts a child, reports its pid and _exits (as under SIGKILL): the child
+  // gets SIGTERM (PR_SET_PDEATHSIG). This test process adopts the orphan (a subreaper), so it can
+  // wait for it rather than depend on what PID 1 of the machine does with orphans.
+  ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t harness = ::fork();
+  ASSERT_GE(harness, 0);
+  if (harness == 0) {
+    ::close(fds[0]);
+    ChildProcessOptions o;
+    o.argv = {"sh", "-c", "exec sleep 30"};
+    auto* child = new ChildProcess(std::move(o));  // never destroyed
+    const pid_t pid = child->pid();
+    [[maybe_unused]] const ssize_t w = ::write(fds[1], &pid, sizeof pid);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  pid_t child = -1;
+  ASSERT_EQ(::read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
+  ::close(fds[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(harness, &status, 0), harness);
+  bool gone = false;
+  for (int i = 0; i < 150 && !gone; ++i) {
+    gone = ::waitpid(child, &status, WNOHANG) == child;
+    if (!gone) ::usleep(20000);
+  }
+  EXPECT_TRUE(gone) << "child " << child << " outlived its harness by 3 s";
+  if (gone) {
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  } else {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, &status, 0);
+  }
+  ::prctl(PR_SET_CHILD_SUBREAPER, 0);
 }
 
 }  // namespace

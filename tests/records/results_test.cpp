@@ -71,8 +71,24 @@ TEST(Results, InstanceCountsRoundTripAndAnOutOfRangeBinIsNamed) {
   } catch (const UserError& e) {
     EXPECT_EQ(
         std::string(e.what()),
-        "runs.jsonl:3: malformed run record: segmentation.instances: expected a confidence bin in 0..1000, "
-        "got 1875");
+        "runs.jsonl:3: malformed run record: segmentation.instances: expected bins as [bin, tp, fp] with a "
+        "confidence bin in 0..1000, got 1875");
+  }
+  // A bin without predictions (0/0 precision) or not three numbers is refused too.
+  for (const std::string bad : {"[875,0,0]", "[875,1]"}) {
+    std::string l = toJsonLine(sample());
+    l.replace(l.find(bin), bin.size(), bad);
+    try {
+      fromJsonLine(l, "runs.jsonl:3");
+      FAIL() << bad;
+    } catch (const UserError& e) {
+      EXPECT_EQ(
+          std::string(e.what()).rfind("runs.jsonl:3: malformed run record: segmentation.instances: expected "
+                                      "bins as [bin, tp, fp]",
+                                      0),
+          0U)
+          << e.what();
+    }
   }
 }
 

@@ -153,7 +153,7 @@ TEST(ScaleOut, MergeRefusesOverlappingAndMismatchedShards) {
               mergeShards({d + "/s0", d + "/t0"}, d + "/m2", "t");
             }),
             "merge: " + d + "/t0 and " + d +
-                "/s0 are shards of different suites (scenarios, seeds, variants or "
+                "/s0 are shards of different suites (scenarios, seeds, variants, segmenter model files or "
                 "shard count differ)");
   // A shard of another suite.
   const auto other = runCommand(std::string(OB_FAKE_ENGINE) +
@@ -163,7 +163,7 @@ TEST(ScaleOut, MergeRefusesOverlappingAndMismatchedShards) {
               mergeShards({d + "/s0", d + "/o1"}, d + "/m3", "t");
             }),
             "merge: " + d + "/o1 and " + d +
-                "/s0 are shards of different suites (scenarios, seeds, variants or "
+                "/s0 are shards of different suites (scenarios, seeds, variants, segmenter model files or "
                 "shard count differ)");
   // Overlapping runs: shard 1's folder holding a run of shard 0 as well.
   fs::copy(d + "/s1", d + "/s1bad", fs::copy_options::recursive);

@@ -21,10 +21,11 @@ import argparse
 import os
 import sys
 
-# One BLAS thread, set before NumPy loads: the plane fit's SVD then sums in one order whatever the
-# machine's core count, so the masks (and the harness's numbers) are the same with any --jobs.
+# One BLAS thread, set before NumPy loads (and over any inherited value): the plane fit's SVD then
+# sums in one order whatever the machine, so the masks (and the harness's numbers) are the same
+# with any --jobs.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+    os.environ[_var] = "1"
 
 import numpy as np  # noqa: E402
 

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -183,6 +184,18 @@ TEST(SegmenterProtocol, InstancesRoundTripAndMalformedResults) {
   EXPECT_THROW(protocol::decodeResult(protocol::MessageType::kResultClasses,
                                       protocol::encodeClassesResult(0, classes)),
                protocol::ProtocolError);
+  // A size no camera has (here 2^31 + 1 wide, one empty-ROI instance: x + w would overflow an
+  // int) is refused before it is used.
+  auto huge = protocol::encodeInstancesResult(9, 8, 4, {});
+  const std::uint32_t wide = (1u << 31) + 1;
+  std::memcpy(huge.data() + 8, &wide, sizeof wide);
+  try {
+    protocol::decodeResult(protocol::MessageType::kResultInstances, huge);
+    FAIL() << "accepted a 2147483649-px wide result";
+  } catch (const protocol::ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 16384 px a side, got 2147483649x4"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SegmenterProtocol, ReadyIsChecked) {

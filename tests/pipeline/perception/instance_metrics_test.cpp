@@ -102,22 +102,24 @@ TEST(InstanceMetrics, AFrameGivesTheHandComputedApPerClassAndOverall) {
   EXPECT_NEAR(pooled.all.ap50, (0.8283333333 + 0.995) / 2, 1e-9);
 }
 
-TEST(InstanceMetrics, SemanticOutputBecomesConnectedComponentsOfConfidenceOne) {
-  Segmentation seg;
-  seg.classes = msgs::Image::make(6, 1, msgs::encodings::k8UC1);
-  const std::uint8_t row[6] = {0, 0, 2, 1, 2, 0};  // obstacle [0, 2) and [5, 6), traversable [3, 4)
-  std::copy(row, row + 6, seg.classes.row<std::uint8_t>(0));
-  const std::vector<Instance> inst = scoredInstances(seg);
-  ASSERT_EQ(inst.size(), 3U);
-  int obstacles = 0;
-  for (const auto& i : inst) {
-    obstacles += i.seg_class == SegClass::kObstacle ? 1 : 0;
-    EXPECT_FLOAT_EQ(i.confidence, 1.0F);
-  }
-  EXPECT_EQ(obstacles, 2);
-  seg.instances = {run(SegClass::kObstacle, 0.3F, 0, 1)};
-  ASSERT_EQ(scoredInstances(seg).size(), 1U);  // a back-end's own instances are kept
-  EXPECT_FLOAT_EQ(scoredInstances(seg)[0].confidence, 0.3F);
+TEST(InstanceMetrics, SpecksBelowTheMinimumAreaAreNeitherTruthNorFalsePositives) {
+  // Truth: a 30-px region and a 5-px speck; predictions: the region (TP), a 4-px speck that
+  // matches nothing and a 25-px false region. With min_area 20 (COCO's area range, lower bound):
+  // 1 truth, the speck ignored, TP + FP. With min_area 1: 2 truths, TP + 2 FP.
+  const std::vector<Instance> truth{run(SegClass::kTraversable, 1.0F, 0, 30),
+                                    run(SegClass::kTraversable, 1.0F, 40, 45)};
+  const std::vector<Instance> predicted{run(SegClass::kTraversable, 1.0F, 0, 30),
+                                        run(SegClass::kTraversable, 1.0F, 50, 54),
+                                        run(SegClass::kTraversable, 1.0F, 60, 85)};
+  DetectionCounts ranged, all;
+  addInstanceFrame(ranged, predicted, truth, kInstanceMatchIou, 20);
+  addInstanceFrame(all, predicted, truth);
+  EXPECT_EQ(ranged.classes[1].ground_truth, 1U);
+  EXPECT_EQ(ranged.classes[1].predictions(), 2U);
+  EXPECT_EQ(ranged.classes[1].bins.at(1000).tp, 1U);
+  EXPECT_EQ(all.classes[1].ground_truth, 2U);
+  EXPECT_EQ(all.classes[1].predictions(), 3U);
+  EXPECT_EQ(all.classes[1].bins.at(1000).fp, 2U);
 }
 
 }  // namespace

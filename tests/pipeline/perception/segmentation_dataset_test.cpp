@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/instance_metrics.hpp"
 #include "pipeline/perception/segmentation.hpp"
 #include "tests/pipeline/perception/synthetic_scene.hpp"
@@ -37,7 +38,8 @@ TEST(SegmentationDataset, ReadsMasksAndFallsBackToPolygons) {
     const LabelledFrame exact = loadDatasetFrame(a, "train", stem);
     const LabelledFrame poly = loadDatasetFrame(b, "train", stem);
     const test::SyntheticFrame truth = test::makeSyntheticFrame({}, std::stoull(stem.substr(6)));
-    EXPECT_EQ(exact.classes.data, segClassesOfLabels(truth.labels).data) << stem;
+    // masks/ are read as the one ground truth: the region-level classes (these masks are pixel-exact).
+    EXPECT_EQ(exact.classes.data, regionSegClasses(truth.labels, kAnnotationClosingPx).data) << stem;
     EXPECT_EQ(exact.rgb.data, truth.rgb.data) << stem;
     EXPECT_EQ(exact.depth.data, truth.depth.data) << stem;
     // Polygons lose holes and trace pixel centres: nearly, not exactly, the mask.
