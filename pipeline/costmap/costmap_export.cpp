@@ -92,14 +92,42 @@ EncodedMap encodeCostmapAsMap(const Costmap2D& costmap, const std::string& frame
   return encodeMap(costmapToOccupancyGrid(costmap, frame_id), save_parameters);
 }
 
-void writeCostmapFiles(const Costmap2D& costmap, const std::string& frame_id, const std::string& dir) {
+MapReadBack compareReadBack(const Costmap2D& costmap, const OccupancyGrid& loaded) {
+  if (loaded.width != costmap.getSizeInCellsX() || loaded.height != costmap.getSizeInCellsY() ||
+      loaded.data.size() != costmap.data().size()) {
+    throw std::invalid_argument("compareReadBack: the map is not the costmap's size");
+  }
+  const auto& table = costTranslationTable();
+  MapReadBack r;
+  // Both are row-major from the lowest y, so index i is the same cell in each.
+  for (std::size_t i = 0; i < loaded.data.size(); ++i) {
+    const int value = loaded.data[i];
+    const std::uint8_t cost = costmap.data()[i];
+    r.free += value == OCC_GRID_FREE;
+    r.occupied += value == OCC_GRID_OCCUPIED;
+    r.intermediate += value > OCC_GRID_FREE && value < OCC_GRID_OCCUPIED;
+    r.unknown += value == OCC_GRID_UNKNOWN;
+    r.known_became_unknown += value == OCC_GRID_UNKNOWN && cost != NO_INFORMATION;
+    r.changed += value != table[cost];
+  }
+  return r;
+}
+
+CostmapFiles writeCostmapFiles(const Costmap2D& costmap, const std::string& frame_id, const std::string& dir,
+                               MapMode mode) {
+  const std::filesystem::path folder(dir);
   MapSaveParameters sp;
-  sp.map_file_name = (std::filesystem::path(dir) / "costmap").string();
+  sp.mode = mode;
+  // map_saver's default format for scale is png, which would take costmap.png's name: the scale
+  // image gets its own, and the YAML (which names its image) stays costmap.yaml in every mode.
+  sp.map_file_name = (folder / (mode == MapMode::Scale ? "costmap_scale" : "costmap")).string();
   const EncodedMap map = encodeCostmapAsMap(costmap, frame_id, sp);
   const std::string png = encodeCostmapPng(costmap);
-  ob::writeFileAtomic(map.image_path, map.image_bytes);
-  ob::writeFileAtomic(map.yaml_path, map.yaml_text);
-  ob::writeFileAtomic((std::filesystem::path(dir) / "costmap.png").string(), png);
+  CostmapFiles files{map.image_path, (folder / "costmap.yaml").string(), (folder / "costmap.png").string()};
+  ob::writeFileAtomic(files.map_image_path, map.image_bytes);
+  ob::writeFileAtomic(files.map_yaml_path, map.yaml_text);
+  ob::writeFileAtomic(files.png_path, png);
+  return files;
 }
 
 }  // namespace ob::costmap

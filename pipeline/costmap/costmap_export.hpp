@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -40,8 +41,31 @@ std::string encodeCostmapPng(const Costmap2D& costmap);
 EncodedMap encodeCostmapAsMap(const Costmap2D& costmap, const std::string& frame_id,
                               const MapSaveParameters& save_parameters);
 
-//! Writes <dir>/costmap.pgm, <dir>/costmap.yaml and <dir>/costmap.png: everything is encoded
-//! first, then each file is written atomically.
-void writeCostmapFiles(const Costmap2D& costmap, const std::string& frame_id, const std::string& dir);
+//! A saved costmap as map_server's loader reads it back, against the costmap it came from.
+struct MapReadBack {
+  std::size_t free = 0;                  // cells read back as 0
+  std::size_t intermediate = 0;          // 1..99 (scale and raw only)
+  std::size_t occupied = 0;              // 100
+  std::size_t unknown = 0;               // -1
+  std::size_t known_became_unknown = 0;  // unknown, though their cost was not NO_INFORMATION
+  std::size_t changed = 0;               // not the value of costmapToOccupancyGrid (what Nav2 publishes)
+};
+
+//! Counts `loaded` (a map read from a saved `costmap`, same size) as above.
+MapReadBack compareReadBack(const Costmap2D& costmap, const OccupancyGrid& loaded);
+
+//! The paths writeCostmapFiles wrote.
+struct CostmapFiles {
+  std::string map_image_path;  // the map_server image: <dir>/costmap.pgm, or costmap_scale.png
+  std::string map_yaml_path;   // <dir>/costmap.yaml, naming map_image_path's file
+  std::string png_path;        // <dir>/costmap.png, the RViz-coloured picture
+};
+
+//! Writes the costmap as map_saver saves it in `mode` (thresholds 0.25 / 0.65) to
+//! <dir>/costmap.yaml and its image, and the coloured <dir>/costmap.png: everything is encoded
+//! first, then each file is written atomically. Trinary and raw write costmap.pgm; scale needs
+//! alpha, so it writes a PNG, costmap_scale.png (costmap.png is the coloured picture).
+CostmapFiles writeCostmapFiles(const Costmap2D& costmap, const std::string& frame_id, const std::string& dir,
+                               MapMode mode = MapMode::Trinary);
 
 }  // namespace ob::costmap

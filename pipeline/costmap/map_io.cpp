@@ -30,6 +30,13 @@ const char* toString(MapMode mode) {
   return "?";
 }
 
+std::optional<MapMode> mapModeFromString(const std::string& name) {
+  for (MapMode mode : {MapMode::Trinary, MapMode::Scale, MapMode::Raw}) {
+    if (name == toString(mode)) return mode;
+  }
+  return std::nullopt;
+}
+
 MapLoadParameters loadMapYaml(const std::string& yaml_filename) {
   const ob::YamlParams p = ob::YamlParams::loadFile(yaml_filename);
   MapLoadParameters lp;
@@ -51,8 +58,9 @@ MapLoadParameters loadMapYaml(const std::string& yaml_filename) {
   if (lp.free_thresh < 0.0 || lp.free_thresh > 1.0) p.fail("free_thresh", "a number in [0, 1]");
   if (lp.occupied_thresh < 0.0 || lp.occupied_thresh > 1.0) p.fail("occupied_thresh", "a number in [0, 1]");
   if (lp.free_thresh > lp.occupied_thresh) p.fail("free_thresh", "a number <= occupied_thresh");
-  const std::string mode = p.getChoice("mode", "trinary", {"trinary", "scale", "raw"});
-  lp.mode = mode == "trinary" ? MapMode::Trinary : (mode == "scale" ? MapMode::Scale : MapMode::Raw);
+  lp.mode = *mapModeFromString(
+      p.getChoice("mode", toString(MapMode::Trinary),
+                  {toString(MapMode::Trinary), toString(MapMode::Scale), toString(MapMode::Raw)}));
   // map_server reads negate as an int and falls back to a bool.
   if (!p.has("negate")) p.require<int>("negate");
   try {

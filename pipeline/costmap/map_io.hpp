@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "pipeline/costmap/occupancy_grid.hpp"
@@ -12,6 +13,9 @@ enum class MapMode { Trinary, Scale, Raw };
 
 //! "trinary", "scale", "raw".
 const char* toString(MapMode mode);
+
+//! The mode named by toString's name; nullopt for any other text.
+std::optional<MapMode> mapModeFromString(const std::string& name);
 
 //! The map YAML of nav2_map_server (loadMapYaml's LoadParameters).
 struct MapLoadParameters {

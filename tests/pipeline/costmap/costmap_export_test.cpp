@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <vector>
 
 #include "pipeline/costmap/map_io.hpp"
 #include "tests/support/ascii_costmap.hpp"
@@ -90,6 +94,94 @@ TEST(CostmapExport, WritesPgmYamlAndPngThatReadBack) {
   EXPECT_EQ(rgb(0, 5), (Rgb{0x70, 0x89, 0x86}));
   EXPECT_EQ(rgb(1, 0), (Rgb{255, 255, 255}));
   EXPECT_EQ(encodeCostmapPng(costmap), encodeCostmapPng(costmap)) << "same costmap, same bytes";
+}
+
+//! A 16 x 16 costmap holding every cost 0..255 once, at (c % 16, c / 16).
+Costmap2D everyCost() {
+  Costmap2D costmap(16, 16, 0.05, 1.0, 2.0);
+  for (unsigned c = 0; c < 256; ++c) costmap.setCost(c % 16, c / 16, static_cast<std::uint8_t>(c));
+  return costmap;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(CostmapExport, RawModeReadsBackThePublishedOccupancyExactly) {
+  const fs::path dir = fs::temp_directory_path() / "ob_costmap_export_test_raw";
+  fs::remove_all(dir);
+  const Costmap2D costmap = everyCost();
+  const CostmapFiles files = writeCostmapFiles(costmap, "map", dir.string(), MapMode::Raw);
+  EXPECT_EQ(files.map_image_path, (dir / "costmap.pgm").string());
+  EXPECT_EQ(files.map_yaml_path, (dir / "costmap.yaml").string());
+  EXPECT_EQ(files.png_path, (dir / "costmap.png").string());
+  const OccupancyGrid back = loadMapFromYaml(files.map_yaml_path);
+  const OccupancyGrid published = costmapToOccupancyGrid(costmap, "map");
+  EXPECT_EQ(std::vector<int>(back.data.begin(), back.data.end()),
+            std::vector<int>(published.data.begin(), published.data.end()));
+  const MapReadBack r = compareReadBack(costmap, back);
+  EXPECT_EQ(r.changed, 0U);
+  EXPECT_EQ(r.known_became_unknown, 0U);
+  EXPECT_EQ(r.free, 1U) << "cost 0";
+  EXPECT_EQ(r.occupied, 1U) << "cost 254";
+  EXPECT_EQ(r.unknown, 1U) << "cost 255";
+  EXPECT_EQ(r.intermediate, 253U) << "costs 1..253 (253 -> 99)";
+  EXPECT_NE(readText(files.map_yaml_path).find("mode: raw\n"), std::string::npos);
+}
+
+TEST(CostmapExport, TrinaryTurnsTheMidCostsUnknownAndSaysHowMany) {
+  const fs::path dir = fs::temp_directory_path() / "ob_costmap_export_test_trinary";
+  fs::remove_all(dir);
+  const Costmap2D costmap = everyCost();
+  const CostmapFiles files = writeCostmapFiles(costmap, "map", dir.string());  // the default
+  EXPECT_EQ(files.map_image_path, (dir / "costmap.pgm").string());
+  const OccupancyGrid back = loadMapFromYaml(files.map_yaml_path);
+  // Occupancy 1 + 97 (c - 1) / 251 <= 25 for costs 1..65 (free), >= 65 for 167..254 (occupied).
+  for (unsigned c = 0; c < 256; ++c) {
+    const int expected = c <= 65 ? 0 : (c <= 166 ? -1 : (c <= 254 ? 100 : -1));
+    EXPECT_EQ(back.at(c % 16, c / 16), expected) << "cost " << c;
+  }
+  const MapReadBack r = compareReadBack(costmap, back);
+  EXPECT_EQ(r.free, 66U);
+  EXPECT_EQ(r.occupied, 88U);
+  EXPECT_EQ(r.unknown, 102U);
+  EXPECT_EQ(r.intermediate, 0U);
+  EXPECT_EQ(r.known_became_unknown, 101U) << "costs 66..166";
+  // Every cost but 0, 254 and 255 is published as something other than 0 / 100 / -1.
+  EXPECT_EQ(r.changed, 253U);
+}
+
+TEST(CostmapExport, ScaleWritesItsOwnPngAndKeepsUnknownTransparent) {
+  const fs::path dir = fs::temp_directory_path() / "ob_costmap_export_test_scale";
+  fs::remove_all(dir);
+  const Costmap2D costmap = everyCost();
+  const CostmapFiles files = writeCostmapFiles(costmap, "map", dir.string(), MapMode::Scale);
+  EXPECT_EQ(files.map_image_path, (dir / "costmap_scale.png").string());
+  EXPECT_EQ(files.map_yaml_path, (dir / "costmap.yaml").string());
+  const std::string yaml = readText(files.map_yaml_path);
+  EXPECT_NE(yaml.find("image: costmap_scale.png\nmode: scale\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("occupied_thresh: 0.65\nfree_thresh: 0.25\n"), std::string::npos) << yaml;
+  ASSERT_EQ(cv::imread(files.png_path, cv::IMREAD_UNCHANGED).channels(), 4) << "the coloured picture";
+  const OccupancyGrid back = loadMapFromYaml(files.map_yaml_path);
+  const MapReadBack r = compareReadBack(costmap, back);
+  EXPECT_EQ(r.unknown, 1U) << "only cost 255";
+  EXPECT_EQ(r.known_became_unknown, 0U);
+  // Occupancy v is saved as grey (100 - v) / 100 and read back as (v/100 - 0.25) / 0.4 · 100
+  // between the thresholds: v = 40 (cost 102) -> 38.
+  EXPECT_EQ(costTranslationTable()[102], 40);
+  EXPECT_EQ(back.at(102 % 16, 102 / 16), 38);
+  EXPECT_EQ(back.at(0, 0), 0);
+  EXPECT_EQ(back.at(254 % 16, 254 / 16), 100);
+}
+
+TEST(CostmapExport, CompareReadBackRefusesAnotherSize) {
+  const Costmap2D costmap = everyCost();
+  OccupancyGrid small;
+  small.width = 2;
+  small.height = 2;
+  small.data.assign(4, 0);
+  EXPECT_THROW(compareReadBack(costmap, small), std::invalid_argument);
 }
 
 }  // namespace

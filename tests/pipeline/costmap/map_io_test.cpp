@@ -192,6 +192,30 @@ TEST(MapIo, SaveThenLoadRoundTripsInEachMode) {
   }
 }
 
+TEST(MapIo, RawRoundTripsEveryOccupancyValue) {
+  const fs::path dir = testDir();
+  std::vector<int> values;
+  for (int v = -1; v <= 100; ++v) values.push_back(v);
+  values.push_back(101);  // out of range: saved as 255, read back as unknown, like -1
+  values.push_back(127);
+  MapSaveParameters sp;
+  sp.map_file_name = (dir / "raw").string();
+  sp.mode = MapMode::Raw;
+  saveMapToFile(gridOf(values), sp);
+  std::vector<int> expected(values.begin(), values.end() - 2);
+  expected.push_back(-1);
+  expected.push_back(-1);
+  EXPECT_EQ(imageRow(loadMapFromYaml(sp.map_file_name + ".yaml"), 0), expected);
+}
+
+TEST(MapIo, ModeNamesRoundTrip) {
+  for (MapMode mode : {MapMode::Trinary, MapMode::Scale, MapMode::Raw}) {
+    EXPECT_EQ(mapModeFromString(toString(mode)), mode) << toString(mode);
+  }
+  EXPECT_EQ(mapModeFromString("Trinary"), std::nullopt);
+  EXPECT_EQ(mapModeFromString(""), std::nullopt);
+}
+
 TEST(MapIo, SavedYamlIsMapSaversAndBytesAreDeterministic) {
   MapSaveParameters sp;
   sp.map_file_name = "/tmp/somewhere/costmap";
