@@ -1,9 +1,11 @@
 // orchard-bench costmap: builds one costmap from a map_server map and a Nav2 params file (and,
-// optionally, one laser scan) and writes it as a map_server map (PGM + YAML) and a colour PNG.
+// optionally, one laser scan) and writes it as a map_server map (YAML + image, in map_saver's
+// --mode) and a colour PNG.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -28,6 +30,7 @@ struct CostmapOptions {
   std::string node = "global_costmap";
   std::string pose;
   std::string out;
+  std::string mode = costmap::toString(costmap::MapMode::Trinary);  // map_saver's default
 };
 
 //! "x,y,yaw" [m, m, rad].
@@ -72,7 +75,10 @@ int runCostmap(const CostmapOptions& o) {
   stack.updateMap(robot, now);
 
   const Costmap2D& costmap = stack.getCostmap();
-  writeCostmapFiles(costmap, stack.getGlobalFrameID(), o.out);
+  const MapMode mode = *mapModeFromString(o.mode);  // checked by the option
+  const CostmapFiles files = writeCostmapFiles(costmap, stack.getGlobalFrameID(), o.out, mode);
+  // What map_server makes of the files, read by the same loader as --map.
+  const MapReadBack back = compareReadBack(costmap, loadMapFromYaml(files.map_yaml_path));
 
   std::size_t lethal = 0, inscribed = 0, unknown = 0, free = 0;
   for (std::uint8_t c : costmap.data()) {
@@ -81,12 +87,18 @@ int runCostmap(const CostmapOptions& o) {
     unknown += c == NO_INFORMATION;
     free += c == FREE_SPACE;
   }
+  const auto name = [](const std::string& path) { return std::filesystem::path(path).filename().string(); };
   std::cout << "costmap " << o.node << ": " << costmap.getSizeInCellsX() << " x " << costmap.getSizeInCellsY()
             << " cells at " << costmap.getResolution() << " m/cell in frame " << stack.getGlobalFrameID()
             << ", origin (" << costmap.getOriginX() << ", " << costmap.getOriginY() << "); " << lethal
             << " lethal, " << inscribed << " inscribed, " << unknown << " unknown, " << free
             << " free cells\n"
-            << "wrote " << o.out << "/costmap.pgm, costmap.yaml, costmap.png\n";
+            << "wrote " << o.out << "/" << name(files.map_image_path) << ", " << name(files.map_yaml_path)
+            << " (mode " << toString(mode) << "; map_server reads " << back.free << " free, "
+            << back.intermediate << " in 1..99, " << back.occupied << " occupied, " << back.unknown
+            << " unknown cells; " << back.known_became_unknown << " known costs became unknown, "
+            << back.changed << " cells differ from the published occupancy), " << name(files.png_path)
+            << "\n";
   return 0;
 }
 
@@ -108,6 +120,12 @@ void addCostmapCommand(CommandRegistry& registry) {
                   "robot pose X,Y,YAW [m, m, rad] in the global frame (default: the scan's "
                   "robot/laser pose, else the map's centre)");
   sub->add_option("--out", o->out, "output folder")->required();
+  sub->add_option("--mode", o->mode,
+                  "map_saver's mode for costmap.pgm/.yaml: trinary (default; costs 66..166 and "
+                  "unknown read back as unknown), scale (costmap_scale.png) or raw (the exact "
+                  "occupancy values)")
+      ->check(CLI::IsMember({toString(costmap::MapMode::Trinary), toString(costmap::MapMode::Scale),
+                             toString(costmap::MapMode::Raw)}));
 }
 
 }  // namespace ob::cli
