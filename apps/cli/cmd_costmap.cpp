@@ -114,7 +114,8 @@ void addCostmapCommand(CommandRegistry& registry) {
   sub->add_option("--map", o->map, "map_server map YAML (its image: PGM or PNG)")->required();
   sub->add_option("--params", o->params, "Nav2 params YAML (<node>: <node>: ros__parameters: ...)")
       ->required();
-  sub->add_option("--scan", o->scan, "laser scan file (YAML/JSON, see docs/costmap.md) fed to the layers");
+  sub->add_option("--scan", o->scan,
+                  "laser scan file (render's scan_NNNN.json, see docs/costmap.md) fed to the layers");
   sub->add_option("--node", o->node, "costmap node in the params file (default: global_costmap)");
   sub->add_option("--pose", o->pose,
                   "robot pose X,Y,YAW [m, m, rad] in the global frame (default: the scan's "

@@ -11,14 +11,30 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/image_png.hpp"
+#include "pipeline/costmap/scan_file.hpp"
 #include "sim/camera_model.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
 #include "sim/top_down_map.hpp"
+#include "sim/transforms.hpp"
 
 namespace ob::cli {
 namespace {
+
+//! The scan as `costmap --scan` reads it: with the laser's and the robot's pose in the world frame.
+std::string scanFile(const msgs::LaserScan& scan, const Eigen::Isometry3d& laser_in_world,
+                     const msgs::Pose2D& robot_in_world) {
+  costmap::ScanFile f;
+  f.scan = scan;
+  const msgs::Pose p = sim::toPose(laser_in_world);
+  f.laser_in_global.header.stamp = scan.header.stamp;
+  f.laser_in_global.child_frame_id = scan.header.frame_id;
+  f.laser_in_global.translation = {p.position.x, p.position.y, p.position.z};
+  f.laser_in_global.rotation = p.orientation;
+  f.robot_pose = robot_in_world;
+  return costmap::formatScanFile(f);
+}
 
 struct RenderArgs {
   std::string scenario;
@@ -62,7 +78,7 @@ int runRender(const RenderArgs& a) {
     msgs::writePng(dir.file("labels_color_" + s + ".png"), sim::colouriseLabels(f.labels));
     writeFileAtomic(dir.file("camera_info_" + s + ".json"), sim::toJson(f.info));
     writeFileAtomic(dir.file("camera_pose_" + s + ".json"), sim::toJson(f.camera_pose));
-    writeFileAtomic(dir.file("scan_" + s + ".json"), sim::toJson(scan));
+    writeFileAtomic(dir.file("scan_" + s + ".json"), scanFile(scan, sim.lidarPoseAt(pose), pose));
     const std::vector<sim::Vec2> fp = sim.robot().footprint();
     msgs::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
   }

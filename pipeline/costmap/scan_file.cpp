@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
@@ -55,35 +58,8 @@ std::vector<float> readFloats(const ob::YamlParams& p, const std::string& key, b
 
 double readAngle(const ob::YamlParams& p, const std::string& key) { return p.get(key, 0.0); }
 
-}  // namespace
-
-ScanFile loadScanFile(const std::string& path) {
-  const ob::YamlParams root = ob::YamlParams::loadFile(path);
-  ScanFile f;
-  f.topic = root.get<std::string>("topic", f.topic);
-  if (f.topic.empty()) root.fail("topic", "a topic name");
-  const msgs::Time stamp = msgs::Time::fromSeconds(root.get("stamp", 0.0));
-
-  const ob::YamlParams pose = root.requireChild("laser_pose");
-  f.laser_in_global.header.stamp = stamp;
-  f.laser_in_global.child_frame_id = "laser";
-  f.laser_in_global.translation = {pose.require<double>("x"), pose.require<double>("y"), pose.get("z", 0.0)};
-  f.laser_in_global.rotation =
-      msgs::Quaternion::fromRPY(readAngle(pose, "roll"), readAngle(pose, "pitch"), readAngle(pose, "yaw"));
-  warnUnusedKeys(pose);
-
-  if (root.has("robot_pose")) {
-    const ob::YamlParams robot = root.child("robot_pose");
-    f.robot_pose =
-        msgs::Pose2D{robot.require<double>("x"), robot.require<double>("y"), robot.get("yaw", 0.0)};
-    warnUnusedKeys(robot);
-  }
-
-  const ob::YamlParams s = root.requireChild("scan");
-  msgs::LaserScan& scan = f.scan;
-  scan.header.stamp = stamp;
-  scan.header.frame_id = s.get<std::string>("frame_id", "laser");
-  f.laser_in_global.child_frame_id = scan.header.frame_id;
+//! The LaserScan fields but header (frame and stamp), from `s`: the file's top level or its `scan:`.
+void readScanFields(const ob::YamlParams& s, msgs::LaserScan& scan) {
   scan.angle_min = s.require<float>("angle_min");
   scan.angle_max = s.require<float>("angle_max");
   scan.angle_increment = s.require<float>("angle_increment");
@@ -97,60 +73,122 @@ ScanFile loadScanFile(const std::string& path) {
   scan.intensities = readFloats(s, "intensities", false);
   const double beams = std::round((scan.angle_max - scan.angle_min) / scan.angle_increment) + 1;
   if (beams != static_cast<double>(scan.ranges.size())) {
-    spdlog::warn("{}:{}: {}: {} ranges, but angle_min/max/increment describe {} beams", path,
+    spdlog::warn("{}:{}: {}: {} ranges, but angle_min/max/increment describe {} beams", s.file(),
                  s.line("ranges"), s.keyPath("ranges"), scan.ranges.size(), beams);
   }
-  warnUnusedKeys(s);
+}
+
+//! sensor_msgs' header: {stamp: {sec, nanosec}, frame_id}, both optional.
+void readHeader(const ob::YamlParams& h, msgs::Header& header) {
+  header.frame_id = h.get<std::string>("frame_id", "laser");
+  if (h.has("stamp")) {
+    const ob::YamlParams st = h.child("stamp");
+    const auto sec = st.get<std::int64_t>("sec", 0);
+    const auto nanosec = st.getInRange<std::int64_t>("nanosec", 0, 0, 999999999);
+    header.stamp = msgs::Time::fromNanoseconds(sec * 1000000000 + nanosec);
+    warnUnusedKeys(st);
+  }
+  warnUnusedKeys(h);
+}
+
+}  // namespace
+
+ScanFile loadScanFile(const std::string& path) {
+  const ob::YamlParams root = ob::YamlParams::loadFile(path);
+  ScanFile f;
+  f.topic = root.get<std::string>("topic", f.topic);
+  if (f.topic.empty()) root.fail("topic", "a topic name");
+
+  const ob::YamlParams pose = root.requireChild("laser_pose");
+  f.laser_in_global.translation = {pose.require<double>("x"), pose.require<double>("y"), pose.get("z", 0.0)};
+  f.laser_in_global.rotation =
+      msgs::Quaternion::fromRPY(readAngle(pose, "roll"), readAngle(pose, "pitch"), readAngle(pose, "yaw"));
+  warnUnusedKeys(pose);
+
+  if (root.has("robot_pose")) {
+    const ob::YamlParams robot = root.child("robot_pose");
+    f.robot_pose =
+        msgs::Pose2D{robot.require<double>("x"), robot.require<double>("y"), robot.get("yaw", 0.0)};
+    warnUnusedKeys(robot);
+  }
+
+  msgs::LaserScan& scan = f.scan;
+  if (root.has("scan")) {
+    // The older costmap-side layout: `stamp: SECONDS` at the top, the fields and frame_id under scan:.
+    scan.header.stamp = msgs::Time::fromSeconds(root.get("stamp", 0.0));
+    const ob::YamlParams s = root.child("scan");
+    scan.header.frame_id = s.get<std::string>("frame_id", "laser");
+    readScanFields(s, scan);
+    warnUnusedKeys(s);
+  } else {
+    scan.header.frame_id = "laser";
+    if (root.has("header")) readHeader(root.child("header"), scan.header);
+    readScanFields(root, scan);
+  }
+  f.laser_in_global.header.stamp = scan.header.stamp;
+  f.laser_in_global.child_frame_id = scan.header.frame_id;
   warnUnusedKeys(root);
   return f;
 }
 
 namespace {
 
-std::string formatFloat(float v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
+//! The shortest text that reads back to `v` exactly; JSON has no inf/nan, so those are strings.
+template <typename T>
+std::string number(T v) {
+  if (std::isnan(v)) return "\"nan\"";
+  if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
+//! A JSON string (frame ids and topics are plain names, but a quote must not end the file early).
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
 }
 
 }  // namespace
 
 std::string formatScanFile(const ScanFile& f) {
-  std::ostringstream out;
-  out.precision(9);
   const auto& t = f.laser_in_global.translation;
   const auto& q = f.laser_in_global.rotation;
   // roll/pitch/yaw of the quaternion (ZYX), so the file reads back to the same rotation.
   const double roll = std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
   const double pitch = std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
-  out << "topic: " << f.topic << "\n";
-  out << "stamp: " << f.scan.header.stamp.seconds() << "\n";
-  out << "laser_pose: {x: " << t.x << ", y: " << t.y << ", z: " << t.z << ", roll: " << roll
-      << ", pitch: " << pitch << ", yaw: " << q.yaw() << "}\n";
-  if (f.robot_pose) {
-    out << "robot_pose: {x: " << f.robot_pose->x << ", y: " << f.robot_pose->y
-        << ", yaw: " << f.robot_pose->theta << "}\n";
-  }
   const msgs::LaserScan& s = f.scan;
-  out << "scan:\n";
-  out << "  frame_id: " << (s.header.frame_id.empty() ? "laser" : s.header.frame_id) << "\n";
-  out << "  angle_min: " << s.angle_min << "\n";
-  out << "  angle_max: " << s.angle_max << "\n";
-  out << "  angle_increment: " << s.angle_increment << "\n";
-  out << "  time_increment: " << s.time_increment << "\n";
-  out << "  scan_time: " << s.scan_time << "\n";
-  out << "  range_min: " << s.range_min << "\n";
-  out << "  range_max: " << s.range_max << "\n";
+  const std::int64_t ns = s.header.stamp.ns;
+  // Floor division, so a stamp before 0 still has nanosec in [0, 1e9) as builtin_interfaces/Time.
+  const std::int64_t sec = ns >= 0 ? ns / 1000000000 : -((-ns + 999999999) / 1000000000);
+  std::ostringstream out;
+  out << "{\"header\": {\"stamp\": {\"sec\": " << sec << ", \"nanosec\": " << ns - sec * 1000000000
+      << "}, \"frame_id\": " << quoted(s.header.frame_id.empty() ? "laser" : s.header.frame_id) << "},\n";
+  out << " \"angle_min\": " << number(s.angle_min) << ", \"angle_max\": " << number(s.angle_max)
+      << ", \"angle_increment\": " << number(s.angle_increment) << ",\n";
+  out << " \"time_increment\": " << number(s.time_increment) << ", \"scan_time\": " << number(s.scan_time)
+      << ",\n";
+  out << " \"range_min\": " << number(s.range_min) << ", \"range_max\": " << number(s.range_max) << ",\n";
   auto list = [&](const char* key, const std::vector<float>& values) {
-    out << "  " << key << ": [";
-    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << formatFloat(values[i]);
-    out << "]\n";
+    out << " \"" << key << "\": [";
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << number(values[i]);
+    out << "],\n";
   };
   list("ranges", s.ranges);
-  if (!s.intensities.empty()) list("intensities", s.intensities);
+  list("intensities", s.intensities);
+  out << " \"topic\": " << quoted(f.topic) << ",\n";
+  out << " \"laser_pose\": {\"x\": " << number(t.x) << ", \"y\": " << number(t.y)
+      << ", \"z\": " << number(t.z) << ", \"roll\": " << number(roll) << ", \"pitch\": " << number(pitch)
+      << ", \"yaw\": " << number(q.yaw()) << "}";
+  if (f.robot_pose) {
+    out << ",\n \"robot_pose\": {\"x\": " << number(f.robot_pose->x) << ", \"y\": " << number(f.robot_pose->y)
+        << ", \"yaw\": " << number(f.robot_pose->theta) << "}";
+  }
+  out << "}\n";
   return out.str();
 }
 

@@ -17,9 +17,9 @@ if(OB_BUILD_TESTS)
       lsan_suppressions.cpp
     LIBS ob_sim
     LABELS sim)
-  # The CLI end to end: a small render and dataset, and a bad scenario and bad flags that must
-  # exit 2 with one line and write nothing.
-  foreach(mode render dataset bad_scenario bad_flags)
+  # The CLI end to end: a small render and dataset, a rendered scan fed to `costmap --scan`, and a
+  # bad scenario and bad flags that must exit 2 with one line and write nothing.
+  foreach(mode render render_costmap dataset bad_scenario bad_flags)
     add_test(NAME sim.cli_${mode}
              COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DBIN=$<TARGET_FILE:orchard-bench>
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake

@@ -1,4 +1,4 @@
-# cmake -DMODE=render|dataset|bad_scenario|bad_flags -DBIN=orchard-bench -DOUT=dir -P cli_check.cmake
+# cmake -DMODE=render|render_costmap|dataset|bad_scenario|bad_flags -DBIN=orchard-bench -DOUT=dir -P cli_check.cmake
 # Runs one orchard-bench subcommand of the simulator and checks its exit code and output files.
 file(REMOVE_RECURSE ${OUT})
 # Mesa's own leaks must not fail an ASan build's run (a no-op without ASan).
@@ -20,6 +20,50 @@ if(MODE STREQUAL "render")
   string(JSON n LENGTH "${scan}" ranges)
   if(NOT n EQUAL 541)
     message(FATAL_ERROR "scan_0000.json has ${n} ranges, expected 541 (LMS111 at 0.5 deg)")
+  endif()
+elseif(MODE STREQUAL "render_costmap")
+  # The render -> costmap round trip: a rendered scan_NNNN.json is a `costmap --scan` file. The
+  # local costmap around the file's robot pose gets lethal cells from the scan (orchard trunks) on
+  # top of those of the map, compared with the same costmap at the same pose without the scan.
+  execute_process(COMMAND ${BIN} render scenarios/worlds/orchard_grass.yaml --frames 1 --out ${OUT}/render
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "render exited ${rc}: ${out} ${err}")
+  endif()
+  file(READ ${OUT}/render/scan_0000.json scan)
+  string(JSON x GET "${scan}" robot_pose x)
+  string(JSON y GET "${scan}" robot_pose y)
+  string(JSON yaw GET "${scan}" robot_pose yaw)
+  string(JSON laser_x GET "${scan}" laser_pose x)
+  string(JSON frame GET "${scan}" header frame_id)
+  if(NOT frame STREQUAL "laser" OR NOT laser_x GREATER x)
+    message(FATAL_ERROR "scan_0000.json: expected the laser frame ahead of the robot (LMS111 mount x 0.42 m): ${scan}")
+  endif()
+  set(costmap costmap --map assets/maps/orchard_block.yaml --params assets/params/nav2_params.yaml
+              --node local_costmap)
+  foreach(run with_scan without_scan)
+    if(run STREQUAL "with_scan")
+      set(input --scan ${OUT}/render/scan_0000.json)
+    else()
+      set(input --pose ${x},${y},${yaw})
+    endif()
+    execute_process(COMMAND ${BIN} ${costmap} ${input} --out ${OUT}/${run}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "costmap ${input} exited ${rc}: ${out} ${err}")
+    endif()
+    if(NOT out MATCHES "in frame odom, origin \\(([-0-9.e]+), ([-0-9.e]+)\\); ([0-9]+) lethal")
+      message(FATAL_ERROR "costmap ${input}: unexpected summary: ${out}")
+    endif()
+    set(${run}_origin "${CMAKE_MATCH_1},${CMAKE_MATCH_2}")
+    set(${run}_lethal ${CMAKE_MATCH_3})
+    set(${run}_out "${out}")
+  endforeach()
+  if(NOT with_scan_origin STREQUAL without_scan_origin)
+    message(FATAL_ERROR "the scan's costmap is not around its robot_pose (${x},${y}):\n${with_scan_out}\n${without_scan_out}")
+  endif()
+  if(NOT with_scan_lethal GREATER without_scan_lethal)
+    message(FATAL_ERROR "the rendered scan marked no obstacle:\n${with_scan_out}\n${without_scan_out}")
   endif()
 elseif(MODE STREQUAL "dataset")
   execute_process(COMMAND ${BIN} dataset ${world} --frames 3 --val 0.34 --out ${OUT}

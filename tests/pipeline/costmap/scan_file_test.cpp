@@ -36,8 +36,15 @@ TEST(ScanFile, FormatThenLoadRoundTrips) {
   f.laser_in_global.translation = {4.0, 2.5, 0.4};
   f.laser_in_global.rotation = msgs::Quaternion::fromRPY(0.1, -0.2, 1.2);
   f.robot_pose = msgs::Pose2D{3.9, 2.5, 1.2};
-  const fs::path path = writeFile("round_trip.yaml", formatScanFile(f));
+  const std::string text = formatScanFile(f);
+  const fs::path path = writeFile("round_trip.json", text);
   const ScanFile back = loadScanFile(path.string());
+  // sensor_msgs names at the top level, the stamp as builtin_interfaces/Time.
+  EXPECT_NE(text.find("{\"header\": {\"stamp\": {\"sec\": 12, \"nanosec\": 500000000}, \"frame_id\": "
+                      "\"laser\"},\n \"angle_min\": -1,"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"ranges\": [1.25, \"inf\", \"nan\", 3, \"-inf\"]"), std::string::npos) << text;
   EXPECT_EQ(back.topic, "front_scan");
   EXPECT_EQ(back.scan.header.stamp, f.scan.header.stamp);
   EXPECT_EQ(back.scan.ranges.size(), 5U);
@@ -52,6 +59,45 @@ TEST(ScanFile, FormatThenLoadRoundTrips) {
   EXPECT_NEAR(back.laser_in_global.translation.z, 0.4, 1e-12);
   ASSERT_TRUE(back.robot_pose.has_value());
   EXPECT_NEAR(back.robot_pose->theta, 1.2, 1e-12);
+  // And again: the scan's numbers read back exactly (the rotation goes through roll/pitch/yaw, so
+  // the pose may move in its last bit).
+  const std::string again = formatScanFile(back);
+  const std::size_t pose_at = text.find("\"laser_pose\"");
+  ASSERT_NE(pose_at, std::string::npos) << text;
+  EXPECT_EQ(again.substr(0, pose_at), text.substr(0, pose_at));
+}
+
+TEST(ScanFile, ReadsTheRenderLayoutWithItsHeader) {
+  const fs::path path = writeFile("render.json", R"({"header": {"stamp": {"sec": 3, "nanosec": 250000000},
+  "frame_id": "lidar"}, "angle_min": -0.1, "angle_max": 0.1, "angle_increment": 0.1, "time_increment": 0,
+  "scan_time": 0.04, "range_min": 0.5, "range_max": 20, "ranges": [2.5, "inf", "nan"], "intensities": [],
+  "laser_pose": {"x": 1.42, "y": 2, "z": 0.4, "roll": 0, "pitch": 0, "yaw": 0.5},
+  "robot_pose": {"x": 1, "y": 2, "yaw": 0.5}})");
+  const ScanFile f = loadScanFile(path.string());
+  EXPECT_EQ(f.topic, "scan");
+  EXPECT_EQ(f.scan.header.stamp, msgs::Time::fromNanoseconds(3250000000));
+  EXPECT_EQ(f.laser_in_global.header.stamp, f.scan.header.stamp);
+  EXPECT_EQ(f.scan.header.frame_id, "lidar");
+  EXPECT_EQ(f.laser_in_global.child_frame_id, "lidar");
+  ASSERT_EQ(f.scan.ranges.size(), 3U);
+  EXPECT_FLOAT_EQ(f.scan.ranges[0], 2.5F);
+  EXPECT_TRUE(std::isinf(f.scan.ranges[1]));
+  EXPECT_NEAR(f.laser_in_global.translation.x, 1.42, 1e-12);
+  EXPECT_NEAR(f.laser_in_global.rotation.yaw(), 0.5, 1e-12);
+  ASSERT_TRUE(f.robot_pose.has_value());
+  EXPECT_NEAR(f.robot_pose->x, 1.0, 1e-12);
+
+  const fs::path bad =
+      writeFile("bad_nanosec.json", R"({"header": {"stamp": {"sec": 0, "nanosec": 1000000000}},
+  "angle_min": 0, "angle_max": 0, "angle_increment": 0.1, "range_max": 20, "ranges": [1],
+  "laser_pose": {"x": 0, "y": 0}})");
+  try {
+    loadScanFile(bad.string());
+    FAIL() << "no error";
+  } catch (const ob::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.string() + ":1: header.stamp.nanosec: "), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ScanFile, AcceptsJsonAndInfinityAsStrings) {
