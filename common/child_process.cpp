@@ -217,17 +217,9 @@ ChildProcess::IoStatus ChildProcess::writeAll(const void* data, std::size_t n, C
     if (w < 0 && errno == EPIPE) return IoStatus::kClosed;
     if (w < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::kClosed;
     // The pipe is full: wait for room, draining stderr meanwhile.
-    for (;;) {
-      pollfd fds[2] = {{stdin_fd_, POLLOUT, 0}, {stderr_fd_, POLLIN, 0}};
-      const int nfds = stderr_fd_ >= 0 ? 2 : 1;
-      const int timeout = msUntil(deadline);
-      const int pr = ::poll(fds, static_cast<nfds_t>(nfds), timeout);
-      if (pr < 0 && errno == EINTR) continue;
-      if (nfds == 2 && fds[1].revents != 0) drainStderr();
-      if (fds[0].revents & (POLLERR | POLLHUP)) return IoStatus::kClosed;
-      if (fds[0].revents & POLLOUT) break;
-      if (timeout == 0) return IoStatus::kTimeout;
-    }
+    const short revents = awaitFd(stdin_fd_, POLLOUT, deadline);
+    if (revents & (POLLERR | POLLHUP | POLLNVAL)) return IoStatus::kClosed;
+    if (!(revents & POLLOUT)) return IoStatus::kTimeout;
   }
   return IoStatus::kOk;
 }
@@ -245,18 +237,23 @@ ChildProcess::IoStatus ChildProcess::readExact(void* data, std::size_t n, Clock:
     if (r == 0) return IoStatus::kClosed;
     if (errno == EINTR) continue;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::kClosed;
-    for (;;) {
-      pollfd fds[2] = {{stdout_fd_, POLLIN, 0}, {stderr_fd_, POLLIN, 0}};
-      const int nfds = stderr_fd_ >= 0 ? 2 : 1;
-      const int timeout = msUntil(deadline);
-      const int pr = ::poll(fds, static_cast<nfds_t>(nfds), timeout);
-      if (pr < 0 && errno == EINTR) continue;
-      if (nfds == 2 && fds[1].revents != 0) drainStderr();
-      if (fds[0].revents != 0) break;  // data, EOF or error: read() tells which
-      if (timeout == 0) return IoStatus::kTimeout;
-    }
+    // Data, EOF or an error: the next read() tells which.
+    if (awaitFd(stdout_fd_, POLLIN, deadline) == 0) return IoStatus::kTimeout;
   }
   return IoStatus::kOk;
+}
+
+short ChildProcess::awaitFd(int fd, short events, Clock::time_point deadline) {
+  for (;;) {
+    pollfd fds[2] = {{fd, events, 0}, {stderr_fd_, POLLIN, 0}};
+    const int nfds = stderr_fd_ >= 0 ? 2 : 1;
+    const int timeout = msUntil(deadline);
+    const int pr = ::poll(fds, static_cast<nfds_t>(nfds), timeout);
+    if (pr < 0 && errno == EINTR) continue;
+    if (nfds == 2 && fds[1].revents != 0) drainStderr();
+    if (fds[0].revents != 0) return fds[0].revents;
+    if (timeout == 0) return 0;
+  }
 }
 
 void ChildProcess::pumpStderr() { drainStderr(); }

@@ -92,6 +92,9 @@ class ChildProcess {
 
  private:
   void drainStderr();
+  //! Waits until `fd` has one of `events` (or an error or hang-up), draining stderr meanwhile;
+  //! the fd's revents, 0 when `deadline` passed first.
+  short awaitFd(int fd, short events, Clock::time_point deadline);
   void onStderrBytes(const char* p, std::size_t n);
   void closeFd(int& fd);
 
