@@ -24,7 +24,7 @@ BehaviorStatus Behavior::stop(RobotInterface& robot, BehaviorStatus status, std:
 }
 
 void Spin::start(const RobotInterface& robot, msgs::Time now) {
-  prev_yaw_ = robot.pose().theta;
+  prev_yaw_ = robot.localPose().theta;  // behavior_server works in odom (its global_frame)
   relative_yaw_ = 0.0;
   end_time_ = now + msgs::Duration::fromSeconds(config_.time_allowance);
   message_.clear();
@@ -32,7 +32,7 @@ void Spin::start(const RobotInterface& robot, msgs::Time now) {
 
 BehaviorStatus Spin::update(RobotInterface& robot, const CostmapInterface& local, msgs::Time now) {
   if (now > end_time_) return stop(robot, BehaviorStatus::kFailed, "exceeded time allowance");
-  const msgs::Pose2D pose = robot.pose();
+  const msgs::Pose2D pose = robot.localPose();
   double delta = pose.theta - prev_yaw_;
   if (std::abs(delta) > M_PI) delta = std::copysign(2.0 * M_PI - std::abs(delta), prev_yaw_);
   relative_yaw_ += delta;
@@ -65,14 +65,14 @@ bool Spin::isCollisionFree(double relative_yaw, double angular_vel, const msgs::
 }
 
 void BackUp::start(const RobotInterface& robot, msgs::Time now) {
-  initial_ = robot.pose();
+  initial_ = robot.localPose();
   end_time_ = now + msgs::Duration::fromSeconds(config_.time_allowance);
   message_.clear();
 }
 
 BehaviorStatus BackUp::update(RobotInterface& robot, const CostmapInterface& local, msgs::Time now) {
   if (now > end_time_) return stop(robot, BehaviorStatus::kFailed, "exceeded time allowance");
-  const msgs::Pose2D pose = robot.pose();
+  const msgs::Pose2D pose = robot.localPose();
   const double travelled = std::hypot(initial_.x - pose.x, initial_.y - pose.y);
   const double target = std::abs(config_.backup_dist);
   if (travelled >= target) return stop(robot, BehaviorStatus::kSucceeded);

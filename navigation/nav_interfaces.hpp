@@ -7,13 +7,20 @@
 namespace ob::navigation {
 
 //! What the navigator and the controller need of a robot; the runner implements it with the
-//! simulator's diff-drive (tests with a scripted fake). All poses are in the frame of the
-//! costmaps the navigator is given: this project runs with perfect localisation, so map ≡ odom.
+//! simulator's diff-drive and its estimated frames (tests with a scripted fake). Two frames, as
+//! Nav2 has them: the global costmap's (map), where the planner works and the plan lives, and the
+//! local costmap's (odom), where the controller, the goal and progress checkers and the behaviors
+//! work. A robot with one frame (map ≡ odom) only implements pose().
 class RobotInterface {
  public:
   virtual ~RobotInterface() = default;
-  //! Pose of base_link in the global frame: x, y [m], theta [rad].
+  //! Pose of base_link in the global (map) frame: x, y [m], theta [rad].
   virtual msgs::Pose2D pose() const = 0;
+  //! Pose of base_link in the local costmap's frame (odom).
+  virtual msgs::Pose2D localPose() const { return pose(); }
+  //! The local frame's pose in the global frame (the map → odom transform); the identity when
+  //! they coincide.
+  virtual msgs::Pose2D localInGlobal() const { return {}; }
   //! Body-frame velocity from odometry: linear.x [m/s], angular.z [rad/s].
   virtual msgs::Twist velocity() const = 0;
   //! A velocity command (cmd_vel, body frame), held until the next one.

@@ -1,6 +1,7 @@
 #include "navigation/navigator.hpp"
 
 #include "common/error.hpp"
+#include "msgs/pose2d.hpp"
 
 namespace ob::navigation {
 namespace {
@@ -197,13 +198,17 @@ void Navigator::startFollowPath(msgs::Time now) {
 }
 
 void Navigator::followPath(msgs::Time now) {
-  const msgs::Pose2D pose = robot_.pose();
+  // The controller server works in the local costmap's frame (odom): the robot's pose there for
+  // the progress and goal checkers and the collision checks; the controller takes the plan (map)
+  // through map → odom, and the goal checker gets the plan's end transformed into odom.
+  const msgs::Pose2D pose = robot_.localPose();
+  const msgs::Pose2D local_in_global = robot_.localInGlobal();
   if (!progress_checker_.check(pose, now)) {
     controllerFailed(AbortReason::kNoProgress, "Failed to make progress", now);
     return;
   }
-  const ControlResult r = controller_.computeVelocityCommands(pose, robot_.velocity(), local_,
-                                                              goal_checker_.config().xy_goal_tolerance);
+  const ControlResult r = controller_.computeVelocityCommands(
+      pose, robot_.velocity(), local_, goal_checker_.config().xy_goal_tolerance, local_in_global);
   if (r.status == ControlResult::Status::kCollisionAhead) {
     controllerFailed(AbortReason::kCollisionAhead, r.message, now);
     return;
@@ -213,7 +218,8 @@ void Navigator::followPath(msgs::Time now) {
     return;
   }
   robot_.command(r.cmd);
-  if (!path_.empty() && goal_checker_.isGoalReached(pose, path_.poses.back())) {
+  if (!path_.empty() &&
+      goal_checker_.isGoalReached(pose, msgs::compose(msgs::inverse(local_in_global), path_.poses.back()))) {
     stopRobot();
     state_ = NavState::kSucceeded;
     log(NavEventType::kGoalReached, now);

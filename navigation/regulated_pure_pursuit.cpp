@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "msgs/pose2d.hpp"
 #include "planner/footprint_cost.hpp"
 
 namespace ob::navigation {
@@ -161,10 +162,12 @@ void RegulatedPurePursuit::setPlan(const planner::Path& path) { global_plan_ = p
 ControlResult RegulatedPurePursuit::computeVelocityCommands(const msgs::Pose2D& pose,
                                                             const msgs::Twist& speed,
                                                             const CostmapInterface& local_costmap,
-                                                            double goal_xy_tolerance) {
+                                                            double goal_xy_tolerance,
+                                                            const msgs::Pose2D& costmap_in_plan_frame) {
   if (global_plan_.poses.empty())
     return failure(ControlResult::Status::kFailed, "Received plan with zero length");
-  const std::vector<msgs::Pose2D> plan = transformGlobalPlan(pose, local_costmap.costmap());
+  const std::vector<msgs::Pose2D> plan =
+      transformGlobalPlan(msgs::compose(costmap_in_plan_frame, pose), local_costmap.costmap());
   if (plan.empty()) return failure(ControlResult::Status::kFailed, "Resulting plan has 0 poses in it.");
 
   const double lookahead_dist = getLookAheadDistance(speed);

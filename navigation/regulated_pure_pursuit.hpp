@@ -62,22 +62,26 @@ class RegulatedPurePursuit {
  public:
   explicit RegulatedPurePursuit(RegulatedPurePursuitConfig config = {}, double controller_frequency = 20.0);
 
-  //! The global plan to follow (same frame as the poses given to computeVelocityCommands).
+  //! The global plan to follow, in its own frame (the global costmap's, map).
   void setPlan(const planner::Path& path);
   const planner::Path& plan() const { return global_plan_; }
 
-  //! One control step: robot pose (global frame), its body-frame speed, the local costmap, and the
-  //! goal checker's xy tolerance [m] (Nav2 reads it from the goal checker).
+  //! One control step: robot pose in the local costmap's frame (odom), its body-frame speed, the
+  //! local costmap, the goal checker's xy tolerance [m] (Nav2 reads it from the goal checker), and
+  //! the local costmap's frame in the plan's frame (map → odom; the identity when they coincide).
+  //! As Nav2's transformGlobalPlan, the robot pose is taken into the plan's frame to prune the
+  //! plan there, and the plan into the robot's frame; collision checks are on the local costmap.
   ControlResult computeVelocityCommands(const msgs::Pose2D& pose, const msgs::Twist& speed,
-                                        const CostmapInterface& local_costmap, double goal_xy_tolerance);
+                                        const CostmapInterface& local_costmap, double goal_xy_tolerance,
+                                        const msgs::Pose2D& costmap_in_plan_frame = {});
 
   const RegulatedPurePursuitConfig& config() const { return config_; }
 
  private:
   // The steps of computeVelocityCommands, named and cut as in Nav2's RegulatedPurePursuitController.
 
-  //! The part of the plan from the pose nearest the robot (searched within
-  //! max_robot_pose_search_dist along the plan) to the local costmap's half extent, in the robot
+  //! `pose`: the robot in the plan's frame. The part of the plan from the pose nearest the robot (searched
+  //! within max_robot_pose_search_dist along the plan) to the local costmap's half extent, in the robot
   //! frame; the part already passed is pruned from the stored plan. Requires a non-empty plan.
   std::vector<msgs::Pose2D> transformGlobalPlan(const msgs::Pose2D& pose, const costmap::Costmap2D& costmap);
   //! [m]: lookahead_dist, or |v| * lookahead_time clamped when velocity scaled.

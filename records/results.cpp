@@ -199,6 +199,13 @@ std::string toJsonLine(const GoalRecord& r) {
   j["false_clears"] = r.false_clears;
   j["hidden_rock_contacts"] = r.hidden_rock_contacts;
   j["min_clearance"] = opt(r.min_clearance);
+  const auto& l = r.localisation;
+  j["localisation"] = {{"mode", l.mode},
+                       {"error_xy", {l.mean_xy, l.max_xy}},
+                       {"error_yaw", {l.mean_yaw, l.max_yaw}},
+                       {"lost_threshold", l.lost_threshold},
+                       {"collisions_while_lost", l.collisions_while_lost},
+                       {"false_clears_while_lost", l.false_clears_while_lost}};
   const auto& s = r.segmentation;
   j["segmentation"] = {{"frames", s.frames},
                        {"tp", {s.tp[0], s.tp[1]}},
@@ -260,6 +267,17 @@ GoalRecord fromJsonLine(const std::string& line, const std::string& where) {
     r.false_clears = j.value("false_clears", 0);
     r.hidden_rock_contacts = j.value("hidden_rock_contacts", 0);
     r.min_clearance = getOpt<double>(j, "min_clearance");
+    if (j.contains("localisation")) {  // records before estimated frames: perfect
+      const auto& l = j["localisation"];
+      r.localisation.mode = l.value("mode", "perfect");
+      r.localisation.mean_xy = l.at("error_xy").at(0);
+      r.localisation.max_xy = l.at("error_xy").at(1);
+      r.localisation.mean_yaw = l.at("error_yaw").at(0);
+      r.localisation.max_yaw = l.at("error_yaw").at(1);
+      r.localisation.lost_threshold = l.value("lost_threshold", 0.0);
+      r.localisation.collisions_while_lost = l.value("collisions_while_lost", 0);
+      r.localisation.false_clears_while_lost = l.value("false_clears_while_lost", 0);
+    }
     if (j.contains("segmentation")) {
       const auto& s = j["segmentation"];
       r.segmentation.frames = s.value("frames", std::uint64_t{0});
@@ -307,7 +325,8 @@ std::string summaryCsvHeader() {
   return "run_id,scenario,seed,variant,layer,clearing_policy,goal_index,outcome,abort_reason,planned_length,"
          "optimal_length,driven_length,straight_line,path_ratio,time_to_goal,recoveries,collisions,false_"
          "clears,"
-         "hidden_rock_contacts,min_clearance,sim_time,wall_time,rtf\n";
+         "hidden_rock_contacts,min_clearance,localisation,loc_error_mean,loc_error_max,loc_yaw_error_mean,"
+         "loc_yaw_error_max,collisions_while_lost,false_clears_while_lost,sim_time,wall_time,rtf\n";
 }
 
 std::string summaryCsvRow(const GoalRecord& r) {
@@ -320,7 +339,11 @@ std::string summaryCsvRow(const GoalRecord& r) {
      << csvNumber(r.driven_length) << ',' << csvNumber(r.straight_line) << ',' << csvNumber(r.pathRatio())
      << ',' << csvNumber(r.time_to_goal) << ',' << r.recoveries << ',' << r.collisions.size() << ','
      << r.false_clears << ',' << r.hidden_rock_contacts << ',' << csvNumber(r.min_clearance.value_or(nan))
-     << ',' << csvNumber(r.sim_time) << ',' << csvNumber(r.wall_time) << ',' << csvNumber(r.rtf) << '\n';
+     << ',' << csvField(r.localisation.mode) << ',' << csvNumber(r.localisation.mean_xy) << ','
+     << csvNumber(r.localisation.max_xy) << ',' << csvNumber(r.localisation.mean_yaw) << ','
+     << csvNumber(r.localisation.max_yaw) << ',' << r.localisation.collisions_while_lost << ','
+     << r.localisation.false_clears_while_lost << ',' << csvNumber(r.sim_time) << ','
+     << csvNumber(r.wall_time) << ',' << csvNumber(r.rtf) << '\n';
   return ss.str();
 }
 

@@ -37,6 +37,19 @@ struct CollisionEvent {
   bool hidden = false;  // a rock lower than the grass around it
 };
 
+//! How well the robot knew where it was during one goal: the estimate (map → base_link) against
+//! the ground truth, sampled every control period, and what went wrong while the translation error
+//! exceeded `lost_threshold` (the global costmap's inflation_radius: beyond it the costmap's
+//! safety margin no longer covers the error). All zero with perfect localisation.
+struct LocalisationError {
+  std::string mode = "perfect";          // perfect | odometry | corrected (sim::LocalisationMode)
+  double mean_xy = 0.0, max_xy = 0.0;    // [m]
+  double mean_yaw = 0.0, max_yaw = 0.0;  // [rad]
+  double lost_threshold = 0.0;           // [m]
+  int collisions_while_lost = 0;
+  int false_clears_while_lost = 0;  // distinct false-clear cells first counted while lost
+};
+
 //! Segmentation counts of one goal, accumulated over the frames the segmenter saw: per class of
 //! the paper's two (0 obstacle, 1 traversable), true positives, false positives, false negatives
 //! in pixels; and the instance-level counts (ground-truth instances, predictions by confidence
@@ -92,6 +105,7 @@ struct GoalRecord {
   int false_clears = 0;                 // distinct cells the layer cleared that hold a SOLID object
   int hidden_rock_contacts = 0;         // collisions with rocks hidden in grass
   std::optional<double> min_clearance;  // [m] footprint to the nearest SOLID object
+  LocalisationError localisation;
 
   SegmentationCounts segmentation;
 

@@ -126,6 +126,18 @@ std::map<int, Points> readTrajectory(const std::string& csv_path) {
   return out;
 }
 
+Points readLocalisationError(const std::string& csv_path) {
+  Points out;
+  if (!fs::exists(csv_path)) return out;
+  std::istringstream in(readFile(csv_path));
+  std::string header;
+  std::getline(in, header);
+  if (header.find("loc_error") == std::string::npos) return out;
+  readCsvColumns(csv_path, {"t", "loc_error"},
+                 [&](const std::vector<double>& v) { out.emplace_back(v[0], v[1]); });
+  return out;
+}
+
 std::map<int, Points> readPlans(const std::string& csv_path) {
   std::map<int, Points> out;
   readCsvColumns(csv_path, {"goal_index", "x", "y"},

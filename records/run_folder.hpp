@@ -19,7 +19,7 @@ namespace run_file {
 inline constexpr const char* kScenario = "scenario.yaml";          //!< the resolved scenario (runs as it is)
 inline constexpr const char* kNav2Params = "nav2_params.yaml";     //!< the Nav2 params document the run used
 inline constexpr const char* kEvents = "events.jsonl";             //!< navigator events and collisions
-inline constexpr const char* kTrajectory = "trajectory.csv";       //!< t,x,y,yaw,goal_index
+inline constexpr const char* kTrajectory = "trajectory.csv";       //!< t,x,y,yaw,goal_index,est_*,loc_error
 inline constexpr const char* kPlan = "plan.csv";                   //!< goal_index,x,y (first plan per goal)
 inline constexpr const char* kTopDown = "topdown.png";             //!< the world from above (+ .json)
 inline constexpr const char* kTopDownPath = "topdown_path.png";    //!< the same with the driven path
@@ -63,7 +63,7 @@ std::string geometryJson(const GridGeometry& g);
 GridGeometry parseGeometryJson(const std::string& text, const std::string& where);
 
 //! CSV headers of trajectory.csv and plan.csv (with their '\n').
-inline constexpr const char* kTrajectoryHeader = "t,x,y,yaw,goal_index\n";
+inline constexpr const char* kTrajectoryHeader = "t,x,y,yaw,goal_index,est_x,est_y,est_yaw,loc_error\n";
 inline constexpr const char* kPlanHeader = "goal_index,x,y\n";
 //! One CSV row of numbers (9 significant digits) with its '\n'.
 std::string csvRow(std::initializer_list<double> values);
@@ -71,6 +71,9 @@ std::string csvRow(std::initializer_list<double> values);
 using Points = std::vector<std::pair<double, double>>;  //!< [m] world frame
 //! trajectory.csv: the ground-truth positions [m] per goal index, in time order.
 std::map<int, Points> readTrajectory(const std::string& csv_path);
+//! trajectory.csv: (t [s], localisation error [m]) in time order; empty for folders written before
+//! the estimate was logged (no loc_error column).
+Points readLocalisationError(const std::string& csv_path);
 //! plan.csv: the first global plan [m] of each goal index.
 std::map<int, Points> readPlans(const std::string& csv_path);
 

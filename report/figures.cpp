@@ -461,4 +461,45 @@ std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<S
   return plot::encodePng(img);
 }
 
+std::vector<unsigned char> lineChart(const std::string& t, const std::string& x_label,
+                                     const std::string& y_label, const std::vector<LineSeries>& series,
+                                     std::optional<double> reference, const std::string& reference_label) {
+  std::vector<LegendEntry> legend;
+  for (const auto& s : series) legend.push_back({s.label, plot::bgr(s.colour), LegendEntry::Style::kLine});
+  if (reference) legend.push_back({reference_label, plot::kInk, LegendEntry::Style::kDashed});
+  const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
+  const int top = kTitleHeight + legend_h + 16, left = 86, plot_h = 300;
+  cv::Mat img = blank(kWidth, top + plot_h + 60);
+  title(img, t);
+  plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
+  double x_lo = INFINITY, x_hi = -INFINITY, y_hi = reference.value_or(0.0);
+  for (const auto& s : series) {
+    for (const auto& [x, y] : s.points) {
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      if (std::isfinite(y)) y_hi = std::max(y_hi, y);
+    }
+  }
+  if (!std::isfinite(x_lo)) x_lo = 0, x_hi = 1;
+  if (x_hi <= x_lo) x_hi = x_lo + 1;
+  if (y_hi <= 0) y_hi = 1;
+  Frame f;
+  f.area = cv::Rect(left, top, kWidth - left - kMargin - 10, plot_h);
+  f.x = plot::niceAxis(x_lo, x_hi, 8, true);
+  f.y = plot::niceAxis(0.0, y_hi * 1.05, 6);
+  f.draw(img, x_label, y_label);
+  if (reference) {
+    plot::dashedPolyline(img, {cv::Point2d(f.at(f.x.lo, *reference)), cv::Point2d(f.at(f.x.hi, *reference))},
+                         plot::kInk, 1);
+  }
+  for (const auto& s : series) {
+    std::vector<cv::Point> pts;
+    for (const auto& [x, y] : s.points) {
+      if (std::isfinite(x) && std::isfinite(y)) pts.push_back(f.at(x, y));
+    }
+    if (pts.size() >= 2) cv::polylines(img, pts, false, plot::bgr(s.colour), 2, cv::LINE_AA);
+  }
+  return plot::encodePng(img);
+}
+
 }  // namespace ob::report

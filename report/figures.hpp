@@ -102,4 +102,17 @@ struct SweepPoint {
 //! 2 x 2 scatter: success rate and median path ratio against measured recall and precision.
 std::vector<unsigned char> sweepFigure(const std::string& title, const std::vector<SweepPoint>& points);
 
+//! One line of a line chart: (x, y) in drawing order; non-finite points are left out.
+struct LineSeries {
+  std::string label;
+  Rgb colour;
+  std::vector<std::pair<double, double>> points;
+};
+//! Lines over a shared x axis (e.g. localisation error over sim time), with an optional dashed
+//! horizontal reference (e.g. the inflation radius) labelled `reference_label`.
+std::vector<unsigned char> lineChart(const std::string& title, const std::string& x_label,
+                                     const std::string& y_label, const std::vector<LineSeries>& series,
+                                     std::optional<double> reference = std::nullopt,
+                                     const std::string& reference_label = "");
+
 }  // namespace ob::report

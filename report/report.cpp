@@ -74,6 +74,7 @@ struct ReportWriter {
   void abortTable(const ScenarioAnalysis& sa);
   void mapFigures(const ScenarioAnalysis& sa);
   void sweep(const ScenarioAnalysis& sa);
+  void localisation(const ScenarioAnalysis& sa);
   void segmentation();
 };
 
@@ -127,30 +128,45 @@ void ReportWriter::header() {
         "runs.jsonl ends in a cut line (the suite is still running or was killed); that line is ignored.");
 
   Table t;
-  t.header = {"scenario", "mode", "file", "hash", "seeds", "variants (baseline first)", "goal records"};
-  t.right = {false, false, false, false, false, false, true};
+  t.header = {"scenario",    "mode", "localisation", "file", "hash", "seeds", "variants (baseline first)",
+              "goal records"};
+  t.right = {false, false, false, false, false, false, false, true};
+  bool all_perfect = true;
   for (const auto& sa : an.scenarios) {
     const ScenarioInfo* info = rs.scenario(sa.name);
     std::vector<std::string> vars;
     int n = 0;
-    std::set<std::string> hashes;
+    std::set<std::string> hashes, localisers;
     for (const auto& v : sa.variants) vars.push_back(v.variant);
     for (const auto& r : rs.records) {
       if (r.scenario != sa.name) continue;
       ++n;
       if (!r.scenario_hash.empty()) hashes.insert(r.scenario_hash);
+      if (r.outcome != records::Outcome::kError) localisers.insert(r.localisation.mode);
     }
+    all_perfect = all_perfect && (localisers.empty() || localisers == std::set<std::string>{"perfect"});
     std::string hash = info ? info->hash : (hashes.size() == 1 ? *hashes.begin() : std::string());
     if (info && (hashes.size() > 1 || (hashes.size() == 1 && *hashes.begin() != info->hash))) {
       hash += " (records carry " + join(std::vector<std::string>(hashes.begin(), hashes.end())) + ")";
       if (warnings)
         warnings->push_back(sa.name + ": records were made from another version of the scenario file");
     }
-    t.rows.push_back({sa.name, sa.mode ? records::toString(*sa.mode) : kMissing, code(info ? info->path : ""),
-                      code(hash), info ? seedsText(info->seeds) : kMissing, join(vars), std::to_string(n)});
+    t.rows.push_back(
+        {sa.name, sa.mode ? records::toString(*sa.mode) : kMissing,
+         localisers.empty() ? kMissing : join(std::vector<std::string>(localisers.begin(), localisers.end())),
+         code(info ? info->path : ""), code(hash), info ? seedsText(info->seeds) : kMissing, join(vars),
+         std::to_string(n)});
   }
   doc.heading(2, "Scenarios");
   doc.table(t);
+  doc.paragraph(
+      std::string("**Localisation.** `perfect`: the robot navigates on the ground-truth pose (map ≡ odom ≡ "
+                  "truth), as every scenario did before estimated frames existed, so their numbers stay "
+                  "comparable. ") +
+      (all_perfect ? "Every scenario here is `perfect`."
+                   : "`odometry` (wheel odometry alone after the start fix) and `corrected` (a localiser "
+                     "correcting map → odom at a rate, with noise and outages) navigate on estimated frames; "
+                     "their scenarios report the localisation error (docs/runner.md)."));
 }
 
 void ReportWriter::method() {
@@ -549,9 +565,82 @@ void ReportWriter::scenario(const ScenarioAnalysis& sa) {
   }
   doc.heading(3, "Aborts and collisions");
   abortTable(sa);
+  localisation(sa);
   sweep(sa);
   doc.heading(3, "Maps");
   mapFigures(sa);
+}
+
+void ReportWriter::localisation(const ScenarioAnalysis& sa) {
+  struct Tally {
+    std::set<std::string> modes;
+    int goals = 0, collisions_lost = 0, false_clears_lost = 0;
+    double sum_mean_xy = 0, max_xy = 0, sum_mean_yaw = 0, max_yaw = 0, threshold = 0;
+  };
+  std::map<std::string, Tally> by_variant;
+  bool estimated = false;
+  for (const auto& r : rs.records) {
+    if (r.scenario != sa.name || r.outcome == records::Outcome::kError) continue;
+    Tally& t = by_variant[r.variant];
+    const auto& l = r.localisation;
+    t.modes.insert(l.mode);
+    estimated = estimated || l.mode != "perfect";
+    ++t.goals;
+    t.sum_mean_xy += l.mean_xy;
+    t.sum_mean_yaw += l.mean_yaw;
+    t.max_xy = std::max(t.max_xy, l.max_xy);
+    t.max_yaw = std::max(t.max_yaw, l.max_yaw);
+    t.threshold = l.lost_threshold;
+    t.collisions_lost += l.collisions_while_lost;
+    t.false_clears_lost += l.false_clears_while_lost;
+  }
+  if (!estimated) return;
+  doc.heading(3, "Localisation");
+  Table t;
+  t.header = {"variant",     "localisation",          "error [m]: mean / max",  "yaw error [°]: mean / max",
+              "lost at [m]", "collisions while lost", "false clears while lost"};
+  t.right = {false, false, true, true, true, true, true};
+  double threshold = 0;
+  for (const auto& v : sa.variants) {
+    const auto it = by_variant.find(v.variant);
+    if (it == by_variant.end() || it->second.goals == 0) continue;
+    const Tally& a = it->second;
+    threshold = a.threshold;
+    const double n = a.goals;
+    t.rows.push_back({v.variant, join(std::vector<std::string>(a.modes.begin(), a.modes.end())),
+                      fmt(a.sum_mean_xy / n, 3) + " / " + fmt(a.max_xy, 3),
+                      fmt(a.sum_mean_yaw / n * 180.0 / M_PI, 2) + " / " + fmt(a.max_yaw * 180.0 / M_PI, 2),
+                      fmt(a.threshold, 2), std::to_string(a.collisions_lost),
+                      std::to_string(a.false_clears_lost)});
+  }
+  doc.table(t);
+  doc.note(
+      "The estimate (map → odom → base_link) against the ground truth, sampled every control period; mean: "
+      "the "
+      "mean over goals of each goal's mean. Lost: translation error above the global costmap's "
+      "inflation_radius, the margin beyond which the costmap no longer keeps the robot off what it saw.");
+  // Error over time, one seed, every variant.
+  const auto seeds = commonSeeds(rs, sa);
+  if (seeds.empty()) return;
+  std::vector<LineSeries> series;
+  for (const auto& v : sa.variants) {
+    const fs::path dir = rs.runDir(sa.name, seeds.front(), v.variant);
+    auto points = records::readLocalisationError((dir / records::run_file::kTrajectory).string());
+    if (!points.empty()) series.push_back({v.variant, colours[v.variant], std::move(points)});
+  }
+  if (series.empty()) {
+    leftOut(sa.name + " localisation error",
+            "trajectory.csv without loc_error for seed " + std::to_string(seeds.front()));
+    return;
+  }
+  const std::string seed = std::to_string(seeds.front());
+  doc.figure({"report_figures/" + fileSafe(sa.name) + "_localisation.png",
+              sa.name + ": localisation error over time, seed " + seed,
+              sa.name + ", seed " + seed +
+                  ": distance between the robot's estimate and its true position over the run, per variant; "
+                  "dashed: the inflation radius.",
+              lineChart(sa.name + ": localisation error (seed " + seed + ")", "sim time [s]",
+                        "position error [m]", series, threshold, "inflation_radius")});
 }
 
 //! The segmenter of the variant's runs (their perception.json): the first finished run's name

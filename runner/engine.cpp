@@ -11,9 +11,11 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "navigation/navigator.hpp"
+#include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
 #include "planner/planner_factory.hpp"
 #include "records/run_folder.hpp"
+#include "runner/robot_frames.hpp"
 #include "runner/run_artefacts.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/run_metrics.hpp"
@@ -44,8 +46,9 @@ class RunLoop {
         req_(req),
         sim_(rc.sim.world, rc.sim.sensors, rc.seed, simOptions(req)),
         parts_(assembleRun(rc)),
-        fan_out_({&parts_.local, &parts_.global}),
-        robot_(sim_),
+        frames_(rc.sim.localisation, sim_, rc.seed),
+        fan_out_({&parts_.local, &parts_.global}, &frames_),
+        robot_(sim_, frames_),
         local_if_(parts_.local),
         global_if_(parts_.global),
         false_clears_(sim_.groundTruth(), parts_.local.getCostmap().getResolution()),
@@ -59,6 +62,7 @@ class RunLoop {
     optimal_planner_ = planner::createPlanner("smac_2d");
     footprint_ = sim_.robot().footprint();
     control_steps_ = static_cast<int>(std::lround(rc.limits.control_period / rc.sim.world.robot.step));
+    lost_threshold_ = inflationRadius();
   }
 
   std::vector<records::GoalRecord> execute() {
@@ -113,6 +117,8 @@ class RunLoop {
     r.goal_y = goal.y;
     r.goal_yaw = goal.theta;
     r.straight_line = std::hypot(goal.x - start.x, goal.y - start.y);
+    r.localisation.mode = sim::toString(frames_.mode());
+    r.localisation.lost_threshold = lost_threshold_;
     const auto opt = optimal_planner_->plan(truth_costmap_->getCostmap(), start, goal);
     if (opt.hasPath()) r.optimal_length = opt.length;
     return r;
@@ -127,6 +133,17 @@ class RunLoop {
     return records::parseClearingPolicy(costmap::toString(layer->config().clearing_policy));
   }
 
+  //! The global costmap's inflation_radius (else the local one's) [m]: the margin a localisation
+  //! error must stay within for the costmap to keep the robot off what it has seen.
+  double inflationRadius() const {
+    for (const costmap::CostmapStack* s : {&parts_.global, &parts_.local}) {
+      if (const auto* l = s->findLayerOfType<costmap::InflationLayer>()) return l->config().inflation_radius;
+    }
+    return 0.0;
+  }
+
+  bool lost() const { return frames_.translationError(sim_.robot().pose()) > lost_threshold_; }
+
   //! One robot step of the simulator, with everything it delivered fed to the pipeline.
   void simStep(GoalTally& tally, int goal_index) {
     const msgs::Pose2D before = sim_.robot().pose();
@@ -134,9 +151,16 @@ class RunLoop {
     const msgs::Time now = sim_.now();
     const msgs::Pose2D after = sim_.robot().pose();
     tally.driven += std::hypot(after.x - before.x, after.y - before.y);
-    // Localisation: the ground-truth pose at every step, so a message stamped between steps is
-    // placed by interpolation (PoseBuffer).
-    pipeline_.addPose(now, pose3(after));
+    frames_.step(now, out.odometry);
+    // odom → base_link for the pipeline's pose buffer. Perfect: the ground-truth pose at every
+    // step, so a message stamped between steps is placed by interpolation. Otherwise the wheel
+    // odometry as it arrives (a message newer than the newest odometry waits for it, as
+    // tf2_ros::MessageFilter makes it).
+    if (frames_.perfect()) {
+      pipeline_.addPose(now, pose3(after));
+    } else {
+      for (const msgs::Odometry& o : out.odometry) pipeline_.addOdometry(o);
+    }
     for (auto& frame : out.camera) camera_.add(std::move(frame));
     for (const auto& scan : out.scans) pipeline_.addLaserScan(scan);
     pipeline_.spinUntil(now);
@@ -149,6 +173,7 @@ class RunLoop {
       e.t = (c.stamp - goal_start_).seconds();
       e.hidden = info != nullptr && info->hidden;
       tally.collisions.push_back(e);
+      if (lost()) ++tally.collisions_while_lost;
       log_.collision(e, c.stamp, goal_index);
     }
   }
@@ -156,21 +181,28 @@ class RunLoop {
   //! Costmap update cycles that are due (each stack at its update_frequency).
   void updateCostmaps(bool force, GoalTally* tally = nullptr) {
     const msgs::Time now = sim_.now();
-    const msgs::Pose2D pose = sim_.robot().pose();
+    const msgs::Pose2D truth = sim_.robot().pose();
+    const std::size_t cleared_before = tally ? tally->false_clear_cells.size() : 0;
+    // Each costmap with the robot where its own frame says it is (Costmap2DROS::getRobotPose).
     if (force || now >= next_local_) {
-      parts_.local.updateMap(pose, now);
+      parts_.local.updateMap(frames_.odomPose(), now);
       next_local_ = now + parts_.local.updatePeriod();
       if (const auto* t = parts_.local.findLayerOfType<costmap::TraversabilityLayer>();
           t && spdlog::should_log(spdlog::level::trace)) {
         spdlog::trace("t={:.2f} local: traversability lowered {} cells, {} cleared", now.seconds(),
                       t->lastModifiedCells().size(), t->clearedCellCount());
       }
-      if (tally) false_clears_.count(parts_.local, tally->false_clear_cells);
+      if (tally)
+        false_clears_.count(parts_.local, tally->false_clear_cells, frames_.worldFromEstimated(truth, false));
     }
     if (force || now >= next_global_) {
-      parts_.global.updateMap(pose, now);
+      parts_.global.updateMap(frames_.mapPose(), now);
       next_global_ = now + parts_.global.updatePeriod();
-      if (tally) false_clears_.count(parts_.global, tally->false_clear_cells);
+      if (tally)
+        false_clears_.count(parts_.global, tally->false_clear_cells, frames_.worldFromEstimated(truth, true));
+    }
+    if (tally && lost()) {
+      tally->false_clears_while_lost += static_cast<int>(tally->false_clear_cells.size() - cleared_before);
     }
   }
 
@@ -196,7 +228,13 @@ class RunLoop {
   void sample(GoalTally& tally, int goal_index) {
     const msgs::Pose2D p = sim_.robot().pose();
     tally.min_clearance = std::min(tally.min_clearance, sim_.groundTruth().minClearance(p, footprint_));
-    log_.sample(sim_.now(), p, goal_index);
+    const double exy = frames_.translationError(p), eyaw = frames_.yawError(p);
+    ++tally.loc_samples;
+    tally.loc_sum_xy += exy;
+    tally.loc_sum_yaw += eyaw;
+    tally.loc_max_xy = std::max(tally.loc_max_xy, exy);
+    tally.loc_max_yaw = std::max(tally.loc_max_yaw, eyaw);
+    log_.sample(sim_.now(), p, frames_.mapPose(), goal_index);
   }
 
   records::GoalRecord runGoal(int goal_index) {
@@ -267,7 +305,8 @@ class RunLoop {
       sample(tally, 0);
     }
     updateCostmaps(true, &tally);
-    const auto plan = parts_.planner->plan(parts_.global.getCostmap(), start, goal);
+    // From where the robot believes it stands (the truth with perfect localisation).
+    const auto plan = parts_.planner->plan(parts_.global.getCostmap(), frames_.mapPose(), goal);
     navigation::NavEvent e;
     e.stamp = sim_.now();
     e.type =
@@ -294,6 +333,7 @@ class RunLoop {
   const RunRequest& req_;
   sim::Simulator sim_;
   RunParts parts_;
+  RobotFrames frames_;
   CostmapFanOut fan_out_;
   SimRobot robot_;
   NavCostmap local_if_;
@@ -307,6 +347,7 @@ class RunLoop {
   std::unique_ptr<planner::GlobalPlanner> optimal_planner_;
   std::vector<sim::Vec2> footprint_;
   int control_steps_ = 5;
+  double lost_threshold_ = 0.0;  // [m]
   msgs::Time next_local_, next_global_, goal_start_, next_snapshot_;
   RunLog log_;
 };

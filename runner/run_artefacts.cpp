@@ -72,6 +72,8 @@ std::string perceptionJson(const RunArtefacts& a) {
   pj["skipped_by_rate"] = st.skipped_by_rate;
   pj["segmented"] = st.segmented;
   pj["dropped_no_pose"] = st.dropped_no_pose;
+  pj["dropped_transform_queue"] = st.dropped_transform_queue;
+  pj["dropped_transform_timeout"] = st.dropped_transform_timeout;
   pj["traversable_clouds"] = st.traversable_clouds;
   pj["empty_masks"] = st.empty_masks;
   pj["traversable_points"] = st.traversable_points;
@@ -110,8 +112,9 @@ void RunLog::collision(const records::CollisionEvent& c, msgs::Time stamp, int g
              "\n";
 }
 
-void RunLog::sample(msgs::Time t, const msgs::Pose2D& p, int goal_index) {
-  trajectory_ += records::csvRow({t.seconds(), p.x, p.y, p.theta, static_cast<double>(goal_index)});
+void RunLog::sample(msgs::Time t, const msgs::Pose2D& p, const msgs::Pose2D& e, int goal_index) {
+  trajectory_ += records::csvRow({t.seconds(), p.x, p.y, p.theta, static_cast<double>(goal_index), e.x, e.y,
+                                  e.theta, std::hypot(e.x - p.x, e.y - p.y)});
   driven_.push_back({p.x, p.y});
 }
 

@@ -33,8 +33,9 @@ class RunLog {
   void event(const navigation::NavEvent& e, int goal_index);
   //! A contact with a SOLID object, at `stamp` (sim clock).
   void collision(const records::CollisionEvent& c, msgs::Time stamp, int goal_index);
-  //! The robot's ground-truth pose at `t`: a trajectory row and a point of the driven path.
-  void sample(msgs::Time t, const msgs::Pose2D& pose, int goal_index);
+  //! The robot's ground-truth pose at `t` and its own estimate of it (map → base_link): a
+  //! trajectory row and a point of the driven path.
+  void sample(msgs::Time t, const msgs::Pose2D& pose, const msgs::Pose2D& estimate, int goal_index);
   //! The first plan of a goal.
   void plan(const planner::Path& path, int goal_index);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "msgs/pose2d.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
 #include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/instance_metrics.hpp"
@@ -19,8 +20,8 @@ FalseClearCounter::FalseClearCounter(const sim::GroundTruth& truth, double costm
   raster_ = truth.rasterizeSolids(ox_, oy_, sx_, sy_, res_, true);
 }
 
-void FalseClearCounter::count(const costmap::CostmapStack& stack,
-                              std::unordered_set<std::uint64_t>& cells) const {
+void FalseClearCounter::count(const costmap::CostmapStack& stack, std::unordered_set<std::uint64_t>& cells,
+                              const std::optional<msgs::Pose2D>& world_from_costmap) const {
   const auto& master = stack.getCostmap();
   const double res = master.getResolution();
   const double q = res / 4.0;
@@ -30,7 +31,12 @@ void FalseClearCounter::count(const costmap::CostmapStack& stack,
     for (const unsigned idx : layer->lastModifiedCells()) {
       unsigned mx = 0, my = 0;
       master.indexToCells(idx, mx, my);
-      const auto c = master.mapToWorld(mx, my);
+      auto c = master.mapToWorld(mx, my);
+      if (world_from_costmap) {
+        const msgs::Pose2D w = msgs::compose(*world_from_costmap, {c.x, c.y, 0.0});
+        c.x = w.x;
+        c.y = w.y;
+      }
       bool solid = false;
       for (const double dx : {-q, q}) {
         for (const double dy : {-q, q}) {
@@ -105,6 +111,15 @@ void fillGoalMetrics(records::GoalRecord& r, const GoalTally& tally, const Segme
   if (std::isfinite(tally.min_clearance)) r.min_clearance = tally.min_clearance;
   r.planned_length = tally.planned_length;
   r.segmentation = segmentation.counts();
+  if (tally.loc_samples > 0) {
+    const auto n = static_cast<double>(tally.loc_samples);
+    r.localisation.mean_xy = tally.loc_sum_xy / n;
+    r.localisation.max_xy = tally.loc_max_xy;
+    r.localisation.mean_yaw = tally.loc_sum_yaw / n;
+    r.localisation.max_yaw = tally.loc_max_yaw;
+  }
+  r.localisation.collisions_while_lost = tally.collisions_while_lost;
+  r.localisation.false_clears_while_lost = tally.false_clears_while_lost;
   r.sim_time = sim_time;
   r.time_to_goal = r.sim_time;
   r.wall_time = wall_time;

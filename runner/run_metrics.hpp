@@ -30,6 +30,12 @@ struct GoalTally {
   std::vector<records::CollisionEvent> collisions;
   std::unordered_set<std::uint64_t> false_clear_cells;  //!< FalseClearCounter's cell keys
   std::optional<double> planned_length;                 //!< [m] the first successful plan
+  // Localisation error samples (one per control period) and the events while lost.
+  std::size_t loc_samples = 0;
+  double loc_sum_xy = 0.0, loc_max_xy = 0.0;    //!< [m]
+  double loc_sum_yaw = 0.0, loc_max_yaw = 0.0;  //!< [rad]
+  int collisions_while_lost = 0;
+  int false_clears_while_lost = 0;
 };
 
 //! Counts the cells a stack's TraversabilityLayers lowered in its last update that hold a SOLID
@@ -41,8 +47,11 @@ class FalseClearCounter {
 
   //! Adds to `cells` the costmap cells (keyed by their centre on a world-aligned grid of the
   //! costmap's resolution) that the stack's enabled TraversabilityLayers lowered in its last update
-  //! and that hold a SOLID object.
-  void count(const costmap::CostmapStack& stack, std::unordered_set<std::uint64_t>& cells) const;
+  //! and that hold a SOLID object. `world_from_costmap`: where the costmap's frame really lies
+  //! in the world when the robot's estimate is off (RobotFrames::worldFromEstimated); none when
+  //! the frames coincide.
+  void count(const costmap::CostmapStack& stack, std::unordered_set<std::uint64_t>& cells,
+             const std::optional<msgs::Pose2D>& world_from_costmap = std::nullopt) const;
 
  private:
   sim::SolidRaster raster_;

@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // Top-level sections of a scenario file. Each section is validated by the module that owns it
-// (sim for world/sensors, pipeline, costmap, planner, navigator) when the run is set up.
+// (sim for world/sensors/localisation, pipeline, costmap, planner, navigator) when the run is set up.
 const std::vector<std::string> kTopLevelKeys = {
-    "include", "name",    "description", "mode",  "seeds",    "world",  "sensors", "pipeline",
+    "include", "name",    "description", "mode",  "seeds",    "world",  "sensors", "localisation", "pipeline",
     "costmap", "planner", "navigator",   "goals", "variants", "static", "limits",  "map"};
 
 constexpr int kMaxIncludeDepth = 16;
@@ -144,7 +144,8 @@ std::vector<Variant> parseVariants(const YamlParams& root) {
         const bool section = std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), k) != kTopLevelKeys.end();
         if (!section || k == "include" || k == "name" || k == "mode" || k == "seeds" || k == "variants") {
           s.fail(k,
-                 "a scenario section to override (world, sensors, pipeline, costmap, planner, navigator, "
+                 "a scenario section to override (world, sensors, localisation, pipeline, costmap, planner, "
+                 "navigator, "
                  "goals, static, limits, map, description); a variant cannot change name, mode, include, "
                  "seeds or variants");
         }

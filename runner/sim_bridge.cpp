@@ -1,41 +1,85 @@
 #include "runner/sim_bridge.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
+#include "msgs/pose2d.hpp"
+#include "runner/robot_frames.hpp"
 #include "runner/run_metrics.hpp"
 #include "sim/simulator.hpp"
 
 namespace ob::runner {
 
-msgs::Pose2D SimRobot::pose() const { return sim_.robot().pose(); }
+msgs::Pose2D SimRobot::pose() const { return frames_.mapPose(); }
 
-msgs::Twist SimRobot::velocity() const {
-  msgs::Twist t;
-  t.linear.x = sim_.robot().linearVelocity();
-  t.angular.z = sim_.robot().angularVelocity();
-  return t;
-}
+msgs::Pose2D SimRobot::localPose() const { return frames_.odomPose(); }
+
+msgs::Pose2D SimRobot::localInGlobal() const { return frames_.mapToOdom(); }
+
+msgs::Twist SimRobot::velocity() const { return frames_.velocity(); }
 
 void SimRobot::command(const msgs::Twist& cmd) { sim_.setCommand(cmd); }
+
+namespace {
+
+//! Quaternion product a·b (Hamilton).
+msgs::Quaternion multiply(const msgs::Quaternion& a, const msgs::Quaternion& b) {
+  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+
+}  // namespace
+
+std::optional<msgs::Pose2D> CostmapFanOut::transformFor(const costmap::CostmapStack& stack,
+                                                        const std::string& frame, msgs::Time stamp) {
+  if (frame == stack.getGlobalFrameID() || frames_ == nullptr || frames_->perfect()) return msgs::Pose2D{};
+  if (frame == msgs::frames::kOdom && stack.getGlobalFrameID() == msgs::frames::kMap) {
+    auto t = frames_->mapToOdomAt(stamp);
+    if (!t) ++dropped_no_transform_;
+    return t;
+  }
+  throw std::logic_error("CostmapFanOut: no transform from " + frame + " to " + stack.getGlobalFrameID() +
+                         " (the robot's frames are map, odom, base_link)");
+}
 
 void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
                                   const msgs::Point& origin) {
   for (costmap::CostmapStack* s : stacks_) {
     if (cloud.header.frame_id == s->getGlobalFrameID()) {
       s->addPointCloud(topic, cloud, origin);
-    } else {
-      msgs::PointCloud relabelled = cloud;
-      relabelled.header.frame_id = s->getGlobalFrameID();
-      s->addPointCloud(topic, relabelled, origin);
+      continue;
     }
+    const auto t = transformFor(*s, cloud.header.frame_id, cloud.header.stamp);
+    if (!t) continue;
+    msgs::PointCloud moved = cloud;
+    moved.header.frame_id = s->getGlobalFrameID();
+    msgs::Point moved_origin = origin;
+    if (!msgs::isIdentity(*t)) {
+      const double c = std::cos(t->theta), sn = std::sin(t->theta);
+      for (msgs::Point32& p : moved.points) {
+        const double x = p.x, y = p.y;  // NaN points stay NaN
+        p.x = static_cast<float>(t->x + c * x - sn * y);
+        p.y = static_cast<float>(t->y + sn * x + c * y);
+      }
+      moved_origin = {t->x + c * origin.x - sn * origin.y, t->y + sn * origin.x + c * origin.y, origin.z};
+    }
+    s->addPointCloud(topic, moved, moved_origin);
   }
 }
 
 void CostmapFanOut::addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                                  const msgs::TransformStamped& laser_in_global) {
   for (costmap::CostmapStack* s : stacks_) {
+    const auto t = transformFor(*s, laser_in_global.header.frame_id, scan.header.stamp);
+    if (!t) continue;
     msgs::TransformStamped tf = laser_in_global;
     tf.header.frame_id = s->getGlobalFrameID();
+    if (!msgs::isIdentity(*t)) {
+      const double c = std::cos(t->theta), sn = std::sin(t->theta);
+      const msgs::Vector3 p = laser_in_global.translation;
+      tf.translation = {t->x + c * p.x - sn * p.y, t->y + sn * p.x + c * p.y, p.z};
+      tf.rotation = multiply(msgs::Quaternion::fromYaw(t->theta), laser_in_global.rotation);
+    }
     s->addLaserScan(topic, scan, tf);
   }
 }

@@ -3,12 +3,14 @@
 // connect them: the Husky as the navigator's robot, the costmap stacks as its costmaps, the
 // pipeline's output fanned out to both stacks, and the camera's frames into the pipeline.
 //
-// Localisation is perfect (docs/runner.md): the robot's pose is the ground truth and map ≡ odom.
+// The robot's frames are estimates (robot_frames.hpp): odom → base_link from the wheel odometry,
+// map → odom from the localiser; with `localisation: perfect` both are the ground truth.
 
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,19 +27,23 @@ class Simulator;
 
 namespace ob::runner {
 
+class RobotFrames;
 class SegmentationTally;
 
-//! The simulated Husky as the navigator sees it: ground-truth pose (perfect localisation), the
-//! simulator's body velocity, commands held until the next one.
+//! The simulated Husky as the navigator sees it, through its estimated frames: base_link in map
+//! and in odom, map → odom, the odometry's body twist; commands held until the next one.
 class SimRobot : public navigation::RobotInterface {
  public:
-  explicit SimRobot(sim::Simulator& sim) : sim_(sim) {}
+  SimRobot(sim::Simulator& sim, const RobotFrames& frames) : sim_(sim), frames_(frames) {}
   msgs::Pose2D pose() const override;
+  msgs::Pose2D localPose() const override;
+  msgs::Pose2D localInGlobal() const override;
   msgs::Twist velocity() const override;
   void command(const msgs::Twist& cmd) override;
 
  private:
   sim::Simulator& sim_;
+  const RobotFrames& frames_;
 };
 
 //! A CostmapStack as the navigator's costmap (Costmap2DROS: the grid, clear_entirely, the
@@ -55,19 +61,32 @@ class NavCostmap : public navigation::CostmapInterface {
 };
 
 //! Hands the pipeline's output to every stack, as two ROS subscribers of the same topics would
-//! get it; each stack keeps what its layers subscribe to. The pipeline publishes in its global
-//! frame (odom); with perfect localisation map ≡ odom, so the frame is relabelled for a stack
-//! whose global frame is another. The stacks must outlive the fan-out.
+//! get it; each stack keeps what its layers subscribe to. The pipeline publishes in odom; a stack
+//! in map gets it transformed with map → odom at the message's stamp (as its ObservationBuffer
+//! would with TF), and drops it when that stamp is outside the kept history. With perfect
+//! localisation map ≡ odom and the frame is only relabelled. The stacks and the frames must
+//! outlive the fan-out.
 class CostmapFanOut : public perception::CostmapSink {
  public:
-  explicit CostmapFanOut(std::vector<costmap::CostmapStack*> stacks) : stacks_(std::move(stacks)) {}
+  //! `frames` null: map ≡ odom (a relabel), as with perfect localisation.
+  explicit CostmapFanOut(std::vector<costmap::CostmapStack*> stacks, const RobotFrames* frames = nullptr)
+      : stacks_(std::move(stacks)), frames_(frames) {}
   void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
                      const msgs::Point& origin) override;
   void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                     const msgs::TransformStamped& laser_in_global) override;
+  //! Messages a map-frame stack did not get: no map → odom at their stamp.
+  std::uint64_t droppedNoTransform() const { return dropped_no_transform_; }
 
  private:
+  //! map → odom at `stamp` when `stack` needs the message moved out of `frame` (odom), the
+  //! identity when a relabel is exact (same frame, or perfect localisation), none to drop it.
+  std::optional<msgs::Pose2D> transformFor(const costmap::CostmapStack& stack, const std::string& frame,
+                                           msgs::Time stamp);
+
   std::vector<costmap::CostmapStack*> stacks_;
+  const RobotFrames* frames_;
+  std::uint64_t dropped_no_transform_ = 0;
 };
 
 //! The camera's frames into the pipeline, through a FrameSync of the pipeline's own parameters.

@@ -21,6 +21,7 @@ ob_add_library(ob_sim
     config_read.cpp
     ground_truth.cpp
     lidar.cpp
+    localisation.cpp
     mesh.cpp
     polygon.cpp
     renderer.cpp

@@ -151,8 +151,9 @@ void Robot::step(msgs::Time stamp) {
 
   // Wheel odometry sees the motion that happened, through its own errors.
   const double av = blocked_ ? 0.0 : v, aw = blocked_ ? 0.0 : w;
-  odom_v_ = av * scale_v_;
-  odom_w_ = aw * scale_w_;
+  const double drag_slip = config_.odom_drag_slip * (1.0 - factor_);  // 0 outside vegetation
+  odom_v_ = av * scale_v_ * (1.0 + drag_slip);
+  odom_w_ = aw * scale_w_ * (1.0 + config_.odom_turn_slip + drag_slip);
   if (config_.odometry_drift && (av != 0.0 || aw != 0.0)) {
     std::normal_distribution<double> nv(0.0, std::max(config_.odom_linear_noise, 1e-12)),
         nw(0.0, std::max(config_.odom_angular_noise, 1e-12));

@@ -294,6 +294,8 @@ RobotConfig parseRobot(const YamlParams& p, const GroundConfig& ground) {
   r.odom_angular_scale_std = readNonNegative(p, "odom_angular_scale_std", r.odom_angular_scale_std);
   r.odom_linear_noise = readNonNegative(p, "odom_linear_noise", r.odom_linear_noise);
   r.odom_angular_noise = readNonNegative(p, "odom_angular_noise", r.odom_angular_noise);
+  r.odom_drag_slip = p.getInRange("odom_drag_slip", r.odom_drag_slip, 0.0, 2.0);
+  r.odom_turn_slip = p.getInRange("odom_turn_slip", r.odom_turn_slip, -0.5, 2.0);
   p.rejectUnknownKeys();
   return r;
 }

@@ -112,7 +112,14 @@ struct RobotConfig {
   double odom_angular_scale_std = 0.03;  // [-]
   double odom_linear_noise = 0.01;       // [m/s] std dev per step
   double odom_angular_noise = 0.02;      // [rad/s] std dev per step
-  int line = 0;                          // line of `start` in the scenario file (for messages)
+  // Wheel slip (deterministic, on whether or not odometry_drift is): skid-steer wheels turn
+  // faster than the body moves, so the odometry over-reads. In vegetation by
+  // odom_drag_slip × (1 − slowdown) in translation and rotation (drag makes the wheels slip);
+  // in rotation also by odom_turn_slip (skidding in turns: yaw is the dominant drift term).
+  // Husky-class on grass: 2–5 % of distance (shared/reference/realism.md).
+  double odom_drag_slip = 0.0;  // [-] e.g. 0.4: grass (slow-down 0.9) over-reads by 4 %
+  double odom_turn_slip = 0.0;  // [-] e.g. 0.05: 5 % more rotation than the body turned
+  int line = 0;                 // line of `start` in the scenario file (for messages)
 };
 
 struct WorldConfig {

@@ -52,6 +52,7 @@ PerceptionConfig PerceptionConfig::fromParams(const YamlParams& root, const std:
   c.laser_mount = readMount(p, "laser_pose", c.laser_mount);
   c.pose_buffer_length = p.getInRange("pose_buffer_length", c.pose_buffer_length, 0.01, 3600.0);
   c.transform_queue_size = p.getInRange<unsigned>("transform_queue_size", c.transform_queue_size, 1U, 1000U);
+  c.transform_tolerance = p.getInRange("transform_tolerance", c.transform_tolerance, 0.0, 3600.0);
   if (c.max_range > 0.0 && c.max_range < c.min_range) p.fail("cloud", "max_range >= min_range");
   if (c.traversable_topic.empty()) p.fail("traversable_topic", "a topic name");
   for (const auto& key : p.unusedKeys())
@@ -73,6 +74,7 @@ void PerceptionConfig::validate() const {
   if (!(pose_buffer_length > 0.0)) bad("pose_buffer_length", "> 0 [s]");
   if (traversable_topic.empty()) bad("traversable_topic", "a topic name");
   if (transform_queue_size == 0) bad("transform_queue_size", ">= 1");
+  if (!(transform_tolerance >= 0.0)) bad("transform_tolerance", ">= 0 [s]");
 }
 
 PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& config, std::unique_ptr<Segmenter> segmenter,
@@ -249,6 +251,18 @@ void PerceptionPipeline::retryWaiting() {
 
 void PerceptionPipeline::spinUntil(msgs::Time now) {
   if (now > now_) now_ = now;
+  // A message still without a transform transform_tolerance after its stamp is given up
+  // (tf2_ros::MessageFilter's buffer timeout; counted from the stamp here).
+  const msgs::Duration tolerance = msgs::Duration::fromSeconds(config_.transform_tolerance);
+  auto expired = [&](msgs::Time stamp) { return now_ - stamp > tolerance; };
+  while (!waiting_for_pose_.empty() && expired(waiting_for_pose_.front().header.stamp)) {
+    waiting_for_pose_.pop_front();
+    ++stats_.dropped_transform_timeout;
+  }
+  while (!scans_waiting_.empty() && expired(scans_waiting_.front().header.stamp)) {
+    scans_waiting_.pop_front();
+    ++stats_.dropped_transform_timeout;
+  }
   deliverReady();
 }
 

@@ -80,6 +80,9 @@ struct PerceptionConfig {
   msgs::SensorMount laser_mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};  // laser frame in base_link
   double pose_buffer_length = 10.0;        // [s] of odometry kept (tf2's default buffer)
   std::uint32_t transform_queue_size = 5;  // frames waiting for a pose at their stamp
+  //! [s] how long after its stamp a frame or scan may wait for the pose at that stamp before it is
+  //! dropped (the costmaps' transform_tolerance: 0.3 s in nav2_bringup and Costmap2DROS's default).
+  double transform_tolerance = 0.3;
 
   //! Reads `perception: ros__parameters:` of a params file; absent keys keep their defaults,
   //! wrong ones are UserErrors `FILE:LINE: KEY: expected ...`. `base_dir` resolves `model`.
@@ -91,12 +94,13 @@ struct PerceptionConfig {
 
 //! Counters of what happened to the frames (for reports and tests).
 struct PerceptionStats {
-  std::uint64_t synced_sets = 0;              // RGB/depth(/labels) sets the synchroniser published
-  std::uint64_t skipped_by_rate = 0;          // sets not segmented because of segmentation_rate
-  std::uint64_t segmented = 0;                // segmenter calls
-  std::uint64_t dropped_no_pose = 0;          // frames or scans whose stamp fell out of the pose buffer
-  std::uint64_t dropped_transform_queue = 0;  // frames dropped while waiting for a pose
-  std::uint64_t traversable_clouds = 0;       // clouds handed to the traversable topic
+  std::uint64_t synced_sets = 0;                // RGB/depth(/labels) sets the synchroniser published
+  std::uint64_t skipped_by_rate = 0;            // sets not segmented because of segmentation_rate
+  std::uint64_t segmented = 0;                  // segmenter calls
+  std::uint64_t dropped_no_pose = 0;            // frames or scans whose stamp fell out of the pose buffer
+  std::uint64_t dropped_transform_queue = 0;    // frames dropped while waiting for a pose
+  std::uint64_t dropped_transform_timeout = 0;  // frames and scans without a pose within transform_tolerance
+  std::uint64_t traversable_clouds = 0;         // clouds handed to the traversable topic
   std::uint64_t obstacle_clouds = 0;
   std::uint64_t scans = 0;               // scans forwarded
   std::uint64_t empty_masks = 0;         // segmented frames without traversable pixels (nothing published)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "msgs/pose2d.hpp"
 #include "tests/navigation/fake_robot.hpp"
 
 namespace ob::navigation {
@@ -183,6 +184,34 @@ TEST(RegulatedPurePursuit, PrunesThePassedPartOfThePlan) {
   EXPECT_EQ(rpp.plan().size(), before - 20);  // poses at x < 1.0 are gone
   EXPECT_EQ(RegulatedPurePursuit().computeVelocityCommands({0, 0, 0}, {}, local, 0.25).status,
             ControlResult::Status::kFailed);
+}
+
+TEST(RegulatedPurePursuit, FollowsAMapFramePlanFromTheOdomFrameThroughMapToOdom) {
+  // The robot in odom at (0.5, 0.3, 0.1); odom lies at (2, -1, 0.4) in map. The plan, given in map,
+  // must give the command it gives when the same plan is handed over already in odom.
+  const auto local = freeLocalCostmap();
+  const msgs::Pose2D map_to_odom{2.0, -1.0, 0.4};
+  const planner::Path in_odom = arcPath(3.0, 1.0);
+  planner::Path in_map;
+  for (const auto& p : in_odom.poses) in_map.poses.push_back(msgs::compose(map_to_odom, p));
+  const msgs::Pose2D robot_in_odom{0.5, 0.3, 0.1};
+  RegulatedPurePursuit a, b;
+  a.setPlan(in_map);
+  b.setPlan(in_odom);
+  const ControlResult ra = a.computeVelocityCommands(robot_in_odom, {}, local, 0.25, map_to_odom);
+  const ControlResult rb = b.computeVelocityCommands(robot_in_odom, {}, local, 0.25);
+  ASSERT_EQ(ra.status, ControlResult::Status::kOk) << ra.message;
+  EXPECT_NEAR(ra.cmd.linear.x, rb.cmd.linear.x, 1e-9);
+  EXPECT_NEAR(ra.cmd.angular.z, rb.cmd.angular.z, 1e-9);
+  EXPECT_NEAR(ra.carrot.x, rb.carrot.x, 1e-9);
+  EXPECT_NEAR(ra.carrot.y, rb.carrot.y, 1e-9);
+  EXPECT_EQ(a.plan().size(), b.plan().size()) << "pruned in the plan's frame alike";
+  // Without the transform the robot would be taken for (0.5, 0.3) in map: another command.
+  RegulatedPurePursuit c;
+  c.setPlan(in_map);
+  const ControlResult rc = c.computeVelocityCommands(robot_in_odom, {}, local, 0.25);
+  EXPECT_GT(std::abs(rc.cmd.angular.z - rb.cmd.angular.z) + std::abs(rc.cmd.linear.x - rb.cmd.linear.x),
+            1e-3);
 }
 
 TEST(RegulatedPurePursuitConfig, ReadsNav2NamesAndRejectsReversing) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -133,6 +134,55 @@ TEST(Engine, LazyRenderingGivesTheNumbersOfRenderingEveryFrame) {
   EXPECT_EQ(deterministicPart(lazy), deterministicPart(eager));
 }
 
+TEST(Engine, TheRobotNavigatesOnItsEstimatedFramesAndTheirErrorIsMeasured) {
+  // Perfect localisation ignores the odometry: the numbers of tiny_grass, drift or not.
+  const records::GoalRecord plain = runOne(kDir + "tiny_grass.yaml", "layer_on", 1);
+  const records::GoalRecord perfect = runOne(kDir + "tiny_drift.yaml", "perfect", 1);
+  EXPECT_EQ(perfect.localisation.mode, "perfect");
+  EXPECT_EQ(perfect.localisation.max_xy, 0.0);
+  EXPECT_EQ(perfect.driven_length, plain.driven_length);
+  EXPECT_EQ(perfect.time_to_goal, plain.time_to_goal);
+  EXPECT_EQ(perfect.false_clears, plain.false_clears);
+  EXPECT_DOUBLE_EQ(perfect.localisation.lost_threshold, 0.7) << "the global costmap's inflation_radius";
+
+  // The odometry alone drifts, and the slip in the grass adds to it; the robot drives on it.
+  std::string odo_dir;
+  const records::GoalRecord odo = runOne(kDir + "tiny_drift.yaml", "odometry", 1, false, &odo_dir);
+  EXPECT_EQ(odo.localisation.mode, "odometry");
+  EXPECT_GT(odo.localisation.max_xy, 0.1) << describe(odo);
+  EXPECT_GT(odo.localisation.mean_xy, 0.0);
+  EXPECT_LE(odo.localisation.mean_xy, odo.localisation.max_xy);
+  EXPECT_GT(odo.localisation.max_yaw, 0.0);
+  EXPECT_NE(odo.driven_length, perfect.driven_length);
+  // trajectory.csv carries the estimate beside the truth; the last row's error is the distance.
+  const std::string traj = test::slurp((fs::path(odo_dir) / "trajectory.csv").string());
+  EXPECT_EQ(traj.substr(0, traj.find('\n')), "t,x,y,yaw,goal_index,est_x,est_y,est_yaw,loc_error");
+  double last_error = -1.0, max_error = 0.0;
+  std::istringstream rows(traj.substr(traj.find('\n') + 1));
+  for (std::string row; std::getline(rows, row);) {
+    double v[9];
+    char comma = 0;
+    std::istringstream in(row);
+    in >> v[0];
+    for (int i = 1; i < 9; ++i) in >> comma >> v[i];
+    ASSERT_TRUE(in) << row;
+    EXPECT_NEAR(v[8], std::hypot(v[5] - v[1], v[6] - v[2]), 1e-6) << row;  // 9 significant digits
+    last_error = v[8];
+    max_error = std::max(max_error, v[8]);
+  }
+  EXPECT_GT(last_error, 0.0);
+  EXPECT_NEAR(max_error, odo.localisation.max_xy, 1e-8);
+
+  // A 10 Hz localiser with 1 cm noise keeps the error at the cm level.
+  const records::GoalRecord corr = runOne(kDir + "tiny_drift.yaml", "corrected", 1);
+  EXPECT_EQ(corr.localisation.mode, "corrected");
+  EXPECT_GT(corr.localisation.max_xy, 0.0);
+  EXPECT_LT(corr.localisation.max_xy, 0.1) << describe(corr);
+  EXPECT_LT(corr.localisation.max_xy, odo.localisation.max_xy);
+  EXPECT_EQ(corr.outcome, records::Outcome::kSucceeded) << describe(corr);
+  EXPECT_EQ(deterministicPart(corr), deterministicPart(runOne(kDir + "tiny_drift.yaml", "corrected", 1)));
+}
+
 TEST(Engine, RunFolderHoldsTheResultContract) {
   const Scenario s = Scenario::load(kDir + "tiny_grass.yaml");
   RunRequest req;
@@ -237,7 +287,8 @@ TEST(EngineCli, BadScenarioFilesGiveOneLineExitTwoAndWriteNothing) {
       {"unknown_section.yaml",
        "bad/unknown_section.yaml:2: planer: unknown scenario section (expected one of: include, name, "
        "description, "
-       "mode, seeds, world, sensors, pipeline, costmap, planner, navigator, goals, variants, static, limits, "
+       "mode, seeds, world, sensors, localisation, pipeline, costmap, planner, navigator, goals, variants, "
+       "static, limits, "
        "map)"},
       {"missing_params.yaml", "bad/missing_params.yaml:2: costmap: no such Nav2 params file "},
       {"world_key.yaml",

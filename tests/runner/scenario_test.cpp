@@ -141,7 +141,8 @@ TEST(Scenario, BadFilesGiveOneLineNamingFileLineAndKey) {
   } cases[] = {
       {"unknown_section.yaml",
        kDir + "bad/unknown_section.yaml:2: wrold: unknown scenario section (expected one of: include, name, "
-              "description, mode, seeds, world, sensors, pipeline, costmap, planner, navigator, goals, "
+              "description, mode, seeds, world, sensors, localisation, pipeline, costmap, planner, "
+              "navigator, goals, "
               "variants, "
               "static, limits, map)"},
       {"bad_in_base.yaml",
@@ -158,12 +159,12 @@ TEST(Scenario, BadFilesGiveOneLineNamingFileLineAndKey) {
        kDir + "bad/bad_mode.yaml:2: mode: expected one of: closed_loop, static, got \"open_loop\""},
       {"set_unknown.yaml",
        kDir + "bad/set_unknown.yaml:4: variants[0].set.wolrd: expected a scenario section to override "
-              "(world, sensors, pipeline, costmap, planner, navigator, "
+              "(world, sensors, localisation, pipeline, costmap, planner, navigator, "
               "goals, static, limits, map, description); a variant cannot change name, mode, include, "
               "seeds or variants, got a mapping"},
       {"set_mode.yaml",
        kDir + "bad/set_mode.yaml:6: variants[1].set.mode: expected a scenario section to override (world, "
-              "sensors, pipeline, costmap, planner, navigator, "
+              "sensors, localisation, pipeline, costmap, planner, navigator, "
               "goals, static, limits, map, description); a variant cannot change name, mode, include, "
               "seeds or variants, got \"static\""},
   };

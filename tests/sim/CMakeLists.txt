@@ -7,6 +7,7 @@ if(OB_BUILD_TESTS)
       scene_test.cpp
       render_agreement_test.cpp
       lidar_test.cpp
+      localisation_test.cpp
       robot_test.cpp
       scheduler_test.cpp
       ground_truth_test.cpp

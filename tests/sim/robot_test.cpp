@@ -176,6 +176,39 @@ TEST(Robot, OdometryDriftIsSeededAndBounded) {
   EXPECT_LT(std::abs(std::hypot(dx, dy) - std::hypot(a.robot.pose().x - 5, a.robot.pose().y - 5)), 3.0);
 }
 
+TEST(Robot, OdometrySlipsWithTheVegetationsDragAndInTurns) {
+  // No random drift: the slip alone, against the analytic over-read.
+  WorldConfig w = instantWorld();
+  w.robot.start_yaw = 0.0;
+  w.patches.push_back(test::grass(6, 3, 20, 7, 20, 0.3, 0.0));
+  w.patches.back().slowdown = 0.5;
+  w.robot.odom_drag_slip = 0.2;  // over-reads by 0.2 × (1 − 0.5) = 10 % in the grass
+  w.robot.odom_turn_slip = 0.05;
+  Rig r(w);
+  r.robot.setCommand(twist(1.0, 0.0));
+  r.run(3.0);
+  const double true_dx = r.robot.pose().x - 5.0;
+  const double odom_dx = r.robot.odometry(r.t).pose.position.x;
+  ASSERT_GT(true_dx, 1.5);
+  // Outside the grass (the first metre) the odometry is exact; inside it reads 10 % more.
+  const double in_grass = true_dx - (6.0 - 0.495 - 5.0);  // the front of the footprint enters at x = 6
+  EXPECT_GT(odom_dx, true_dx + 0.09 * in_grass) << "true " << true_dx << " odom " << odom_dx;
+  EXPECT_LT(odom_dx, true_dx + 0.11 * in_grass + 0.01) << "true " << true_dx << " odom " << odom_dx;
+
+  // Turning in place outside vegetation: 5 % more yaw than turned.
+  Rig t(instantWorld());
+  t.robot.setCommand(twist(0.0, 0.5));
+  t.run(1.0);
+  const double turned = t.robot.pose().theta - 0.3;
+  EXPECT_NEAR(t.robot.odometry(t.t).pose.orientation.yaw(), turned, 1e-12);  // slip off: exact
+  WorldConfig ws = instantWorld();
+  ws.robot.odom_turn_slip = 0.05;
+  Rig u(ws);
+  u.robot.setCommand(twist(0.0, 0.5));
+  u.run(1.0);
+  EXPECT_NEAR(u.robot.odometry(u.t).pose.orientation.yaw(), 1.05 * turned, 1e-9);
+}
+
 TEST(Robot, AStartInsideASolidObjectIsAScenarioError) {
   WorldConfig w = test::emptyWorld();
   w.file = "w.yaml";
