@@ -50,3 +50,10 @@ if(OB_BUILD_TESTS)
                              OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>")
   add_dependencies(runner_engine_test orchard-bench segmenter_peer)
 endif()
+
+# What the estimated frames (RobotFrames, CostmapFanOut's map ← odom) cost per simulated second.
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_runner
+    SOURCES bench_runner.cpp
+    LIBS ob_runner)
+endif()
