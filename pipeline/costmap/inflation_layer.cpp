@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -137,22 +138,32 @@ std::uint8_t InflationLayer::computeCost(double distance) const {
 void InflationLayer::computeCaches() {
   if (cell_inflation_radius_ == 0) return;
   cache_length_ = cell_inflation_radius_ + 2;
-  const std::size_t n = static_cast<std::size_t>(cache_length_) * cache_length_;
-  cached_distances_.resize(n);
-  cached_costs_.resize(n);
-  for (unsigned int i = 0; i < cache_length_; ++i) {
-    for (unsigned int j = 0; j < cache_length_; ++j) {
-      cached_distances_[i * cache_length_ + j] = std::hypot(i, j);
-      cached_costs_[i * cache_length_ + j] = computeCost(cached_distances_[i * cache_length_ + j]);
+  std::vector<unsigned int> levels;
+  const unsigned int level_count = generateIntegerDistances(levels);
+  // Humble's kernels are one quadrant, indexed by |dx|, |dy|; these cover every sign so that the
+  // wave steps through them, with the same values: the distance test of Humble's enqueue
+  // (distance > cell_inflation_radius_: not queued) folded into the level.
+  const int c = static_cast<int>(cache_length_) - 1;
+  kernel_width_ = 2 * cache_length_ - 1;
+  const std::size_t n = static_cast<std::size_t>(kernel_width_) * kernel_width_;
+  kernel_costs_.assign(n, 0);
+  kernel_levels_.assign(n, kOutside);
+  for (int ox = -c; ox <= c; ++ox) {
+    for (int oy = -c; oy <= c; ++oy) {
+      const auto dx = static_cast<unsigned int>(std::abs(ox)), dy = static_cast<unsigned int>(std::abs(oy));
+      const double distance = std::hypot(dx, dy);
+      const std::size_t k =
+          static_cast<std::size_t>(ox + c) * kernel_width_ + static_cast<std::size_t>(oy + c);
+      kernel_costs_[k] = computeCost(distance);
+      if (!(distance > cell_inflation_radius_)) kernel_levels_[k] = levels[dx * cache_length_ + dy];
     }
   }
-  const unsigned int levels = generateIntegerDistances();
   inflation_cells_.clear();
-  inflation_cells_.resize(levels + 1);
+  inflation_cells_.resize(level_count + 1);
   for (auto& bin : inflation_cells_) bin.reserve(200);
 }
 
-unsigned int InflationLayer::generateIntegerDistances() {
+unsigned int InflationLayer::generateIntegerDistances(std::vector<unsigned int>& levels) const {
   // Rank the offsets of the cache by squared distance: equal squared distances share a level, so
   // the wave handles all cells at one distance before any farther one.
   std::vector<std::pair<unsigned int, unsigned int>> offsets;
@@ -164,31 +175,15 @@ unsigned int InflationLayer::generateIntegerDistances() {
     return p.first * p.first + p.second * p.second;
   };
   std::sort(offsets.begin(), offsets.end(), [&](const auto& a, const auto& b) { return sq(a) < sq(b); });
-  cached_levels_.assign(offsets.size(), 0);
+  levels.assign(offsets.size(), 0);
   unsigned int level = 0;
   unsigned int last_sq = 0;
   for (const auto& p : offsets) {
     if (sq(p) != last_sq) ++level;
-    cached_levels_[p.first * cache_length_ + p.second] = level;
+    levels[p.first * cache_length_ + p.second] = level;
     last_sq = sq(p);
   }
   return level;
-}
-
-void InflationLayer::enqueue(unsigned int index, unsigned int mx, unsigned int my, unsigned int src_x,
-                             unsigned int src_y, unsigned int current_level) {
-  std::uint16_t& state = state_[index];
-  if (state == kSeen) return;
-  const unsigned int c = cacheIndex(mx, my, src_x, src_y);
-  // Only cells within the inflation radius of their source join the wave.
-  if (cached_distances_[c] > cell_inflation_radius_) return;
-  const unsigned int level = cached_levels_[c];
-  if (level < current_level) return;  // a bin already walked: Humble never pops it
-  if (level + 1 < kSeen) {
-    if (state != 0 && state <= level + 1) return;  // an earlier copy pops first
-    state = static_cast<std::uint16_t>(level + 1);
-  }  // else (radii of more than ~250 cells): queue every copy, as Humble does
-  inflation_cells_[level].push_back({index, mx, my, src_x, src_y});
 }
 
 void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {
@@ -210,44 +205,76 @@ void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, i
   max_i = std::min(static_cast<int>(size_x), max_i + r);
   max_j = std::min(static_cast<int>(size_y), max_j + r);
 
+  // The source's own offset (0, 0) and the kernel steps of a move by -x, -y, +x, +y.
+  const unsigned int centre = (cache_length_ - 1) * kernel_width_ + (cache_length_ - 1);
+  const unsigned int step_x = kernel_width_, step_y = 1;
   auto& obs_bin = inflation_cells_[0];
   for (int j = min_j; j < max_j; ++j) {
     for (int i = min_i; i < max_i; ++i) {
       const unsigned int index = master_grid.getIndex(static_cast<unsigned>(i), static_cast<unsigned>(j));
       const std::uint8_t cost = master_array[index];
       if (cost == LETHAL_OBSTACLE || (config_.inflate_around_unknown && cost == NO_INFORMATION)) {
-        const auto ui = static_cast<unsigned>(i), uj = static_cast<unsigned>(j);
-        obs_bin.push_back({index, ui, uj, ui, uj});
+        obs_bin.push_back({static_cast<unsigned>(i), static_cast<unsigned>(j), centre});
         state_[index] = 1;
       }
     }
   }
 
+  std::uint16_t* const state = state_.data();
+  const std::uint8_t* const kernel_costs = kernel_costs_.data();
+  const unsigned int* const kernel_levels = kernel_levels_.data();
+  const bool inflate_unknown = config_.inflate_unknown;
+  const std::size_t total = static_cast<std::size_t>(size_x) * size_y;
+  constexpr std::size_t kPrefetchAhead = 16;
   // Bins in increasing distance; a bin may grow while it is walked (new cells at the same
   // distance), so index it instead of iterating.
   for (unsigned int level = 0; level < inflation_cells_.size(); ++level) {
     auto& bin = inflation_cells_[level];
+    // Humble's enqueue: a neighbour that has its cost, lies past the radius of the source, or
+    // falls in a bin already walked (Humble would never pop it) is not queued; nor is a copy that
+    // would pop after one already queued (same or lower level: same cost, same source first).
+    auto enqueue = [&](unsigned int index, unsigned int mx, unsigned int my, unsigned int kernel) {
+      const unsigned int to = kernel_levels[kernel];
+      if (to == kOutside || to < level) return;
+      std::uint16_t& s = state[index];
+      if (s == kSeen) return;
+      if (to + 1 < kSeen) {
+        if (s != 0 && s <= to + 1) return;
+        s = static_cast<std::uint16_t>(to + 1);
+      }  // else (radii of more than ~250 cells): queue every copy, as Humble does
+      inflation_cells_[to].push_back({mx, my, kernel});
+    };
     for (std::size_t k = 0; k < bin.size(); ++k) {
       const CellData cell = bin[k];
-      if (state_[cell.index] == kSeen) continue;
-      state_[cell.index] = kSeen;
+      const unsigned int index = cell.y * size_x + cell.x;
+      if (k + kPrefetchAhead < bin.size()) {
+        // The bin's cells are scattered over the map: fetch a later cell's row and the rows
+        // above and below it (its neighbours) while this one is handled.
+        const CellData& ahead = bin[k + kPrefetchAhead];
+        const std::size_t a = static_cast<std::size_t>(ahead.y) * size_x + ahead.x;
+        __builtin_prefetch(state + a, 1);
+        __builtin_prefetch(master_array + a, 1);
+        if (a >= size_x) __builtin_prefetch(state + a - size_x, 1);
+        if (a + size_x < total) __builtin_prefetch(state + a + size_x, 1);
+      }
+      if (state[index] == kSeen) continue;
+      state[index] = kSeen;
 
-      const std::uint8_t cost = cached_costs_[cacheIndex(cell.x, cell.y, cell.src_x, cell.src_y)];
-      const std::uint8_t old_cost = master_array[cell.index];
+      const std::uint8_t cost = kernel_costs[cell.kernel];
+      const std::uint8_t old_cost = master_array[index];
       const int mx = static_cast<int>(cell.x), my = static_cast<int>(cell.y);
       if (mx >= base_min_i && my >= base_min_j && mx < base_max_i && my < base_max_j) {
         if (old_cost == NO_INFORMATION &&
-            (config_.inflate_unknown ? (cost > FREE_SPACE) : (cost >= INSCRIBED_INFLATED_OBSTACLE))) {
-          master_array[cell.index] = cost;
+            (inflate_unknown ? (cost > FREE_SPACE) : (cost >= INSCRIBED_INFLATED_OBSTACLE))) {
+          master_array[index] = cost;
         } else {
-          master_array[cell.index] = std::max(old_cost, cost);
+          master_array[index] = std::max(old_cost, cost);
         }
       }
-      if (cell.x > 0) enqueue(cell.index - 1, cell.x - 1, cell.y, cell.src_x, cell.src_y, level);
-      if (cell.y > 0) enqueue(cell.index - size_x, cell.x, cell.y - 1, cell.src_x, cell.src_y, level);
-      if (cell.x < size_x - 1) enqueue(cell.index + 1, cell.x + 1, cell.y, cell.src_x, cell.src_y, level);
-      if (cell.y < size_y - 1)
-        enqueue(cell.index + size_x, cell.x, cell.y + 1, cell.src_x, cell.src_y, level);
+      if (cell.x > 0) enqueue(index - 1, cell.x - 1, cell.y, cell.kernel - step_x);
+      if (cell.y > 0) enqueue(index - size_x, cell.x, cell.y - 1, cell.kernel - step_y);
+      if (cell.x < size_x - 1) enqueue(index + 1, cell.x + 1, cell.y, cell.kernel + step_x);
+      if (cell.y < size_y - 1) enqueue(index + size_x, cell.x, cell.y + 1, cell.kernel + step_y);
     }
   }
   for (auto& bin : inflation_cells_) bin.clear();

@@ -62,32 +62,30 @@ class InflationLayer : public Layer {
   void onInitialize() override;
 
  private:
-  //! One pending cell of the wave and the source it inherited.
+  //! One pending cell of the wave: its cell and the offset to the source it inherited, as an
+  //! index into the signed kernels (12 bytes: the bins are the loop's memory traffic).
   struct CellData {
-    unsigned int index, x, y, src_x, src_y;
+    unsigned int x, y, kernel;
   };
 
   void updateInscribedRadius();
   void computeCaches();
   //! Level (rank of the squared distance) for every offset of the cache, and the number of levels.
-  unsigned int generateIntegerDistances();
-  //! Queues a neighbour of a cell of level `current_level` (the bin being walked).
-  void enqueue(unsigned int index, unsigned int mx, unsigned int my, unsigned int src_x, unsigned int src_y,
-               unsigned int current_level);
-  unsigned int cacheIndex(unsigned int mx, unsigned int my, unsigned int src_x, unsigned int src_y) const {
-    const unsigned int dx = mx > src_x ? mx - src_x : src_x - mx;
-    const unsigned int dy = my > src_y ? my - src_y : src_y - my;
-    return dx * cache_length_ + dy;
-  }
+  unsigned int generateIntegerDistances(std::vector<unsigned int>& levels) const;
 
   InflationLayerConfig config_;
   double resolution_ = 0.0;        // [m/cell] of the master grid
   double inscribed_radius_ = 0.0;  // [m]
   unsigned int cell_inflation_radius_ = 0;
-  unsigned int cache_length_ = 0;                       // cell_inflation_radius_ + 2
-  std::vector<double> cached_distances_;                // [cells], index dx · cache_length_ + dy
-  std::vector<std::uint8_t> cached_costs_;              // cost at that offset
-  std::vector<unsigned int> cached_levels_;             // distance bin of that offset
+  unsigned int cache_length_ = 0;  // cell_inflation_radius_ + 2
+  //! The cost and distance kernels over signed offsets (ox, oy) = cell - source, |ox|, |oy| <
+  //! cache_length_, at (ox + cache_length_ - 1) * kernel_width_ + (oy + cache_length_ - 1): a move
+  //! of the cell by one column or row is a fixed step of the index, so the wave carries the index
+  //! instead of the source.
+  unsigned int kernel_width_ = 0;            // 2 * cache_length_ - 1
+  std::vector<std::uint8_t> kernel_costs_;   // cost at that offset
+  std::vector<unsigned int> kernel_levels_;  // distance bin of that offset, kOutside past the radius
+  static constexpr unsigned int kOutside = 0xFFFFFFFFu;
   std::vector<std::vector<CellData>> inflation_cells_;  // one bin per distance level
   //! Per master cell: kSeen once it got its cost, else 1 + the lowest level it is queued at in a
   //! bin not yet walked, 0 when not queued (levels past 0xFFFE are not recorded). Humble queues a cell once

@@ -277,6 +277,39 @@ TEST(InflationLayer, SameCostsAsAPlainPortOfHumblesAlgorithmOnRandomMaps) {
   EXPECT_EQ(cases, 5 * 4 * 3 * 2);
 }
 
+//! The benchmark's stress case at a testable size: 2 % random lethal cells (nearly every cell
+//! within the radius of several sources, so the wave's bins and the duplicate-copy bookkeeping
+//! are busiest), the benchmark's parameters and a radius of 30 cells; one layer reused for
+//! several updates (whole map, then windows on the map's edges and corners), each compared cell
+//! by cell with the plain port.
+TEST(InflationLayer, SameCostsAsThePlainPortOnDenseRandomMapsWithReusedBuffers) {
+  constexpr unsigned kW = 240, kH = 180;
+  for (const ReferenceParams p : {ReferenceParams{0.05, 0.345, 3.0, 0.70, false, false},
+                                  ReferenceParams{0.05, 0.345, 1.0, 1.50, true, true}}) {
+    InflationFixture f(kW, kH, p.resolution,
+                       config(p.radius, p.cost_scaling_factor, p.inflate_unknown, p.inflate_around_unknown),
+                       p.inscribed);
+    int compared = 0;
+    for (std::uint64_t seed = 11; seed <= 12; ++seed) {
+      const Costmap2D input = randomMap(seed, kW, kH, p.resolution, 0.02, 0.01);
+      for (const auto& window :
+           {std::array<int, 4>{0, 0, int(kW), int(kH)}, std::array<int, 4>{0, 0, 37, 29},
+            std::array<int, 4>{200, 150, int(kW), int(kH)}, std::array<int, 4>{60, 0, 190, 100}}) {
+        Costmap2D layer_out = input, reference_out = input;
+        f.inflate(layer_out, window[0], window[1], window[2], window[3]);
+        referenceInflate(reference_out, window[0], window[1], window[2], window[3], p);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < layer_out.data().size(); ++i)
+          differ += layer_out.data()[i] != reference_out.data()[i];
+        ASSERT_EQ(differ, 0u) << "seed " << seed << ", radius " << p.radius << ", window " << window[0] << ","
+                              << window[1] << "," << window[2] << "," << window[3];
+        ++compared;
+      }
+    }
+    EXPECT_EQ(compared, 8);
+  }
+}
+
 TEST(InflationLayer, HumblesWaveNeverOverestimatesTheExactCostAndRarelyDiffers) {
   // The wave inherits a source from a neighbour, so a cell's distance is never shorter than the
   // true distance to the nearest lethal cell: its cost is never higher than the exact one. Where
