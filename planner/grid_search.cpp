@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace ob::planner {
@@ -12,17 +13,11 @@ constexpr double kSqrt2 = 1.4142135623730951;
 // The wall clock is read every this many expansions (Smac reads it every 5000).
 constexpr long kTimingInterval = 1024;
 
-// Order of the open list: smallest f first; among equal f the larger g (the cell further along),
-// which keeps A* from fanning out over the many equal-f cells of open space. Fully ordered by
-// index last, so the result never depends on the heap's internals.
-struct WorseThan {
-  template <class E>
-  bool operator()(const E& a, const E& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.index > b.index;
-  }
-};
+std::uint32_t floatBits(float v) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
 
 double navfnCellCost(std::uint8_t c) {
   // navfn.cpp setCostmap: c < 253 -> 50 + 0.8 c (capped at 253); unknown, when allowed, -> 253.
@@ -45,6 +40,12 @@ double GridSearch::stepCost(TravelCostModel model, double cost_travel_multiplier
   return length * (1.0 + cost_travel_multiplier * static_cast<double>(cell_cost) / 252.0);
 }
 
+GridSearch::QueueEntry GridSearch::makeEntry(float f, float g, unsigned int index) {
+  // f, g >= 0 (+0.0 at the start), so the bits order as the floats: a larger g gives a smaller
+  // complement.
+  return {(static_cast<std::uint64_t>(floatBits(f)) << 32) | ~floatBits(g), index};
+}
+
 double GridSearch::minStepCost(TravelCostModel model) {
   return model == TravelCostModel::kNavFn ? 50.0 : 1.0;
 }
@@ -62,8 +63,10 @@ void GridSearch::prepare(std::size_t cells) {
   heap_.clear();
 }
 
+// The open list's order: smallest f first; among equal f the larger g (the cell further along),
+// which keeps A* from fanning out over the many equal-f cells of open space; fully ordered by
+// index last, so the result never depends on the heap's internals (before()).
 void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
-  const WorseThan worse;
   const int pos = heap_pos_[e.index];
   std::size_t i = 0;
   if (pos < 0) {
@@ -75,7 +78,7 @@ void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   const std::size_t from = i;
   while (i > 0) {
     const std::size_t parent = (i - 1) / 4;
-    if (!worse(heap_[parent], e)) break;
+    if (!before(e, heap_[parent])) break;
     heapPlace(i, heap_[parent]);
     i = parent;
   }
@@ -89,18 +92,18 @@ void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
 }
 
 void GridSearch::heapSiftDown(std::size_t i, const QueueEntry& e) {
-  const WorseThan worse;
   const std::size_t n = heap_.size();
+  const QueueEntry* const h = heap_.data();
   while (true) {
     const std::size_t first = 4 * i + 1;
     if (first >= n) break;
+    // The smallest of up to four children, by selects rather than branches (their order is
+    // data, unpredictable).
     std::size_t best = first;
     const std::size_t end = std::min(first + 4, n);
-    for (std::size_t c = first + 1; c < end; ++c) {
-      if (worse(heap_[best], heap_[c])) best = c;
-    }
-    if (!worse(e, heap_[best])) break;
-    heapPlace(i, heap_[best]);
+    for (std::size_t c = first + 1; c < end; ++c) best = before(h[c], h[best]) ? c : best;
+    if (!before(h[best], e)) break;
+    heapPlace(i, h[best]);
     i = best;
   }
   heapPlace(i, e);
@@ -173,7 +176,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   const std::uint8_t* cost_of = map.getCharMap();
 
   auto push = [&](unsigned int index, double g, int x, int y) {
-    heapPushOrDecrease({static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index});
+    heapPushOrDecrease(makeEntry(static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index));
   };
   cells_[start_i] = CellState{0.0, -1, generation_};
   heap_pos_[start_i] = kNotQueued;

@@ -95,13 +95,20 @@ class GridSearch {
   static double octileDistance(int dx, int dy);
 
  private:
-  // 12 bytes: the open list is the hot loop's memory traffic. Keys in float (as Smac's nodes);
-  // the accumulated costs themselves are kept in double in g_.
+  //! An open-list entry. The order (smallest f first; among equal f the larger g; then the
+  //! smaller index) is one unsigned integer comparison: f and g are float keys (as Smac's nodes;
+  //! the accumulated costs themselves stay double in cells_), non-negative, so their bit patterns
+  //! order as the values do; key = f's bits above the complement of g's. The heap compares
+  //! without branches, which the float three-way comparison could not.
   struct QueueEntry {
-    float f;
-    float g;
+    std::uint64_t key;
     unsigned int index;
   };
+  static QueueEntry makeEntry(float f, float g, unsigned int index);
+  //! a pops before b. Bitwise, not short-circuit: a select, not a branch, in the heap's loops.
+  static bool before(const QueueEntry& a, const QueueEntry& b) {
+    return (a.key < b.key) | ((a.key == b.key) & (a.index < b.index));
+  }
   //! Search state of one cell, together so that a neighbour costs one cache line.
   struct CellState {
     double g;             // accumulated cost from the start
