@@ -91,17 +91,33 @@ void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   heapPlace(i, e);
 }
 
+namespace {
+
+//! Of heap entries a and b, the one that pops first, as a mask select: which child is smallest
+//! is data, unpredictable, and a branch here costs more than the comparison. Equal keys are rare
+//! (then the index decides).
+template <class E>
+std::size_t firstOf(const E* h, std::size_t a, std::size_t b) {
+  bool b_first = h[b].key < h[a].key;
+  if (__builtin_expect(h[b].key == h[a].key, 0)) b_first = h[b].index < h[a].index;
+  const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(b_first);
+  return a ^ ((a ^ b) & mask);
+}
+
+}  // namespace
+
 void GridSearch::heapSiftDown(std::size_t i, const QueueEntry& e) {
   const std::size_t n = heap_.size();
   const QueueEntry* const h = heap_.data();
   while (true) {
     const std::size_t first = 4 * i + 1;
     if (first >= n) break;
-    // The smallest of up to four children, by selects rather than branches (their order is
-    // data, unpredictable).
     std::size_t best = first;
-    const std::size_t end = std::min(first + 4, n);
-    for (std::size_t c = first + 1; c < end; ++c) best = before(h[c], h[best]) ? c : best;
+    if (first + 4 <= n) {
+      best = firstOf(h, firstOf(h, first, first + 1), firstOf(h, first + 2, first + 3));
+    } else {
+      for (std::size_t c = first + 1; c < n; ++c) best = firstOf(h, best, c);
+    }
     if (!before(h[best], e)) break;
     heapPlace(i, h[best]);
     i = best;
@@ -210,6 +226,19 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
     const QueueEntry top = heapPop();
     const CellState& current = cells_[top.index];  // heapPop() marked it closed
     ++result.expansions;
+    if (!heap_.empty()) {
+      // Most often the next cell to expand: fetch its neighbourhood (the rows above, at and
+      // below it) while this one's neighbours are handled.
+      const std::size_t next = heap_.front().index;
+      const std::size_t row = static_cast<std::size_t>(nx);
+      for (const std::size_t i : {next - row - 1, next - 1, next + row - 1}) {
+        if (i + 2 < cells_.size()) {
+          __builtin_prefetch(&cells_[i], 1);
+          __builtin_prefetch(&cells_[i + 2], 1);
+          __builtin_prefetch(&heap_pos_[i], 1);
+        }
+      }
+    }
 
     if (top.index == goal_i) {
       end_index = static_cast<int>(goal_i);
