@@ -203,6 +203,12 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   static constexpr int kDx[8] = {-1, 1, 0, 0, -1, 1, -1, 1};
   static constexpr int kDy[8] = {0, 0, -1, 1, -1, -1, 1, 1};
 
+  int offset[8];  // index step of each neighbour move
+  for (int k = 0; k < 8; ++k) offset[k] = kDy[k] * nx + kDx[k];
+  CellState* const cells = cells_.data();  // sized by prepare(), fixed during the search
+  int* const heap_pos = heap_pos_.data();
+  const std::uint32_t generation = generation_;
+
   const long max_iterations =
       params.max_iterations > 0 ? params.max_iterations : std::numeric_limits<long>::max();
   const long max_approach = params.max_on_approach_iterations > 0 ? params.max_on_approach_iterations
@@ -255,22 +261,25 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
 
     const int x = static_cast<int>(top.index % static_cast<unsigned int>(nx));
     const int y = static_cast<int>(top.index / static_cast<unsigned int>(nx));
+    // Locals, not members: the heap's stores could alias them, and they would be reloaded.
+    const double g_here = current.g;
+    const bool interior = x > 0 && y > 0 && x < nx - 1 && y < ny - 1;  // all 8 neighbours on the map
     for (int k = 0; k < 8; ++k) {
       const int cx = x + kDx[k], cy = y + kDy[k];
-      if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
-      const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
+      if (!interior && (cx < 0 || cy < 0 || cx >= nx || cy >= ny)) continue;
+      const unsigned int ci = top.index + static_cast<unsigned int>(offset[k]);
       const double step = step_cost[k >= 4][cost_of[ci]];
       if (step == inf) continue;  // GridCollisionChecker::inCollision
-      CellState& next = cells_[ci];
-      const bool fresh = next.stamp != generation_;
-      if (!fresh && heap_pos_[ci] == kClosed) continue;
-      const double g = current.g + step;
+      CellState& next = cells[ci];
+      const bool fresh = next.stamp != generation;
+      if (!fresh && heap_pos[ci] == kClosed) continue;
+      const double g = g_here + step;
       if (fresh || g < next.g) {
         next.g = g;
         next.parent = static_cast<int>(top.index);
         if (fresh) {
-          next.stamp = generation_;
-          heap_pos_[ci] = kNotQueued;
+          next.stamp = generation;
+          heap_pos[ci] = kNotQueued;
         }
         push(ci, g, cx, cy);
         note_distance(ci, cx, cy);

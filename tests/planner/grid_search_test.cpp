@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include "common/random.hpp"
 #include "planner/grid_planners.hpp"
+#include "tests/planner/orchard_map.hpp"
 #include "tests/support/ascii_path.hpp"
 
 namespace ob::planner {
@@ -168,6 +171,149 @@ TEST(GridSearch, OptimalOnRandomGridsAgainstBruteForceDijkstra) {
   // The generator must exercise both outcomes.
   EXPECT_GT(compared, 100);
   EXPECT_GT(unreachable, 10);
+}
+
+//! The search's order written plainly: an ordered set of (f, g, index) keys, f and g in float as
+//! the open list keeps them, smallest f first, then the larger g, then the smaller index; a
+//! cheaper way to a queued cell erases its key and inserts the new one. Same neighbour order,
+//! same strict improvement, no tolerance. Whatever the open list's data structure, the search
+//! must expand the same cells in the same order, so end with the same cells, cost and count.
+GridSearchResult referenceSearch(const Costmap2D& map, MapLocation s, MapLocation goal,
+                                 const GridSearchParams& p, bool allow_unknown) {
+  const int nx = static_cast<int>(map.getSizeInCellsX()), ny = static_cast<int>(map.getSizeInCellsY());
+  const GridCollisionChecker checker(map, allow_unknown);
+  using Key = std::tuple<float, float, unsigned>;
+  auto order = [](const Key& a, const Key& b) {
+    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
+    if (std::get<1>(a) != std::get<1>(b)) return std::get<1>(a) > std::get<1>(b);
+    return std::get<2>(a) < std::get<2>(b);
+  };
+  std::set<Key, decltype(order)> open(order);
+  const std::size_t n = static_cast<std::size_t>(nx) * ny;
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  std::vector<bool> closed(n, false);
+  std::vector<Key> key(n);
+  std::vector<bool> queued(n, false);
+  const double h_scale = p.use_heuristic ? GridSearch::minStepCost(p.cost_model) : 0.0;
+  auto push = [&](unsigned i, double gi) {
+    const int x = static_cast<int>(i) % nx, y = static_cast<int>(i) / nx;
+    const double h =
+        h_scale * GridSearch::octileDistance(static_cast<int>(goal.x) - x, static_cast<int>(goal.y) - y);
+    if (queued[i]) open.erase(key[i]);
+    key[i] = Key{static_cast<float>(gi + h), static_cast<float>(gi), i};
+    open.insert(key[i]);
+    queued[i] = true;
+  };
+  GridSearchResult r;
+  const unsigned start_i = map.getIndex(s.x, s.y), goal_i = map.getIndex(goal.x, goal.y);
+  g[start_i] = 0.0;
+  push(start_i, 0.0);
+  const int kDx[8] = {-1, 1, 0, 0, -1, 1, -1, 1};
+  const int kDy[8] = {0, 0, -1, 1, -1, -1, 1, 1};
+  int end = -1;
+  r.status = GridSearchStatus::kExhausted;
+  while (!open.empty()) {
+    if (p.max_iterations > 0 && r.expansions >= p.max_iterations) {
+      r.status = GridSearchStatus::kIterationLimit;
+      break;
+    }
+    const unsigned i = std::get<2>(*open.begin());
+    open.erase(open.begin());
+    queued[i] = false;
+    closed[i] = true;
+    ++r.expansions;
+    if (i == goal_i) {
+      end = static_cast<int>(i);
+      r.status = GridSearchStatus::kReachedGoal;
+      break;
+    }
+    const int x = static_cast<int>(i) % nx, y = static_cast<int>(i) / nx;
+    for (int k = 0; k < 8; ++k) {
+      const int cx = x + kDx[k], cy = y + kDy[k];
+      if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
+      const unsigned ci = static_cast<unsigned>(cy * nx + cx);
+      if (checker.inCollision(ci) || closed[ci]) continue;
+      const double gi =
+          g[i] + GridSearch::stepCost(p.cost_model, p.cost_travel_multiplier, map.getCost(ci), k >= 4);
+      if (gi < g[ci]) {
+        g[ci] = gi;
+        parent[ci] = static_cast<int>(i);
+        push(ci, gi);
+      }
+    }
+  }
+  if (end < 0) return r;
+  r.cost = g[static_cast<unsigned>(end)];
+  for (int i = end; i >= 0; i = parent[static_cast<unsigned>(i)]) {
+    MapLocation c;
+    map.indexToCells(static_cast<unsigned>(i), c.x, c.y);
+    r.cells.insert(r.cells.begin(), c);
+  }
+  return r;
+}
+
+//! Seeded random grids (costs everywhere, walls, unknown) of up to 60 x 60 cells, and the
+//! planner benchmark's 400 x 400 orchard: the search against the plain reference, cell for cell.
+TEST(GridSearch, ExpandsInTheOrderOfAPlainOrderedSetOpenList) {
+  Rng rng = makeRng(11, "grid_search_test.reference_order");
+  std::uniform_int_distribution<int> size(5, 60);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int reached = 0, other = 0;
+  GridSearch search;  // reused, as the planners do: its buffers must not leak between searches
+  auto compare = [&](const Costmap2D& map, MapLocation s, MapLocation g, const GridSearchParams& p,
+                     bool allow_unknown, const std::string& what) {
+    const auto r = search.search(GridCollisionChecker(map, allow_unknown), s, g, p);
+    const auto ref = referenceSearch(map, s, g, p, allow_unknown);
+    ASSERT_EQ(static_cast<int>(r.status), static_cast<int>(ref.status)) << what;
+    ASSERT_EQ(r.expansions, ref.expansions) << what;
+    ASSERT_EQ(r.cells, ref.cells) << what;
+    ASSERT_EQ(r.cost, ref.cost) << what;
+    (r.status == GridSearchStatus::kReachedGoal ? reached : other)++;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const unsigned nx = size(rng), ny = size(rng);
+    Costmap2D map(nx, ny, 0.05, 0.0, 0.0);
+    const double walls = u(rng) * 0.3;
+    for (unsigned y = 0; y < ny; ++y) {
+      for (unsigned x = 0; x < nx; ++x) {
+        const double v = u(rng);
+        std::uint8_t c = 0;
+        if (v < walls) {
+          c = costmap::LETHAL_OBSTACLE;
+        } else if (v < walls + 0.03) {
+          c = costmap::NO_INFORMATION;
+        } else if (v < 0.7) {
+          c = static_cast<std::uint8_t>(u(rng) * 252);
+        }
+        map.setCost(x, y, c);
+      }
+    }
+    const MapLocation s{static_cast<unsigned>(u(rng) * nx), static_cast<unsigned>(u(rng) * ny)};
+    const MapLocation g{static_cast<unsigned>(u(rng) * nx), static_cast<unsigned>(u(rng) * ny)};
+    map.setCost(s.x, s.y, 0);
+    map.setCost(g.x, g.y, 0);
+    GridSearchParams p;
+    p.max_planning_time = -1.0;
+    p.cost_model = trial % 2 ? TravelCostModel::kNavFn : TravelCostModel::kSmac;
+    p.use_heuristic = trial % 3 != 0;
+    p.cost_travel_multiplier = (trial % 5) * 0.7;
+    if (trial % 7 == 0) p.max_iterations = 1 + trial;  // some end on the budget
+    compare(map, s, g, p, trial % 4 != 0, "trial " + std::to_string(trial));
+  }
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(other, 10);
+
+  test::OrchardMapSpec spec;
+  spec.size_x = spec.size_y = 400 * spec.resolution;
+  const Costmap2D orchard = test::makeOrchardMap(spec);
+  const MapLocation s{20, 15}, g{380, 385};  // the benchmark's corner-to-corner request
+  for (const double multiplier : {1.0, 2.0}) {
+    GridSearchParams p;
+    p.max_planning_time = -1.0;
+    p.cost_travel_multiplier = multiplier;
+    compare(orchard, s, g, p, true, "orchard 400, multiplier " + std::to_string(multiplier));
+  }
 }
 
 // --- the wrappers' typed failures --------------------------------------------------------------
