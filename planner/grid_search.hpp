@@ -96,16 +96,17 @@ class GridSearch {
 
  private:
   //! An open-list entry. The order (smallest f first; among equal f the larger g; then the
-  //! smaller index) is one unsigned integer comparison: f and g are float keys (as Smac's nodes;
-  //! the accumulated costs themselves stay double in cells_), non-negative, so their bit patterns
-  //! order as the values do; key = f's bits above the complement of g's. The heap compares
-  //! without branches, which the float three-way comparison could not.
+  //! smaller index) is one unsigned 64-bit comparison, the index deciding only equal keys: f and
+  //! g are float keys (as Smac's nodes; the accumulated costs themselves stay double in cells_),
+  //! non-negative, so their bit patterns order as the values do; key = f's bits above the
+  //! complement of g's. The heap's sift-down picks a child with mask selects on it (grid_search.cpp
+  //! firstOf), where the float three-way comparison compiled to unpredictable branches.
   struct QueueEntry {
     std::uint64_t key;
     unsigned int index;
   };
   static QueueEntry makeEntry(float f, float g, unsigned int index);
-  //! a pops before b. Bitwise, not short-circuit: a select, not a branch, in the heap's loops.
+  //! a pops before b.
   static bool before(const QueueEntry& a, const QueueEntry& b) {
     return (a.key < b.key) | ((a.key == b.key) & (a.index < b.index));
   }
