@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace ob::planner {
@@ -12,17 +13,11 @@ constexpr double kSqrt2 = 1.4142135623730951;
 // The wall clock is read every this many expansions (Smac reads it every 5000).
 constexpr long kTimingInterval = 1024;
 
-// Order of the open list: smallest f first; among equal f the larger g (the cell further along),
-// which keeps A* from fanning out over the many equal-f cells of open space. Fully ordered by
-// index last, so the result never depends on the heap's internals.
-struct WorseThan {
-  template <class E>
-  bool operator()(const E& a, const E& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.index > b.index;
-  }
-};
+std::uint32_t floatBits(float v) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
 
 double navfnCellCost(std::uint8_t c) {
   // navfn.cpp setCostmap: c < 253 -> 50 + 0.8 c (capped at 253); unknown, when allowed, -> 253.
@@ -45,6 +40,12 @@ double GridSearch::stepCost(TravelCostModel model, double cost_travel_multiplier
   return length * (1.0 + cost_travel_multiplier * static_cast<double>(cell_cost) / 252.0);
 }
 
+GridSearch::QueueEntry GridSearch::makeEntry(float f, float g, unsigned int index) {
+  // f, g >= 0 (+0.0 at the start), so the bits order as the floats: a larger g gives a smaller
+  // complement.
+  return {(static_cast<std::uint64_t>(floatBits(f)) << 32) | ~floatBits(g), index};
+}
+
 double GridSearch::minStepCost(TravelCostModel model) {
   return model == TravelCostModel::kNavFn ? 50.0 : 1.0;
 }
@@ -62,8 +63,10 @@ void GridSearch::prepare(std::size_t cells) {
   heap_.clear();
 }
 
+// The open list's order: smallest f first; among equal f the larger g (the cell further along),
+// which keeps A* from fanning out over the many equal-f cells of open space; fully ordered by
+// index last, so the result never depends on the heap's internals (before()).
 void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
-  const WorseThan worse;
   const int pos = heap_pos_[e.index];
   std::size_t i = 0;
   if (pos < 0) {
@@ -75,7 +78,7 @@ void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   const std::size_t from = i;
   while (i > 0) {
     const std::size_t parent = (i - 1) / 4;
-    if (!worse(heap_[parent], e)) break;
+    if (!before(e, heap_[parent])) break;
     heapPlace(i, heap_[parent]);
     i = parent;
   }
@@ -88,19 +91,35 @@ void GridSearch::heapPushOrDecrease(const QueueEntry& e) {
   heapPlace(i, e);
 }
 
+namespace {
+
+//! Of heap entries a and b, the one that pops first, as a mask select: which child is smallest
+//! is data, unpredictable, and a branch here costs more than the comparison. Equal keys are rare
+//! (then the index decides).
+template <class E>
+std::size_t firstOf(const E* h, std::size_t a, std::size_t b) {
+  bool b_first = h[b].key < h[a].key;
+  if (__builtin_expect(h[b].key == h[a].key, 0)) b_first = h[b].index < h[a].index;
+  const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(b_first);
+  return a ^ ((a ^ b) & mask);
+}
+
+}  // namespace
+
 void GridSearch::heapSiftDown(std::size_t i, const QueueEntry& e) {
-  const WorseThan worse;
   const std::size_t n = heap_.size();
+  const QueueEntry* const h = heap_.data();
   while (true) {
     const std::size_t first = 4 * i + 1;
     if (first >= n) break;
     std::size_t best = first;
-    const std::size_t end = std::min(first + 4, n);
-    for (std::size_t c = first + 1; c < end; ++c) {
-      if (worse(heap_[best], heap_[c])) best = c;
+    if (first + 4 <= n) {
+      best = firstOf(h, firstOf(h, first, first + 1), firstOf(h, first + 2, first + 3));
+    } else {
+      for (std::size_t c = first + 1; c < n; ++c) best = firstOf(h, best, c);
     }
-    if (!worse(e, heap_[best])) break;
-    heapPlace(i, heap_[best]);
+    if (!before(h[best], e)) break;
+    heapPlace(i, h[best]);
     i = best;
   }
   heapPlace(i, e);
@@ -173,7 +192,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   const std::uint8_t* cost_of = map.getCharMap();
 
   auto push = [&](unsigned int index, double g, int x, int y) {
-    heapPushOrDecrease({static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index});
+    heapPushOrDecrease(makeEntry(static_cast<float>(g + heuristic(x, y)), static_cast<float>(g), index));
   };
   cells_[start_i] = CellState{0.0, -1, generation_};
   heap_pos_[start_i] = kNotQueued;
@@ -183,6 +202,12 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
   // Neighbour order as node_2d.cpp: the cardinal moves, then the diagonals.
   static constexpr int kDx[8] = {-1, 1, 0, 0, -1, 1, -1, 1};
   static constexpr int kDy[8] = {0, 0, -1, 1, -1, -1, 1, 1};
+
+  int offset[8];  // index step of each neighbour move
+  for (int k = 0; k < 8; ++k) offset[k] = kDy[k] * nx + kDx[k];
+  CellState* const cells = cells_.data();  // sized by prepare(), fixed during the search
+  int* const heap_pos = heap_pos_.data();
+  const std::uint32_t generation = generation_;
 
   const long max_iterations =
       params.max_iterations > 0 ? params.max_iterations : std::numeric_limits<long>::max();
@@ -207,6 +232,19 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
     const QueueEntry top = heapPop();
     const CellState& current = cells_[top.index];  // heapPop() marked it closed
     ++result.expansions;
+    if (!heap_.empty()) {
+      // Most often the next cell to expand: fetch its neighbourhood (the rows above, at and
+      // below it) while this one's neighbours are handled.
+      const std::size_t next = heap_.front().index;
+      const std::size_t row = static_cast<std::size_t>(nx);
+      for (const std::size_t i : {next - row - 1, next - 1, next + row - 1}) {
+        if (i + 2 < cells_.size()) {
+          __builtin_prefetch(&cells_[i], 1);
+          __builtin_prefetch(&cells_[i + 2], 1);
+          __builtin_prefetch(&heap_pos_[i], 1);
+        }
+      }
+    }
 
     if (top.index == goal_i) {
       end_index = static_cast<int>(goal_i);
@@ -223,22 +261,25 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
 
     const int x = static_cast<int>(top.index % static_cast<unsigned int>(nx));
     const int y = static_cast<int>(top.index / static_cast<unsigned int>(nx));
+    // Locals, not members: the heap's stores could alias them, and they would be reloaded.
+    const double g_here = current.g;
+    const bool interior = x > 0 && y > 0 && x < nx - 1 && y < ny - 1;  // all 8 neighbours on the map
     for (int k = 0; k < 8; ++k) {
       const int cx = x + kDx[k], cy = y + kDy[k];
-      if (cx < 0 || cy < 0 || cx >= nx || cy >= ny) continue;
-      const unsigned int ci = static_cast<unsigned int>(cy * nx + cx);
+      if (!interior && (cx < 0 || cy < 0 || cx >= nx || cy >= ny)) continue;
+      const unsigned int ci = top.index + static_cast<unsigned int>(offset[k]);
       const double step = step_cost[k >= 4][cost_of[ci]];
       if (step == inf) continue;  // GridCollisionChecker::inCollision
-      CellState& next = cells_[ci];
-      const bool fresh = next.stamp != generation_;
-      if (!fresh && heap_pos_[ci] == kClosed) continue;
-      const double g = current.g + step;
+      CellState& next = cells[ci];
+      const bool fresh = next.stamp != generation;
+      if (!fresh && heap_pos[ci] == kClosed) continue;
+      const double g = g_here + step;
       if (fresh || g < next.g) {
         next.g = g;
         next.parent = static_cast<int>(top.index);
         if (fresh) {
-          next.stamp = generation_;
-          heap_pos_[ci] = kNotQueued;
+          next.stamp = generation;
+          heap_pos[ci] = kNotQueued;
         }
         push(ci, g, cx, cy);
         note_distance(ci, cx, cy);
