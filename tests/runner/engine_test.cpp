@@ -209,7 +209,7 @@ TEST(Engine, RunFolderHoldsTheResultContract) {
   const std::string params = test::slurp((fs::path(req.out_dir) / "nav2_params.yaml").string());
   EXPECT_NE(params.find("orchard_bench::TraversabilityLayer"), std::string::npos);
   const std::string trajectory = test::slurp((fs::path(req.out_dir) / "trajectory.csv").string());
-  EXPECT_EQ(trajectory.rfind("t,x,y,yaw,goal_index\n", 0), 0U);
+  EXPECT_EQ(trajectory.rfind("t,x,y,yaw,goal_index,est_x,est_y,est_yaw,loc_error\n", 0), 0U);
 }
 
 // --- Through the CLI ----------------------------------------------------------------------------
