@@ -19,6 +19,7 @@ ob_add_library(ob_sim
     camera_model.cpp
     collision_world.cpp
     config_read.cpp
+    ground.cpp
     ground_truth.cpp
     lidar.cpp
     mesh.cpp

@@ -1,7 +1,8 @@
 #pragma once
 // The Bullet side of the scene: one btCollisionWorld holding every object's triangle mesh
-// (btBvhTriangleMeshShape; a grass patch is one mesh of all its blades) in the collision groups
-// of sim/scene.hpp. Bullet stays inside collision_world.cpp; this header is Bullet-free.
+// (btBvhTriangleMeshShape; a grass patch is one mesh of all its blades; a rough ground is a
+// btHeightfieldTerrainShape of its grid) in the collision groups of sim/scene.hpp. Bullet stays inside
+// collision_world.cpp; this header is Bullet-free.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -5,12 +5,11 @@
 
 namespace ob::sim {
 GroundTruth::GroundTruth(const Scene& scene) {
-  const GroundPlane& g = scene.ground();
+  const Ground& g = scene.ground();
   bounds_.min = g.min;
   bounds_.max = g.max;
-  bounds_.z_min = std::min({g.height(g.min.x, g.min.y), g.height(g.max.x, g.min.y),
-                            g.height(g.min.x, g.max.y), g.height(g.max.x, g.max.y)});
-  bounds_.z_max = bounds_.z_min;
+  bounds_.z_min = g.minHeight();
+  bounds_.z_max = g.rough() ? g.maxHeight() : bounds_.z_min;
   for (const SceneObject& o : scene.objects()) {
     objects_.push_back(o.info);
     Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};

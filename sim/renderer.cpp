@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "common/random.hpp"
@@ -117,8 +118,14 @@ void main() {
 )";
 
 // Light map bake: the ground seen from above, orthographically, one texel per few centimetres.
+// A plane is lit with its one normal (u_ground_normal); a rough ground (ROUGH_GROUND defined,
+// see bakeSource()) with its vertices' smooth normals, so the bumps show as light and shade.
 const char* kBakeVs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
+#ifdef ROUGH_GROUND
+layout(location = 1) in vec3 a_normal;
+out vec3 v_normal;
+#endif
 uniform vec2 u_ground_min;
 uniform vec2 u_ground_size;
 uniform mat4 u_light_view_proj;
@@ -128,12 +135,18 @@ void main() {
   gl_Position = vec4((a_pos.xy - u_ground_min) / u_ground_size * 2.0 - 1.0, 0.0, 1.0);
   v_world = a_pos;
   v_light = u_light_view_proj * vec4(a_pos, 1.0);
+#ifdef ROUGH_GROUND
+  v_normal = a_normal;
+#endif
 }
 )";
 
 const char* kBakeFs = R"(#version 330 core
 in vec3 v_world;
 in vec4 v_light;
+#ifdef ROUGH_GROUND
+in vec3 v_normal;
+#endif
 uniform sampler2DShadow u_shadow;
 uniform sampler2D u_noise;  // smooth, tiling value noise in [0, 1]
 uniform float u_shadow_bias;
@@ -151,7 +164,12 @@ void main() {
   float lit = 1.0;
   if (all(greaterThan(p, vec3(0.0))) && all(lessThan(p, vec3(1.0))))
     lit = texture(u_shadow, vec3(p.xy, p.z - u_shadow_bias));
-  float light = 0.30 + 0.12 * u_ground_normal.z + 0.75 * u_sun_intensity * max(dot(u_ground_normal, u_sun_dir), 0.0) * lit;
+#ifdef ROUGH_GROUND
+  vec3 normal = normalize(v_normal);
+#else
+  vec3 normal = u_ground_normal;
+#endif
+  float light = 0.30 + 0.12 * normal.z + 0.75 * u_sun_intensity * max(dot(normal, u_sun_dir), 0.0) * lit;
   o_colour = vec4(clamp(base * light, 0.0, 1.0), 1.0);
 }
 )";
@@ -177,6 +195,13 @@ GLuint compile(GLenum type, const char* src) {
     glGetShaderInfoLog(s, sizeof(log), nullptr, log);
     throw std::runtime_error(std::string("renderer: shader compile failed: ") + log);
   }
+  return s;
+}
+
+//! A bake shader's source, with ROUGH_GROUND defined after its #version line for a rough ground.
+std::string bakeSource(const char* source, bool rough) {
+  std::string s(source);
+  if (rough) s.insert(s.find('\n') + 1, "#define ROUGH_GROUND\n");
   return s;
 }
 
@@ -508,7 +533,7 @@ void Renderer::Impl::renderShadowMap(const Eigen::Vector3d& to_sun, int shadow_m
 void Renderer::Impl::bakeGroundLightmap(const Scene& scene, const SunConfig& sun,
                                         const Eigen::Vector3d& to_sun, GLuint bake_prog) {
   Impl& g = *this;
-  const GroundPlane& gp = scene.ground();
+  const Ground& gp = scene.ground();
   const float gx = static_cast<float>(gp.max.x - gp.min.x), gy = static_cast<float>(gp.max.y - gp.min.y);
   const int lw = std::clamp(static_cast<int>(std::ceil(gx / kLightmapTexel)), 16, 4096);
   const int lh = std::clamp(static_cast<int>(std::ceil(gy / kLightmapTexel)), 16, 4096);
@@ -537,7 +562,7 @@ void Renderer::Impl::bakeGroundLightmap(const Scene& scene, const SunConfig& sun
       Eigen::Vector3f(gc.colour.min[0], gc.colour.min[1], gc.colour.min[2]) / 255.0F;
   const Eigen::Vector3f ground_hi =
       Eigen::Vector3f(gc.colour.max[0], gc.colour.max[1], gc.colour.max[2]) / 255.0F;
-  const Eigen::Vector3f ground_normal = gp.normal().cast<float>();
+  const Eigen::Vector3f ground_normal = gp.planeNormal().cast<float>();
   const Eigen::Vector3f sun_dir = to_sun.cast<float>();
   glUniform2f(glGetUniformLocation(bake_prog, "u_ground_min"), static_cast<float>(gp.min.x),
               static_cast<float>(gp.min.y));
@@ -571,7 +596,7 @@ void Renderer::Impl::bakeGroundLightmap(const Scene& scene, const SunConfig& sun
 void Renderer::Impl::setStaticUniforms(const Scene& scene, const SunConfig& sun,
                                        const Eigen::Vector3d& to_sun) {
   Impl& g = *this;
-  const GroundPlane& gp = scene.ground();
+  const Ground& gp = scene.ground();
   const float gx = static_cast<float>(gp.max.x - gp.min.x), gy = static_cast<float>(gp.max.y - gp.min.y);
   const Eigen::Vector3f sun_dir = to_sun.cast<float>();
   glUseProgram(g.object_prog);
@@ -616,7 +641,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   g.object_prog = link(kObjectVs, kObjectFs);
   g.ground_prog = link(kGroundVs, kGroundFs);
   g.shadow_prog = link(kShadowVs, kShadowFs);
-  const GLuint bake_prog = link(kBakeVs, kBakeFs);
+  const bool rough = scene.ground().rough();
+  const GLuint bake_prog = link(bakeSource(kBakeVs, rough).c_str(), bakeSource(kBakeFs, rough).c_str());
 
   g.createMainFramebuffer(settings.intrinsics.width, settings.intrinsics.height);
   const SunConfig& sun = settings.sun;

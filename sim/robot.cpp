@@ -73,17 +73,34 @@ void Robot::teleport(const msgs::Pose2D& pose) {
   odom_v_ = odom_w_ = 0.0;
 }
 
-Eigen::Isometry3d Robot::pose3dAt(const msgs::Pose2D& p, const GroundPlane& g) {
-  // Forward follows the ground along the heading; up is the plane normal.
-  const Eigen::Vector3d up = g.normal();
-  const Eigen::Vector3d fwd = Eigen::Vector3d(std::cos(p.theta), std::sin(p.theta),
-                                              g.slope_x * std::cos(p.theta) + g.slope_y * std::sin(p.theta))
-                                  .normalized();
+Eigen::Isometry3d Robot::pose3dAt(const msgs::Pose2D& p, const Ground& g, const RobotConfig& robot) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  if (!g.rough()) {
+    // Forward follows the ground along the heading; up is the plane normal.
+    const Eigen::Vector3d up = g.planeNormal();
+    const Eigen::Vector3d fwd = Eigen::Vector3d(c, s, g.slope_x * c + g.slope_y * s).normalized();
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear().col(0) = fwd;
+    t.linear().col(1) = up.cross(fwd);
+    t.linear().col(2) = up;
+    t.translation() = Eigen::Vector3d(p.x, p.y, g.height(p.x, p.y));
+    return t;
+  }
+  // Heights under the wheel contacts (u forward, v left in base_link); the least-squares plane
+  // z = z0 + a·u + b·v through four points at (±hu, ±hv) has z0 = their mean and the slopes below.
+  const double hu = robot.wheelbase / 2, hv = robot.track / 2;
+  const auto at = [&](double u, double v) { return g.height(p.x + c * u - s * v, p.y + s * u + c * v); };
+  const double fl = at(hu, hv), fr = at(hu, -hv), rl = at(-hu, hv), rr = at(-hu, -hv);
+  const double z0 = (fl + fr + rl + rr) / 4;
+  const double a = (fl + fr - rl - rr) / (4 * hu);  // [m/m] along the heading
+  const double b = (fl + rl - fr - rr) / (4 * hv);  // [m/m] to the left
+  const Eigen::Vector3d fwd = Eigen::Vector3d(c, s, a).normalized();
+  const Eigen::Vector3d up = Eigen::Vector3d(-(a * c - b * s), -(a * s + b * c), 1.0).normalized();
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear().col(0) = fwd;
   t.linear().col(1) = up.cross(fwd);
   t.linear().col(2) = up;
-  t.translation() = Eigen::Vector3d(p.x, p.y, g.height(p.x, p.y));
+  t.translation() = Eigen::Vector3d(p.x, p.y, z0);
   return t;
 }
 
@@ -116,7 +133,7 @@ double Robot::vegetationFactorAt(const msgs::Pose2D& pose) const {
 }
 
 std::vector<std::uint32_t> Robot::solidContactsAt(const msgs::Pose2D& pose) const {
-  Eigen::Isometry3d box = pose3dAt(pose, scene_.ground());
+  Eigen::Isometry3d box = pose3dAt(pose, scene_.ground(), config_);
   box.translation() += box.linear().col(2) * (config_.height / 2);
   return world_.boxContacts(box, Eigen::Vector3d(config_.length / 2, config_.width / 2, config_.height / 2),
                             kGroupSolid);

@@ -43,9 +43,12 @@ class Robot {
 
   //! Ground-truth base_link pose in the world (map) frame.
   const msgs::Pose2D& pose() const { return pose_; }
-  //! base_link on the ground plane: z from the ground, roll/pitch from its slope.
-  Eigen::Isometry3d pose3d() const { return pose3dAt(pose_, scene_.ground()); }
-  static Eigen::Isometry3d pose3dAt(const msgs::Pose2D& pose, const GroundPlane& ground);
+  //! base_link on the ground: on a plane, z from the plane and roll/pitch from its slope; on a
+  //! rough ground, the least-squares plane through the ground heights under the four wheel
+  //! contacts (±wheelbase/2, ±track/2) gives z at the body centre and roll/pitch. Rigid body, no
+  //! suspension: x, y and yaw stay the planar pose's.
+  Eigen::Isometry3d pose3d() const { return pose3dAt(pose_, scene_.ground(), config_); }
+  static Eigen::Isometry3d pose3dAt(const msgs::Pose2D& pose, const Ground& ground, const RobotConfig& robot);
   //! Actual body twist after limits, slow-down and blocking [m/s], [rad/s].
   double linearVelocity() const { return v_ * (blocked_ ? 0.0 : factor_); }
   double angularVelocity() const { return w_ * (blocked_ ? 0.0 : factor_); }

@@ -109,16 +109,43 @@ void polygonBounds(const std::vector<Vec2>& polygon, Vec2& lo, Vec2& hi) {
   }
 }
 
-//! The ground as a grid of tiles (planar, so the tiling only bounds the triangle size).
-Mesh groundMesh(const GroundPlane& g, const ColourRange& colour) {
+//! A rough ground's mesh: its grid, each cell split as Bullet's btHeightfieldTerrainShape
+//! splits it (diagonal from node (i+1, j) to node (i, j+1)), counter-clockwise from above.
+Mesh roughGroundMesh(const Ground& g, const std::array<std::uint8_t, 3>& c) {
+  Mesh m;
+  const int nx = g.nodesX(), ny = g.nodesY();
+  m.positions.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double x = g.min.x + i * g.cellX(), y = g.min.y + j * g.cellY();
+      m.addVertex(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y),
+                                  static_cast<float>(g.nodeHeight(i, j))),
+                  g.nodeNormal(i, j).cast<float>(), c);
+    }
+  }
+  for (int j = 0; j + 1 < ny; ++j) {
+    for (int i = 0; i + 1 < nx; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * nx + i);  // (i, j)
+      const auto b = a + 1, d = a + static_cast<std::uint32_t>(nx), e = d + 1;
+      m.addTriangle(a, b, d);
+      m.addTriangle(b, e, d);
+    }
+  }
+  return m;
+}
+
+//! The ground as a grid of tiles (planar, so the tiling only bounds the triangle size), or the
+//! rough ground's height field.
+Mesh groundMesh(const Ground& g, const ColourRange& colour) {
+  std::array<std::uint8_t, 3> c{};
+  for (int i = 0; i < 3; ++i)
+    c[i] = static_cast<std::uint8_t>(std::lround((colour.min[i] + colour.max[i]) / 2));
+  if (g.rough()) return roughGroundMesh(g, c);
   Mesh m;
   const double tile = 4.0;  // [m]
   const int nx = std::max(1, static_cast<int>(std::ceil((g.max.x - g.min.x) / tile)));
   const int ny = std::max(1, static_cast<int>(std::ceil((g.max.y - g.min.y) / tile)));
-  const Eigen::Vector3f n = g.normal().cast<float>();
-  std::array<std::uint8_t, 3> c{};
-  for (int i = 0; i < 3; ++i)
-    c[i] = static_cast<std::uint8_t>(std::lround((colour.min[i] + colour.max[i]) / 2));
+  const Eigen::Vector3f n = g.planeNormal().cast<float>();
   for (int j = 0; j <= ny; ++j) {
     for (int i = 0; i <= nx; ++i) {
       const double x = g.min.x + (g.max.x - g.min.x) * i / nx;
@@ -140,7 +167,7 @@ Mesh groundMesh(const GroundPlane& g, const ColourRange& colour) {
 }
 
 //! Convex outline of the part of `mesh` above the ground.
-std::vector<Vec2> aboveGroundHull(const Mesh& mesh, const GroundPlane& g) {
+std::vector<Vec2> aboveGroundHull(const Mesh& mesh, const Ground& g) {
   std::vector<Vec2> pts;
   for (const auto& p : mesh.positions) {
     if (p.z() >= g.height(p.x(), p.y()) - 1e-3) pts.push_back({p.x(), p.y()});
@@ -158,10 +185,7 @@ Scene Scene::build(const WorldConfig& config, std::uint64_t seed) {
   s.config_ = config;
   s.seed_ = seed;
   const GroundConfig& gc = config.ground;
-  s.ground_.min = gc.origin;
-  s.ground_.max = {gc.origin.x + gc.size.x, gc.origin.y + gc.size.y};
-  s.ground_.slope_x = gc.slope_x;
-  s.ground_.slope_y = gc.slope_y;
+  s.ground_ = Ground::build(gc, seed);
 
   SceneObject& ground = s.add(
       ObjectKind::kGround, groundMesh(s.ground_, gc.colour),
@@ -203,6 +227,24 @@ const SceneObject* Scene::object(std::uint32_t id) const {
   return &objects_[id - 1];
 }
 
+double Scene::slopeUnder(double x, double y, double radius) const {
+  if (!ground_.rough()) return std::abs(ground_.slope_x) + std::abs(ground_.slope_y);
+  // Samples no further apart than a grid cell, so every facet under the object is seen.
+  const double r = std::max(radius, 1e-3);
+  const int n = std::clamp(
+      static_cast<int>(std::ceil(2 * M_PI * r / std::min(ground_.cellX(), ground_.cellY()))), 8, 64);
+  const double z0 = ground_.height(x, y);
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    for (double f : {0.5, 1.0}) {
+      const double d = std::abs(ground_.height(x + f * r * std::cos(a), y + f * r * std::sin(a)) - z0);
+      worst = std::max(worst, d / (f * r));
+    }
+  }
+  return worst;
+}
+
 SceneObject& Scene::add(ObjectKind kind, Mesh mesh, const Eigen::Vector3d& base, double yaw) {
   SceneObject o;
   o.info.id = static_cast<std::uint32_t>(objects_.size() + 1);
@@ -242,7 +284,7 @@ void Scene::addTrees(Rng& rng) {
       const double trunk_r = r.trunk_radius * k_trunk;
       const double canopy_h = r.canopy_height * k_height, canopy_r = r.canopy_radius * k_canopy;
       // The trunk starts below the ground (no gap on a slope) and ends inside the canopy.
-      const double sink = 0.05 + trunk_r * (std::abs(ground_.slope_x) + std::abs(ground_.slope_y));
+      const double sink = 0.05 + trunk_r * slopeUnder(x, y, trunk_r);
       Mesh trunk = makeCylinder(Eigen::Vector3d(x, y, gz - sink), Eigen::Vector3d::UnitZ(), trunk_r,
                                 sink + r.trunk_height + 0.4 * canopy_h, 24, r.trunk_colour, mesh_rng);
       add(ObjectKind::kTrunk, std::move(trunk), Eigen::Vector3d(x, y, gz), 0.0);
@@ -350,7 +392,6 @@ void Scene::addPatch(std::size_t index, const PatchConfig& p, Rng& rng) {
 
 void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double scale, Rng& rng) {
   const double gz = ground_.height(pos.x, pos.y);
-  const double slope = std::abs(ground_.slope_x) + std::abs(ground_.slope_y);
   Rng mesh_rng(rng());
   Mesh mesh;
   ObjectKind kind = ObjectKind::kRock;
@@ -363,7 +404,7 @@ void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double sc
       break;
     }
     case ObstacleKind::kPost: {
-      const double sink = 0.05 + o.radius * scale * slope;
+      const double sink = 0.05 + o.radius * scale * slopeUnder(pos.x, pos.y, o.radius * scale);
       mesh = makeCylinder(Eigen::Vector3d(pos.x, pos.y, gz - sink), Eigen::Vector3d::UnitZ(),
                           o.radius * scale, o.length * scale + sink, 16, o.colour, mesh_rng);
       kind = ObjectKind::kPost;
@@ -371,7 +412,10 @@ void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double sc
     }
     case ObstacleKind::kCrate: {
       const Eigen::Vector3d size(o.size[0] * scale, o.size[1] * scale, o.size[2] * scale);
-      const double sink = 0.5 * std::max(size.x(), size.y()) * slope;
+      // A rough ground can fall by slopeUnder·r toward a corner at r = half·√2.
+      const double half = 0.5 * std::max(size.x(), size.y()), corner = half * std::sqrt(2.0);
+      const double sink =
+          ground_.rough() ? corner * slopeUnder(pos.x, pos.y, corner) : half * slopeUnder(pos.x, pos.y, half);
       mesh = makeBox(Eigen::Vector3d(pos.x, pos.y, gz - sink), size + Eigen::Vector3d(0, 0, sink), yaw,
                      o.colour, mesh_rng);
       kind = ObjectKind::kCrate;
@@ -380,7 +424,7 @@ void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double sc
     case ObstacleKind::kBranch: {
       const double len = o.length * scale, rad = o.radius * scale;
       const Eigen::Vector3d axis(std::cos(yaw), std::sin(yaw), 0.0);
-      const double sink = 0.5 * len * slope;
+      const double sink = 0.5 * len * slopeUnder(pos.x, pos.y, 0.5 * len);
       const Eigen::Vector3d base = Eigen::Vector3d(pos.x, pos.y, gz + 0.8 * rad - sink) - axis * (len / 2);
       mesh = makeCylinder(base, axis, rad, len, 12, o.colour, mesh_rng);
       kind = ObjectKind::kBranch;

@@ -11,6 +11,7 @@
 
 #include "msgs/geometry.hpp"
 #include "msgs/labels.hpp"
+#include "sim/ground.hpp"
 #include "sim/mesh.hpp"
 #include "sim/world_config.hpp"
 
@@ -42,16 +43,6 @@ enum Group : int {
 
 msgs::Label labelOf(ObjectKind k);
 Group groupOf(ObjectKind k);
-
-//! The ground plane z = slope_x·x + slope_y·y over the ground rectangle.
-struct GroundPlane {
-  Vec2 min, max;  // [m] world frame
-  double slope_x = 0.0, slope_y = 0.0;
-
-  double height(double x, double y) const { return slope_x * x + slope_y * y; }
-  Eigen::Vector3d normal() const { return Eigen::Vector3d(-slope_x, -slope_y, 1.0).normalized(); }
-  bool contains(double x, double y) const { return x >= min.x && x <= max.x && y >= min.y && y <= max.y; }
-};
 
 //! Ground-truth facts of one object (what the runner and the metrics may know).
 struct ObjectInfo {
@@ -99,14 +90,14 @@ struct SceneObject {
 //! The drawn world. Build once; read by everything else.
 class Scene {
  public:
-  //! Draws trees, patches and obstacles from `config` with the random streams of `seed`
-  //! ("world.rows", "world.patch.<i>", "world.obstacle.<i>": a change to one patch leaves the
-  //! others' draws alone).
+  //! Draws the ground, trees, patches and obstacles from `config` with the random streams of
+  //! `seed` ("world.ground.roughness", "world.rows", "world.patch.<i>", "world.obstacle.<i>": a
+  //! change to one patch leaves the others' draws alone).
   static Scene build(const WorldConfig& config, std::uint64_t seed);
 
   const WorldConfig& config() const { return config_; }
   std::uint64_t seed() const { return seed_; }
-  const GroundPlane& ground() const { return ground_; }
+  const Ground& ground() const { return ground_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
   //! The object with `id`, or nullptr.
   const SceneObject* object(std::uint32_t id) const;
@@ -116,6 +107,10 @@ class Scene {
 
  private:
   SceneObject& add(ObjectKind kind, Mesh mesh, const Eigen::Vector3d& base, double yaw);
+  //! [m/m] how much the ground rises or falls within `radius` of (x, y): the plane's
+  //! |slope_x| + |slope_y|, or on a rough ground the largest |Δz|/radius over a ring of samples
+  //! (an object sinks by radius · this, so no gap shows under it).
+  double slopeUnder(double x, double y, double radius) const;
   //! A foliage ellipsoid (canopy or bush): its mesh, outline and LiDAR volume.
   SceneObject& addFoliage(ObjectKind kind, const Eigen::Vector3d& centre, const Eigen::Vector3d& radii,
                           double extinction, const ColourRange& colour, Rng& rng);
@@ -126,7 +121,7 @@ class Scene {
 
   WorldConfig config_;
   std::uint64_t seed_ = 0;
-  GroundPlane ground_;
+  Ground ground_;
   std::vector<SceneObject> objects_;
   std::vector<VegetationVolume> vegetation_;
   std::size_t blade_count_ = 0;

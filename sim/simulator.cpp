@@ -67,15 +67,18 @@ Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std
 Simulator::~Simulator() = default;
 
 Eigen::Isometry3d Simulator::cameraPoseAt(const msgs::Pose2D& pose) const {
-  return Robot::pose3dAt(pose, scene_->ground()) * mountTransform(sensors_.camera.mount) * opticalInLink();
+  return Robot::pose3dAt(pose, scene_->ground(), scene_->config().robot) *
+         mountTransform(sensors_.camera.mount) * opticalInLink();
 }
 
 Eigen::Isometry3d Simulator::lidarPoseAt(const msgs::Pose2D& pose) const {
-  return Robot::pose3dAt(pose, scene_->ground()) * mountTransform(sensors_.lidar.mount);
+  return Robot::pose3dAt(pose, scene_->ground(), scene_->config().robot) *
+         mountTransform(sensors_.lidar.mount);
 }
 
 Eigen::Isometry3d Simulator::lidar3dPoseAt(const msgs::Pose2D& pose) const {
-  return Robot::pose3dAt(pose, scene_->ground()) * mountTransform(sensors_.lidar3d.mount);
+  return Robot::pose3dAt(pose, scene_->ground(), scene_->config().robot) *
+         mountTransform(sensors_.lidar3d.mount);
 }
 
 std::vector<msgs::TransformStamped> Simulator::staticTransforms() const {

@@ -10,7 +10,7 @@ namespace ob::sim {
 
 msgs::Image renderTopDownMap(const Scene& scene, const msgs::Pose2D* robot,
                              const std::vector<Vec2>& robot_footprint, double res) {
-  const GroundPlane& g = scene.ground();
+  const Ground& g = scene.ground();
   const int w = std::max(1, static_cast<int>(std::ceil((g.max.x - g.min.x) / res)));
   const int h = std::max(1, static_cast<int>(std::ceil((g.max.y - g.min.y) / res)));
   const auto colour = [](msgs::Label l, double k = 1.0) {

@@ -61,8 +61,9 @@ double VegetationModel::survival(std::size_t index, double z) const {
 }
 
 void VegetationModel::heightAlong(const Ray& ray, double& z0, double& dz) const {
-  const GroundPlane& g = scene_.ground();
-  z0 = ray.origin.z() - g.height(ray.origin.x(), ray.origin.y());
+  // Heights above the ground's plane part: a rough ground's bumps are left out (see intervals()).
+  const Ground& g = scene_.ground();
+  z0 = ray.origin.z() - g.planeHeight(ray.origin.x(), ray.origin.y());
   dz = ray.direction.z() - (g.slope_x * ray.direction.x() + g.slope_y * ray.direction.y());
 }
 
@@ -107,7 +108,7 @@ void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<
   out.clear();
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& u = ray.direction;
-  const GroundPlane& g = scene_.ground();
+  const Ground& g = scene_.ground();
   for (std::size_t idx : candidates) {
     const VegetationVolume& v = scene_.vegetation()[idx];
     double t0 = 0.0, t1 = limit;
@@ -123,9 +124,11 @@ void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<
       continue;
     }
     // Stems: only where the beam is below the tallest stems. Height above the ground is linear
-    // in t because the ground is a plane.
+    // in t because it is taken above the ground's plane part: on a rough ground the stems'
+    // heights are measured from the plane, not from the bumps their blades stand on (an error
+    // of the order of roughness.std).
     const double top = v.height_std > 0 ? v.height_mean + 6.0 * v.height_std : v.height_mean;
-    const double z0 = o.z() - g.height(o.x(), o.y());
+    const double z0 = o.z() - g.planeHeight(o.x(), o.y());
     const double dz = u.z() - (g.slope_x * u.x() + g.slope_y * u.y());
     if (std::abs(dz) < 1e-12) {
       if (z0 >= top) continue;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/config_read.hpp"
+#include "sim/ground.hpp"
 
 namespace ob::sim {
 
@@ -87,6 +88,39 @@ void requireInsideGround(const YamlParams& p, const std::string& key, Vec2 v, co
   }
 }
 
+RoughnessConfig parseRoughness(const YamlParams& p, const GroundConfig& g) {
+  RoughnessConfig r;
+  r.line = p.line();
+  r.std = p.getInRange("std", r.std, 0.0, 0.5);
+  r.correlation_length = readPositive(p, "correlation_length", r.correlation_length);
+  const double lo = r.correlation_length / 64, hi = r.correlation_length / 4;
+  if (p.has("resolution")) {
+    r.resolution = readPositive(p, "resolution", 0.25);
+    if (r.resolution < lo || r.resolution > hi) {
+      std::ostringstream ss;
+      ss << "a cell in [correlation_length/64, correlation_length/4] = [" << lo << ", " << hi << "] m";
+      p.fail("resolution", ss.str());
+    }
+  } else {
+    r.resolution = roughnessResolution(r);
+  }
+  p.rejectUnknownKeys();
+  if (r.std > 0) {
+    GroundConfig with = g;
+    with.roughness = r;
+    const GroundGrid grid = groundGrid(with);
+    const long nodes = static_cast<long>(grid.cells_x + 1) * (grid.cells_y + 1);
+    if (nodes > kMaxGroundNodes) {
+      std::ostringstream ss;
+      ss << "a height field of at most " << kMaxGroundNodes
+         << " nodes (a coarser resolution or a smaller ground; " << g.size.x << " x " << g.size.y << " m at "
+         << r.resolution << " m is " << nodes << ")";
+      p.fail("resolution", ss.str());
+    }
+  }
+  return r;
+}
+
 GroundConfig parseGround(const YamlParams& p) {
   GroundConfig g;
   g.origin = readVec2(p, "origin", g.origin);
@@ -96,6 +130,7 @@ GroundConfig parseGround(const YamlParams& p) {
   g.slope_x = p.getInRange("slope_x", g.slope_x, -0.3, 0.3);
   g.slope_y = p.getInRange("slope_y", g.slope_y, -0.3, 0.3);
   g.colour = readColour(p, "colour", g.colour);
+  if (p.has("roughness")) g.roughness = parseRoughness(p.child("roughness"), g);
   p.rejectUnknownKeys();
   return g;
 }
@@ -289,6 +324,10 @@ RobotConfig parseRobot(const YamlParams& p, const GroundConfig& ground) {
   r.max_linear_accel = readPositive(p, "max_linear_accel", r.max_linear_accel);
   r.max_angular_accel = readPositive(p, "max_angular_accel", r.max_angular_accel);
   r.step = p.getInRange("step", r.step, 0.001, 0.1);
+  r.wheelbase = readPositive(p, "wheelbase", r.wheelbase);
+  r.track = readPositive(p, "track", r.track);
+  if (r.wheelbase > r.length) p.fail("wheelbase", "a length <= length");
+  if (r.track > r.width) p.fail("track", "a width <= width");
   r.odometry_drift = p.get("odometry_drift", r.odometry_drift);
   r.odom_linear_scale_std = readNonNegative(p, "odom_linear_scale_std", r.odom_linear_scale_std);
   r.odom_angular_scale_std = readNonNegative(p, "odom_angular_scale_std", r.odom_angular_scale_std);

@@ -23,13 +23,27 @@ struct ColourRange {
   Rgb max{0, 0, 0};
 };
 
-//! The ground: a plane z = slope_x·x + slope_y·y over a rectangle.
+//! Uneven ground: a Gaussian random height field added to the plane (sim/ground.hpp). Off when
+//! std = 0 (the default): then the ground is exactly the plane.
+struct RoughnessConfig {
+  double std = 0.0;  // [m] height std dev over the grid, >= 0 (<= 0.5)
+  // [m] ℓ of the field's covariance std²·exp(−r²/ℓ²) (1/e at r = ℓ); > 0
+  double correlation_length = 2.0;
+  // [m] grid cell, in [ℓ/64, ℓ/4]; 0 (absent): 0.25 m clamped into that range
+  // (roughnessResolution(); parsing stores the resolved value). At most kMaxGroundNodes nodes.
+  double resolution = 0.0;
+  int line = 0;  // line of `roughness` in the scenario file (for messages)
+};
+constexpr long kMaxGroundNodes = 4'000'000;
+
+//! The ground: a plane z = slope_x·x + slope_y·y over a rectangle, optionally rough.
 struct GroundConfig {
   Vec2 origin{0.0, 0.0};  // [m] lower-left corner of the ground rectangle, world frame
   Vec2 size{40.0, 30.0};  // [m] extent along x and y
   double slope_x = 0.0;   // [m/m] dz/dx; |slope| <= 0.3
   double slope_y = 0.0;   // [m/m] dz/dy
   ColourRange colour{{95, 80, 55}, {150, 140, 90}};  // soil to dry grass, mixed by noise
+  RoughnessConfig roughness;
 };
 
 //! Rows of trees, parallel to the x axis of the row frame (rows rotated by `heading`).
@@ -106,6 +120,10 @@ struct RobotConfig {
   double max_linear_accel = 3.0;   // [m/s²]
   double max_angular_accel = 6.0;  // [rad/s²]
   double step = 0.01;              // [s] fixed integration step of the sim clock
+  // Wheel contact points (±wheelbase/2, ±track/2) in base_link, where the body meets a rough
+  // ground (Husky: 0.512 m, 0.571 m); unused on a plane. <= length and width.
+  double wheelbase = 0.512;  // [m]
+  double track = 0.571;      // [m]
   // Wheel-odometry drift (off by default): scale errors drawn once per run, white noise per step.
   bool odometry_drift = false;
   double odom_linear_scale_std = 0.02;   // [-]

@@ -9,6 +9,7 @@ if(OB_BUILD_TESTS)
       lidar_test.cpp
       robot_test.cpp
       scheduler_test.cpp
+      ground_test.cpp
       ground_truth_test.cpp
       determinism_test.cpp
       camera_model_test.cpp

@@ -1,5 +1,6 @@
 // The rendered camera and the Bullet world are built from one scene description, so they must
-// agree: along each pixel's ray the rendered depth equals the Bullet hit within 1 cm, and the
+// agree, on a tilted plane and on a rough ground (a height field): along each pixel's ray the
+// rendered depth equals the Bullet hit within 1 cm, and the
 // rendered label and object are those of the hit object. Silhouette pixels (a different object
 // in the 3×3 neighbourhood) are left out: there a pixel centre's ray and the rasteriser's
 // coverage rule may legitimately pick different sides of the edge.
@@ -54,6 +55,11 @@ struct Agreement {
   // Pixels where the full ray meets a grass blade the rasteriser did not draw there, and the ray
   // past the blades agrees with the image (see blade_slivers below).
   int blade_slivers = 0;
+  // Ground pixels on a rough ground's own occlusion edge (a bump's crest in front of the ground
+  // behind it): there the object id does not change, yet the pixel centre's ray and the
+  // rasteriser's coverage may pick different sides of the crest. Counted where the rendered
+  // depth lies within the span of Bullet's depths along the rays through the pixel's corners.
+  int ground_folds = 0;
   double max_error = 0.0;
   std::string first_failures;
 };
@@ -111,6 +117,23 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
         if (o->info.group == kGroupSolid) a.max_error = std::max(a.max_error, err);
         continue;
       }
+      if (o->info.group == kGroupGround && hit.object_id == id) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (double du : {-0.5, 0.5})
+          for (double dv : {-0.5, 0.5}) {
+            const Eigen::Vector3d d = k.ray(u + du, v + dv);
+            Ray corner = ray;
+            corner.direction = (cam.linear() * d).normalized();
+            const RayHit c = world.castRay(corner, kGroupSolid | kGroupVegetation | kGroupGround);
+            const double z = c.hit ? c.distance / d.norm() : INFINITY;
+            lo = std::min(lo, z);
+            hi = std::max(hi, z);
+          }
+        if (out.depth[i] >= lo - 0.01 && out.depth[i] <= hi + 0.01) {
+          ++a.ground_folds;
+          continue;
+        }
+      }
       if (isBlade(scene.object(hit.object_id))) {
         double err2 = 0.0;
         if (agrees(world.castRay(ray, kGroupSolid | kGroupGround), err2)) {
@@ -134,8 +157,8 @@ Agreement compare(const Scene& scene, const CollisionWorld& world, const RenderO
   return a;
 }
 
-TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
-  const Scene scene = Scene::build(agreementWorld(), 11);
+void expectAgreement(const WorldConfig& w) {
+  const Scene scene = Scene::build(w, 11);
   const CollisionWorld world(scene);
   CameraConfig cc;
   RenderSettings rs;
@@ -150,16 +173,20 @@ TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
                  std::to_string(p.theta) + ")");
     CameraConfig c;
     const Eigen::Isometry3d cam =
-        Robot::pose3dAt(p, scene.ground()) * mountTransform(c.mount) * opticalInLink();
+        Robot::pose3dAt(p, scene.ground(), scene.config().robot) * mountTransform(c.mount) * opticalInLink();
     RenderOutput out;
     renderer.render(cam, out);
     const Agreement a = compare(scene, world, out, rs.intrinsics, cam);
     total_solid += a.checked_solid;
-    std::printf("checked %d solid and %d ground pixels (%d blade slivers), %d silhouette; max error %.2e m\n",
-                a.checked_solid, a.checked_ground, a.blade_slivers, a.silhouette, a.max_error);
+    std::printf(
+        "checked %d solid and %d ground pixels (%d blade slivers, %d ground folds), %d silhouette; max error "
+        "%.2e m\n",
+        a.checked_solid, a.checked_ground, a.blade_slivers, a.ground_folds, a.silhouette, a.max_error);
     EXPECT_GT(a.checked_ground, 10000);
     EXPECT_LT(a.blade_slivers, (a.checked_solid + a.checked_ground) / 2000)
         << a.blade_slivers << " blade slivers of " << a.checked_solid + a.checked_ground << " pixels";
+    EXPECT_LT(a.ground_folds, (a.checked_solid + a.checked_ground) / 2000)
+        << a.ground_folds << " ground folds of " << a.checked_solid + a.checked_ground << " pixels";
     EXPECT_EQ(a.depth_mismatch, 0) << "max error " << a.max_error << " m\n" << a.first_failures;
     EXPECT_EQ(a.object_mismatch, 0) << a.first_failures;
     EXPECT_EQ(a.label_mismatch, 0) << a.first_failures;
@@ -167,6 +194,19 @@ TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) {
   }
   // Every kind of SOLID object was seen from somewhere.
   EXPECT_GT(total_solid, 2000);
+}
+
+TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) { expectAgreement(agreementWorld()); }
+
+// A rough ground: Bullet's btHeightfieldTerrainShape and the renderer's mesh of the same grid,
+// split into the same triangles, so depth pixels and ray casts agree within the same 1 cm (a
+// different diagonal would put the bumps' facets centimetres apart at grazing angles). The
+// objects stand on the bumps and the camera tilts with the body.
+TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnARoughGround) {
+  WorldConfig w = agreementWorld();
+  w.ground.roughness.std = 0.06;
+  w.ground.roughness.correlation_length = 1.5;
+  expectAgreement(w);
 }
 
 TEST(RenderAgreement, ReportsTheGlContext) {

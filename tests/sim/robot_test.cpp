@@ -208,8 +208,8 @@ TEST(Robot, FollowsTheGroundSlope) {
   Rig r(w);
   const Eigen::Isometry3d t = r.robot.pose3d();
   EXPECT_NEAR(t.translation().z(), 0.5, 1e-12);  // 0.1 * x with x = 5
-  EXPECT_NEAR(t.linear().col(2).dot(r.scene.ground().normal()), 1.0, 1e-12);
-  EXPECT_NEAR(t.linear().col(0).dot(r.scene.ground().normal()), 0.0, 1e-12);
+  EXPECT_NEAR(t.linear().col(2).dot(r.scene.ground().planeNormal()), 1.0, 1e-12);
+  EXPECT_NEAR(t.linear().col(0).dot(r.scene.ground().planeNormal()), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ TEST(WorldConfig, ReadsEveryKey) {
 seed: 42
 world:
   ground: {origin: [-5, -2], size: [30, 20], slope_x: 0.05, slope_y: -0.02,
-           colour: {min: [1, 2, 3], max: [4, 5, 6]}}
+           colour: {min: [1, 2, 3], max: [4, 5, 6]},
+           roughness: {std: 0.04, correlation_length: 2.5, resolution: 0.2}}
   rows:
     count: 2
     origin: [0, 1]
@@ -76,6 +77,8 @@ world:
     max_linear_accel: 2.0
     max_angular_accel: 4.0
     step: 0.02
+    wheelbase: 0.5
+    track: 0.6
     odometry_drift: true
     odom_linear_scale_std: 0.01
     odom_angular_scale_std: 0.02
@@ -140,6 +143,9 @@ sensors:
   EXPECT_DOUBLE_EQ(w.ground.slope_x, 0.05);
   EXPECT_DOUBLE_EQ(w.ground.slope_y, -0.02);
   EXPECT_DOUBLE_EQ(w.ground.colour.max[2], 6);
+  EXPECT_DOUBLE_EQ(w.ground.roughness.std, 0.04);
+  EXPECT_DOUBLE_EQ(w.ground.roughness.correlation_length, 2.5);
+  EXPECT_DOUBLE_EQ(w.ground.roughness.resolution, 0.2);
   EXPECT_EQ(w.rows.count, 2);
   EXPECT_DOUBLE_EQ(w.rows.heading, 0.1);
   EXPECT_DOUBLE_EQ(w.rows.row_spacing, 6);
@@ -197,6 +203,8 @@ sensors:
   EXPECT_DOUBLE_EQ(r.max_linear_accel, 2.0);
   EXPECT_DOUBLE_EQ(r.max_angular_accel, 4.0);
   EXPECT_DOUBLE_EQ(r.step, 0.02);
+  EXPECT_DOUBLE_EQ(r.wheelbase, 0.5);
+  EXPECT_DOUBLE_EQ(r.track, 0.6);
   EXPECT_TRUE(r.odometry_drift);
   EXPECT_DOUBLE_EQ(r.odom_linear_scale_std, 0.01);
   EXPECT_DOUBLE_EQ(r.odom_angular_scale_std, 0.02);
@@ -257,7 +265,10 @@ TEST(WorldConfig, DefaultsAreThePapersRobot) {
   EXPECT_DOUBLE_EQ(s.world.robot.length, 0.99);  // Husky A200
   EXPECT_DOUBLE_EQ(s.world.robot.width, 0.67);
   EXPECT_DOUBLE_EQ(s.world.robot.max_linear_vel, 1.0);
-  const LidarConfig& l = s.sensors.lidar;  // SICK LMS111
+  EXPECT_DOUBLE_EQ(s.world.robot.wheelbase, 0.512);
+  EXPECT_DOUBLE_EQ(s.world.robot.track, 0.571);
+  EXPECT_EQ(s.world.ground.roughness.std, 0.0);  // a plane unless asked
+  const LidarConfig& l = s.sensors.lidar;        // SICK LMS111
   EXPECT_NEAR(l.fov, 270 * M_PI / 180, 1e-12);
   EXPECT_NEAR(l.resolution, 0.5 * M_PI / 180, 1e-12);
   EXPECT_DOUBLE_EQ(l.range_min, 0.5);
