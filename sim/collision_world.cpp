@@ -1,6 +1,5 @@
 #include "sim/collision_world.hpp"
 
-#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
@@ -53,8 +52,7 @@ struct CollisionWorld::Impl {
     std::vector<btScalar> vertices;  // xyz per vertex
     std::vector<int> indices;
     std::unique_ptr<btTriangleIndexVertexArray> mesh;
-    std::vector<float> heights;  // a height field's nodes, x fastest (Bullet keeps a pointer)
-    std::unique_ptr<btConcaveShape> shape;
+    std::unique_ptr<btBvhTriangleMeshShape> shape;
     std::unique_ptr<btCollisionObject> object;
   };
   std::vector<std::unique_ptr<Body>> bodies;
@@ -69,42 +67,6 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   for (const SceneObject& o : scene.objects()) {
     if (o.mesh.empty()) continue;
     auto body = std::make_unique<Impl::Body>();
-    // A rough ground is Bullet's height field of the same grid: nodes (i, j) at
-    // (min.x + i·cellX, min.y + j·cellY) with the ground's node heights, each cell split along the
-    // diagonal from (i+1, j) to (i, j+1) (the default: no flipped edges, no diamond or zigzag
-    // subdivision), as sim/scene.cpp's ground mesh and Ground::height() split it. A flat ground
-    // stays the triangle mesh it always was.
-    if (o.info.kind == ObjectKind::kGround && scene.ground().rough()) {
-      const Ground& g = scene.ground();
-      const int nx = g.nodesX(), ny = g.nodesY();
-      body->heights.resize(static_cast<std::size_t>(nx) * ny);
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-          body->heights[static_cast<std::size_t>(j) * nx + i] = static_cast<float>(g.nodeHeight(i, j));
-      const auto [lo, hi] = std::minmax_element(body->heights.begin(), body->heights.end());
-      const float min_h = *lo, max_h = *hi;
-      auto shape = std::make_unique<btHeightfieldTerrainShape>(nx, ny, body->heights.data(), min_h, max_h,
-                                                               /*upAxis=*/2, /*flipQuadEdges=*/false);
-      shape->setLocalScaling(
-          btVector3(static_cast<btScalar>(g.cellX()), static_cast<btScalar>(g.cellY()), 1));
-      // Bullet centres the field on its bounding box: nodes span ±(n−1)/2 cells, heights
-      // ±(max − min)/2 around their middle.
-      btTransform t;
-      t.setIdentity();
-      t.setOrigin(btVector3(static_cast<btScalar>(g.min.x + 0.5 * (nx - 1) * g.cellX()),
-                            static_cast<btScalar>(g.min.y + 0.5 * (ny - 1) * g.cellY()),
-                            static_cast<btScalar>(0.5 * (static_cast<double>(min_h) + max_h))));
-      body->shape = std::move(shape);
-      body->object = std::make_unique<btCollisionObject>();
-      body->object->setCollisionShape(body->shape.get());
-      body->object->setWorldTransform(t);
-      body->object->setUserIndex(static_cast<int>(o.info.id));
-      impl_->world.addCollisionObject(body->object.get(), o.info.group,
-                                      kGroupRobot | kGroupSolid | kGroupVegetation | kGroupGround);
-      impl_->triangles += o.mesh.triangleCount();
-      impl_->bodies.push_back(std::move(body));
-      continue;
-    }
     body->vertices.reserve(o.mesh.positions.size() * 3);
     for (const auto& p : o.mesh.positions) {
       body->vertices.push_back(p.x());

@@ -1,7 +1,7 @@
 #pragma once
 // The Bullet side of the scene: one btCollisionWorld holding every object's triangle mesh
-// (btBvhTriangleMeshShape; a grass patch is one mesh of all its blades; a rough ground is a
-// btHeightfieldTerrainShape of its grid) in the collision groups of sim/scene.hpp. Bullet stays inside
+// (btBvhTriangleMeshShape; a grass patch is one mesh of all its blades; a rough ground is the
+// mesh of its grid, see sim/ground.hpp) in the collision groups of sim/scene.hpp. Bullet stays inside
 // collision_world.cpp; this header is Bullet-free.
 
 #include <Eigen/Core>

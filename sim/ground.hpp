@@ -2,13 +2,16 @@
 // The ground surface z(x, y) of the world frame: the plane z = slope_x·x + slope_y·y, plus, when
 // `world.ground.roughness.std` > 0, a seeded Gaussian random height field on a regular grid over
 // the ground rectangle. Everything that asks for the ground (objects' bases, blades, the robot's
-// 3-D pose, the ground truth's bounds) asks this one type; the collision world turns the same
-// grid into a btHeightfieldTerrainShape and the scene into the renderer's mesh, both with the
-// triangles Bullet makes of each cell, so a height here, a ray cast and a depth pixel agree.
+// 3-D pose, the ground truth's bounds) asks this one type; the scene turns the same grid into the
+// ground's mesh, which Bullet (a btBvhTriangleMeshShape, like every object) and the renderer
+// share, so a height here, a ray cast and a depth pixel agree.
 //
-// Between grid nodes the height is linear on each of a cell's two triangles (Bullet's default
-// split: the diagonal from node (i+1, j) to node (i, j+1)), not bilinear: bilinear would leave
-// the objects' bases and the robot's wheels up to a few millimetres off the collision surface.
+// Between grid nodes the height is linear on each of a cell's two triangles, split as Bullet's
+// btHeightfieldTerrainShape splits a cell by default (the diagonal from node (i+1, j) to node
+// (i, j+1)), not bilinear: bilinear would leave the objects' bases and the robot's wheels up to a
+// few millimetres off the collision surface. Bullet gets the grid as a BVH mesh rather than as a
+// btHeightfieldTerrainShape: Bullet 3.24's height-field ray test walks every cell along the
+// whole ray (no stop at the first hit), 10× slower per LiDAR scan (results/BENCHMARKS.md).
 
 #include <Eigen/Core>
 #include <cstdint>

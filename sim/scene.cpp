@@ -109,8 +109,9 @@ void polygonBounds(const std::vector<Vec2>& polygon, Vec2& lo, Vec2& hi) {
   }
 }
 
-//! A rough ground's mesh: its grid, each cell split as Bullet's btHeightfieldTerrainShape
-//! splits it (diagonal from node (i+1, j) to node (i, j+1)), counter-clockwise from above.
+//! A rough ground's mesh: its grid, each cell split as Ground::height() interpolates it (Bullet's
+//! height-field split, diagonal from node (i+1, j) to node (i, j+1)), counter-clockwise from
+//! above. Bullet and the renderer both take this mesh.
 Mesh roughGroundMesh(const Ground& g, const std::array<std::uint8_t, 3>& c) {
   Mesh m;
   const int nx = g.nodesX(), ny = g.nodesY();

@@ -1,6 +1,6 @@
 // The uneven ground (sim/ground.hpp): a flat config is exactly the plane; a rough one is a seeded
 // Gaussian field with the configured std and correlation length, the same surface in
-// Ground::height(), in Bullet's height field and under every object; the robot and its sensors
+// Ground::height(), in Bullet and under every object; the robot and its sensors
 // tilt with it, and its bumps reach the LiDARs.
 #include "sim/ground.hpp"
 
@@ -101,7 +101,7 @@ TEST(Ground, SeededAndOnItsOwnStream) {
   }
 }
 
-TEST(Ground, HeightIsBulletsHeightFieldAndObjectsStandOnIt) {
+TEST(Ground, HeightIsBulletsSurfaceAndObjectsStandOnIt) {
   WorldConfig w = roughWorld(24, 16, 0.06, 1.5);
   w.ground.origin = {-4, 3};
   w.ground.slope_x = 0.04;

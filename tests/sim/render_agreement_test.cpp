@@ -198,9 +198,9 @@ void expectAgreement(const WorldConfig& w) {
 
 TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnSolidAndGround) { expectAgreement(agreementWorld()); }
 
-// A rough ground: Bullet's btHeightfieldTerrainShape and the renderer's mesh of the same grid,
-// split into the same triangles, so depth pixels and ray casts agree within the same 1 cm (a
-// different diagonal would put the bumps' facets centimetres apart at grazing angles). The
+// A rough ground: Bullet and the renderer take the same mesh of its grid, so depth pixels and ray
+// casts agree within the same 1 cm; the ground's own occlusion edges (a crest in front of the
+// ground behind it) are counted apart, as blade slivers are, and must stay rare. The
 // objects stand on the bumps and the camera tilts with the body.
 TEST(RenderAgreement, DepthAndLabelsMatchBulletRaysOnARoughGround) {
   WorldConfig w = agreementWorld();
