@@ -1,6 +1,7 @@
 // Simulator benchmarks: camera render at 640×400 with 10k and 50k grass blades (goal ≥ 100 fps on
 // one core), a full camera frame (render + stereo depth model), an LMS111 scan from inside a
-// grass field (goal ≤ 4 ms), a 16-ring 3-D scan, and one robot step in grass.
+// grass field (goal ≤ 4 ms), a 16-ring 3-D scan, and one robot step in grass; building a rough
+// ground (height field) and a scan over it, each against the plane.
 //
 // llvmpipe runs on LP_NUM_THREADS rasteriser threads; the benchmarks set 0 (everything on the
 // calling thread, i.e. one core) unless the environment already sets it:
@@ -62,8 +63,8 @@ void BM_Render640x400(benchmark::State& state) {
   rs.intrinsics = PinholeIntrinsics::fromHfov(640, 400, cc.hfov);
   rs.sun = cc.sun;
   Renderer renderer(w.scene, rs);
-  const Eigen::Isometry3d cam =
-      Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(cc.mount) * opticalInLink();
+  const Eigen::Isometry3d cam = Robot::pose3dAt(kPose, w.scene.ground(), w.scene.config().robot) *
+                                mountTransform(cc.mount) * opticalInLink();
   RenderOutput out;
   renderer.render(cam, out);  // llvmpipe compiles its shader variants on the first draw
   for (auto _ : state) {
@@ -81,8 +82,8 @@ BENCHMARK(BM_Render640x400)->Arg(10000)->Arg(50000)->Unit(benchmark::kMillisecon
 void BM_CameraFrame640x400(benchmark::State& state) {
   World& w = world(10000);
   Camera camera(CameraConfig{}, w.scene);
-  const Eigen::Isometry3d cam =
-      Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(camera.config().mount) * opticalInLink();
+  const Eigen::Isometry3d cam = Robot::pose3dAt(kPose, w.scene.ground(), w.scene.config().robot) *
+                                mountTransform(camera.config().mount) * opticalInLink();
   std::uint64_t seed = 0;
   camera.capture(cam, {}, {}, seed);  // llvmpipe compiles its shader variants on the first draw
   for (auto _ : state) {
@@ -98,7 +99,8 @@ void BM_Lms111ScanInGrass(benchmark::State& state) {
   World& w = world(static_cast<int>(state.range(0)));
   LidarConfig lc;
   const Lidar2d lidar(lc, w.collision, w.vegetation);
-  const Eigen::Isometry3d pose = Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(lc.mount);
+  const Eigen::Isometry3d pose =
+      Robot::pose3dAt(kPose, w.scene.ground(), w.scene.config().robot) * mountTransform(lc.mount);
   Rng rng(1);
   for (auto _ : state) {
     msgs::LaserScan s = lidar.scan(pose, {}, rng);
@@ -114,7 +116,8 @@ void BM_Lidar3dScan(benchmark::State& state) {
   Lidar3dConfig lc;
   lc.enabled = true;
   const Lidar3d lidar(lc, w.collision, w.vegetation);
-  const Eigen::Isometry3d pose = Robot::pose3dAt(kPose, w.scene.ground()) * mountTransform(lc.mount);
+  const Eigen::Isometry3d pose =
+      Robot::pose3dAt(kPose, w.scene.ground(), w.scene.config().robot) * mountTransform(lc.mount);
   Rng rng(1);
   for (auto _ : state) {
     msgs::PointCloud c = lidar.scan(pose, {}, rng);
@@ -124,6 +127,75 @@ void BM_Lidar3dScan(benchmark::State& state) {
       static_cast<double>(state.iterations()) * lc.rings * lidar.columns(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Lidar3dScan)->Unit(benchmark::kMillisecond);
+
+//! A 40 × 40 m open field, flat (rough = 0) or with 5 cm / 2 m roughness (rough = 1: a 160 × 160
+//! cell height field at 0.25 m).
+WorldConfig fieldWorld(bool rough) {
+  WorldConfig w = test::emptyWorld(40, 40);
+  w.ground.roughness.std = rough ? 0.05 : 0.0;
+  w.ground.roughness.correlation_length = 2.0;
+  return w;
+}
+
+//! Building the ground: the random field (noise + separable Gaussian smoothing), its mesh and
+//! its BVH in Bullet, against the plane's 4 m tiles.
+void BM_GroundBuild(benchmark::State& state) {
+  const WorldConfig w = fieldWorld(state.range(0) != 0);
+  for (auto _ : state) {
+    const Scene scene = Scene::build(w, 1);
+    const CollisionWorld collision(scene);
+    benchmark::DoNotOptimize(collision.triangleCount());
+  }
+}
+BENCHMARK(BM_GroundBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+//! The open field's scene, built once per flavour.
+const Scene& fieldScene(bool rough) {
+  static std::map<bool, std::unique_ptr<Scene>> scenes;
+  auto& sc = scenes[rough];
+  if (!sc) sc = std::make_unique<Scene>(Scene::build(fieldWorld(rough), 1));
+  return *sc;
+}
+
+//! An LMS111 scan over the open field, the sensor tilted with the body: on the plane every beam
+//! runs out to 20 m; on the rough field the body pitches and beams meet the bumps.
+void BM_Lms111ScanOnGround(benchmark::State& state) {
+  const Scene& sc = fieldScene(state.range(0) != 0);
+  const CollisionWorld collision(sc);
+  const VegetationModel vegetation(sc);
+  LidarConfig lc;
+  const Lidar2d lidar(lc, collision, vegetation);
+  const Eigen::Isometry3d pose =
+      Robot::pose3dAt({20.0, 20.0, 0.3}, sc.ground(), sc.config().robot) * mountTransform(lc.mount);
+  Rng rng(1);
+  long hits = 0;
+  for (auto _ : state) {
+    msgs::LaserScan s = lidar.scan(pose, {}, rng);
+    for (float r : s.ranges) hits += std::isfinite(r);
+    benchmark::DoNotOptimize(s.ranges.data());
+  }
+  state.counters["ground_hits"] =
+      benchmark::Counter(static_cast<double>(hits) / static_cast<double>(state.iterations()));
+}
+BENCHMARK(BM_Lms111ScanOnGround)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+//! A 16 × 1800 3-D scan over the open field: ground returns from the lower rings either way.
+void BM_Lidar3dScanOnGround(benchmark::State& state) {
+  const Scene& sc = fieldScene(state.range(0) != 0);
+  const CollisionWorld collision(sc);
+  const VegetationModel vegetation(sc);
+  Lidar3dConfig lc;
+  lc.enabled = true;
+  const Lidar3d lidar(lc, collision, vegetation);
+  const Eigen::Isometry3d pose =
+      Robot::pose3dAt({20.0, 20.0, 0.3}, sc.ground(), sc.config().robot) * mountTransform(lc.mount);
+  Rng rng(1);
+  for (auto _ : state) {
+    msgs::PointCloud c = lidar.scan(pose, {}, rng);
+    benchmark::DoNotOptimize(c.points.data());
+  }
+}
+BENCHMARK(BM_Lidar3dScanOnGround)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_RobotStepInGrass(benchmark::State& state) {
   World& w = world(50000);
