@@ -156,10 +156,14 @@ class RunLoop {
     // step, so a message stamped between steps is placed by interpolation. Otherwise the wheel
     // odometry as it arrives (a message newer than the newest odometry waits for it, as
     // tf2_ros::MessageFilter makes it).
+    // Roll and pitch come with it where the ground is not level (RobotFrames::withAttitude).
     if (frames_.perfect()) {
-      pipeline_.addPose(now, pose3(after));
+      pipeline_.addPose(now, frames_.withAttitude(after));
     } else {
-      for (const msgs::Odometry& o : out.odometry) pipeline_.addOdometry(o);
+      for (msgs::Odometry& o : out.odometry) {
+        o.pose = frames_.withAttitude({o.pose.position.x, o.pose.position.y, o.pose.orientation.yaw()});
+        pipeline_.addOdometry(o);
+      }
     }
     for (auto& frame : out.camera) camera_.add(std::move(frame));
     for (const auto& scan : out.scans) pipeline_.addLaserScan(scan);

@@ -1,5 +1,6 @@
 #include "runner/robot_frames.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/simulator.hpp"
@@ -60,6 +61,15 @@ std::optional<msgs::Pose2D> RobotFrames::mapToOdomAt(msgs::Time stamp) const {
   if (perfect()) return msgs::Pose2D{};
   if (!map_to_odom_history_.canLookup(stamp)) return std::nullopt;
   return planar(map_to_odom_history_.lookup(stamp));
+}
+
+msgs::Pose RobotFrames::withAttitude(const msgs::Pose2D& planar) const {
+  msgs::Pose out = spatial(planar);
+  if (level_) return out;
+  const Eigen::Matrix3d r = sim_.robot().pose3d().linear();  // the body on its wheel contacts
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), roll = std::atan2(r(2, 1), r(2, 2));
+  out.orientation = msgs::Quaternion::fromRPY(roll, pitch, planar.theta);
+  return out;
 }
 
 double RobotFrames::translationError(const msgs::Pose2D& truth) const {

@@ -49,6 +49,12 @@ class RobotFrames {
   //! The stamp of the newest odometry (perfect: the last step).
   msgs::Time odomStamp() const { return odom_stamp_; }
 
+  //! base_link in odom as a 3-D pose for the pipeline's pose buffer: `planar` (x, y, yaw) at z 0,
+  //! with roll and pitch as an IMU gives them (robot_localization fusing one, not in two_d_mode)
+  //! where the ground is not level (slopes or roughness), so a sensor tilted with the body is
+  //! placed tilted. On level ground the pose is planar (yaw only), exactly as it always was.
+  msgs::Pose withAttitude(const msgs::Pose2D& planar) const;
+
   //! Localisation error of the estimate against ground truth `truth` (base_link in the world ≡
   //! map frame): translation [m] and |yaw| [rad].
   double translationError(const msgs::Pose2D& truth) const;
@@ -64,6 +70,7 @@ class RobotFrames {
  private:
   const sim::Simulator& sim_;
   sim::LocalisationMode mode_;
+  bool level_ = true;  // no slope, no roughness: roll = pitch = 0
   std::optional<sim::Localisation> localiser_;
   msgs::Pose2D odom_pose_;
   msgs::Pose2D map_to_odom_;

@@ -144,11 +144,4 @@ void CameraFeed::onSynced(const perception::ImageConstPtr& rgb, const perception
   pipeline_.addSyncedFrame(rendered_rgb, rendered_depth, labels ? truth : nullptr);
 }
 
-msgs::Pose pose3(const msgs::Pose2D& p) {
-  msgs::Pose out;
-  out.position = {p.x, p.y, 0.0};
-  out.orientation = msgs::Quaternion::fromYaw(p.theta);
-  return out;
-}
-
 }  // namespace ob::runner

@@ -126,7 +126,4 @@ class CameraFeed {
   std::deque<Unrendered> unrendered_;
 };
 
-//! A planar pose as a 3-D one (z = 0, yaw only).
-msgs::Pose pose3(const msgs::Pose2D& p);
-
 }  // namespace ob::runner
