@@ -41,3 +41,12 @@ checks:
     scenario: ci_external_open_grass
     layer: on
     max: 0.10
+
+  # A YOLOv8-seg ONNX export through ONNX Runtime as its own process (tools/segmenters/onnx_yolo_seg)
+  # with the test fixture net, which is NOT a trained model: its traversable masks must reach the
+  # pixel scoring (measured 0.013 of the grass pixels, seed 0). Its goals are not gated: the
+  # fixture clears a strip of the grass by design and the robot stops in front of the rest.
+  - metric: seg_recall
+    scenario: ci_external_onnx_open_grass
+    layer: on
+    min: 0.005
