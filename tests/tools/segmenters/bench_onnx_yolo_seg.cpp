@@ -7,7 +7,8 @@
 //      (the fixture net of scripts/make_onnx_fixture.py: 160x160 input, NOT a trained model)
 // Counters (from the client's --timing stderr lines): model_ms, the client's whole per-frame
 // work (letterbox, ONNX Runtime, decode, masks); ort_ms, ONNX Runtime's run() alone;
-// overhead_ms = round trip - model_ms. Figures: results/BENCHMARKS.md. Never asserted on.
+// overhead_ms = round trip - model_ms; convert_ms, the part of it the harness spends making the
+// class image of the instances. Figures: results/BENCHMARKS.md. Never asserted on.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -73,9 +74,10 @@ void BM_OnnxYoloSegRoundTrip(benchmark::State& state) {
   });
   const auto& f = frame640();
   seg.segment({&f.rgb, nullptr, nullptr});  // start and handshake outside the timing
-  // A few untimed frames: V8 compiles the client's hot loops on its first calls.
-  for (int k = 0; k < 5; ++k) seg.segment({&f.rgb, nullptr, nullptr});
-  const double warm_total = seg.stats().total_s;
+  // 50 untimed frames: V8 compiles the client's hot loops only after many calls (the first
+  // frames take 10x the steady state).
+  for (int k = 0; k < 50; ++k) seg.segment({&f.rgb, nullptr, nullptr});
+  const double warm_total = seg.stats().total_s, warm_convert = seg.stats().convert_s;
   const auto warm_frames = seg.stats().frames;
   model_ms = ort_ms = 0.0;
   lines = 0;
@@ -89,6 +91,7 @@ void BM_OnnxYoloSegRoundTrip(benchmark::State& state) {
   state.counters["model_ms"] = mean_model_ms;
   state.counters["ort_ms"] = lines > 0 ? ort_ms / lines : 0.0;
   state.counters["overhead_ms"] = round_trip_ms - mean_model_ms;
+  state.counters["convert_ms"] = frames > 0 ? 1e3 * (st.convert_s - warm_convert) / frames : 0.0;
   state.counters["instances"] = static_cast<double>(instances);
 }
 BENCHMARK(BM_OnnxYoloSegRoundTrip)->Arg(0)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
