@@ -557,6 +557,11 @@ export class YoloSegModel {
     if (!det || !proto || det.dims[0] !== 1 || proto.dims[0] !== 1) throw new Error(`${this.args.model}: ${expected}, got ${shapes}`);
     const rows = det.dims[1], anchors = det.dims[2], nm = proto.dims[1], mh = proto.dims[2], mw = proto.dims[3];
     if (rows - 4 - nm < 1) throw new Error(`${this.args.model}: ${expected}, got ${shapes}`);
+    // One anchor per cell of the stride 8, 16 and 32 grids (YOLOv8/YOLO11 heads): anything else
+    // is another layout, e.g. an export with nms=True ([1, max_det, 6 + nm]).
+    const grid = [8, 16, 32].reduce((n, st) => n + Math.ceil(this.inH / st) * Math.ceil(this.inW / st), 0);
+    if (anchors !== grid)
+      throw new Error(`${this.args.model}: ${expected} with N = ${grid} anchors (strides 8, 16, 32 of ${this.inW}x${this.inH}), got ${shapes} (exports with nms=True are not supported)`);
     if (this.nc === undefined) {
       this.nc = rows - 4 - nm;
       this.mapClasses(this.nc);
