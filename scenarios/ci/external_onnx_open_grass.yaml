@@ -16,6 +16,7 @@
 # suite identity.
 include: ../default/open_grass_crossing.yaml
 name: ci_external_onnx_open_grass
+description: "Tall grass across the line to the goal, segmented by the YOLOv8-seg test fixture net (NOT a trained model: its detections are designed) through ONNX Runtime (onnx_yolo_seg)."
 seeds: 1
 pipeline:
   segmenter: external
