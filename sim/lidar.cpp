@@ -1,5 +1,6 @@
 #include "sim/lidar.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ob::sim {
@@ -10,15 +11,18 @@ constexpr int kSolidMask = kGroupSolid | kGroupGround;
 //! Range of one beam: the nearer of the SOLID/ground hit and a vegetation return, plus noise.
 //! Returns +inf when nothing lies within max_range.
 double measure(const Ray& ray, const RayHit& hit, const VegetationModel& veg, const BeamModel& beam,
-               const std::vector<std::size_t>& candidates, double noise, double bias, Rng& rng) {
+               const std::vector<std::size_t>& candidates, double noise, double bias, Rng& rng,
+               BeamReturn& what) {
   const double solid = hit.hit ? hit.distance : ray.max_range;
   double r = solid;
   bool returned = hit.hit;
+  what = hit.hit ? BeamReturn::kSolid : BeamReturn::kNone;
   if (!candidates.empty()) {
     const auto v = veg.sampleReturn(ray, solid, beam, candidates, rng);
     if (v.distance < r) {
       r = v.distance;
       returned = true;
+      what = BeamReturn::kVegetation;
     }
   }
   if (!returned) return std::numeric_limits<double>::infinity();
@@ -32,14 +36,41 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
                std::vector<double>& ranges) {
+  castBeams(directions, pose, range_max, beam, noise, bias, world, vegetation, rng, scratch, ranges, nullptr);
+}
+
+void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
+               double range_max, const BeamModel& beam, double noise, double bias,
+               const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
+               std::vector<double>& ranges, std::vector<BeamReturn>* returns) {
   scratch.rays.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
     scratch.rays[i] = Ray{pose.translation(), pose.linear() * directions[i], range_max};
   world.castRays(scratch.rays, kSolidMask, scratch.hits);
   const auto candidates = vegetation.near({pose.translation().x(), pose.translation().y()}, range_max);
   ranges.resize(directions.size());
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    ranges[i] = measure(scratch.rays[i], scratch.hits[i], vegetation, beam, candidates, noise, bias, rng);
+  if (returns != nullptr) returns->resize(directions.size());
+  BeamReturn what = BeamReturn::kNone;
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    ranges[i] =
+        measure(scratch.rays[i], scratch.hits[i], vegetation, beam, candidates, noise, bias, rng, what);
+    if (returns != nullptr) (*returns)[i] = what;
+  }
+}
+
+float lidarIntensity(BeamReturn what, double range) {
+  double reflectivity = 0.0;
+  switch (what) {
+    case BeamReturn::kSolid:
+      reflectivity = kSolidReflectivity;
+      break;
+    case BeamReturn::kVegetation:
+      reflectivity = kVegetationReflectivity;
+      break;
+    case BeamReturn::kNone:
+      return 0.0F;
+  }
+  return static_cast<float>(255.0 * reflectivity * std::exp(-kIntensityAttenuation * std::max(range, 0.0)));
 }
 
 Lidar2d::Lidar2d(const LidarConfig& config, const CollisionWorld& world, const VegetationModel& vegetation)
@@ -106,17 +137,30 @@ msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, 
   cloud.width = static_cast<std::uint32_t>(columns_);
   cloud.is_dense = false;
   castBeams(directions_, pose, config_.range_max, {config_.beam_exit_diameter, config_.beam_divergence},
-            config_.range_noise, 0.0, world_, vegetation_, rng, scratch_, measured_);
-  cloud.points.resize(directions_.size());
+            config_.range_noise, 0.0, world_, vegetation_, rng, scratch_, measured_, &returns_);
+  const std::size_t n = directions_.size();
+  cloud.points.resize(n);
+  cloud.intensity.resize(n);
+  cloud.ring.resize(n);
+  cloud.time.resize(n);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
+  // The head sweeps the columns in order over one period: column c is measured c / columns of
+  // the way through the sweep (every ring of a column fires together, as a VLP-16's firing
+  // sequence does to within 2.3 us).
+  const double column_time = 1.0 / (config_.timing.rate * columns_);  // [s]
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = static_cast<int>(i % static_cast<std::size_t>(columns_));
+    cloud.ring[i] = static_cast<std::uint16_t>(i / static_cast<std::size_t>(columns_));
+    cloud.time[i] = static_cast<float>(c * column_time);
     const double r = measured_[i];
     if (!std::isfinite(r) || r < config_.range_min || r > config_.range_max) {
       cloud.points[i] = {nan, nan, nan};
+      cloud.intensity[i] = 0.0F;
       continue;
     }
     const Eigen::Vector3d p = directions_[i] * r;
     cloud.points[i] = {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+    cloud.intensity[i] = lidarIntensity(returns_[i], r);
   }
   return cloud;
 }

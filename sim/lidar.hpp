@@ -28,6 +28,22 @@ struct BeamScratch {
   std::vector<RayHit> hits;
 };
 
+//! What a beam's return came from.
+enum class BeamReturn : std::uint8_t {
+  kNone,        // nothing within range
+  kSolid,       // a SOLID object or the ground (exact ray cast)
+  kVegetation,  // the stochastic vegetation model (grass, weeds, foliage)
+};
+
+//! The 3-D LiDAR's intensity model [0..255] (the VLP-16's calibrated reflectivity scale):
+//! 255 · ρ · exp(−kIntensityAttenuation · range), ρ by what returned — solid surfaces (bark,
+//! rock, posts, soil) reflect more of the 905 nm beam than the thin blades and leaves a beam only
+//! partly hits. The range fall-off is CARLA's ray-cast lidar's (perception.md). 0 for no return.
+inline constexpr double kSolidReflectivity = 0.5;       // [-]
+inline constexpr double kVegetationReflectivity = 0.2;  // [-]
+inline constexpr double kIntensityAttenuation = 0.004;  // [1/m]
+float lidarIntensity(BeamReturn what, double range);
+
 //! Casts one batch of beams (unit `directions` in the sensor frame) from `pose` and returns each
 //! beam's measured range [m] in `ranges`: the nearer of the SOLID/ground hit and the vegetation
 //! model's return, plus Gaussian noise N(bias, noise); +inf when nothing returns within range_max.
@@ -35,6 +51,12 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
                std::vector<double>& ranges);
+//! The same, and what each beam's return came from in `returns` (resized) when not null; the
+//! random draws and ranges are those of the call above.
+void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
+               double range_max, const BeamModel& beam, double noise, double bias,
+               const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
+               std::vector<double>& ranges, std::vector<BeamReturn>* returns);
 
 class Lidar2d {
  public:
@@ -62,7 +84,10 @@ class Lidar3d {
   Lidar3d(const Lidar3dConfig& config, const CollisionWorld& world, const VegetationModel& vegetation);
 
   //! One revolution: an organised cloud of rings × columns points in the sensor frame, ring 0
-  //! the lowest; NaN where no return lies in [range_min, range_max].
+  //! the lowest; NaN where no return lies in [range_min, range_max]. Every point carries the
+  //! VLP-16 driver's fields: ring, time (column / (columns · rate) [s] after the stamp, the
+  //! sweep's start; the points are still cast from the pose at the stamp) and intensity
+  //! (lidarIntensity(), 0 where NaN).
   msgs::PointCloud scan(const Eigen::Isometry3d& sensor_in_world, msgs::Time stamp, Rng& rng) const;
 
   int columns() const { return columns_; }
@@ -76,6 +101,7 @@ class Lidar3d {
   std::vector<Eigen::Vector3d> directions_;  // ring-major
   mutable BeamScratch scratch_;
   mutable std::vector<double> measured_;
+  mutable std::vector<BeamReturn> returns_;
 };
 
 }  // namespace ob::sim

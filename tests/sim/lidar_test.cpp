@@ -242,5 +242,73 @@ TEST(Lidar3d, RingsColumnsAndGroundReturns) {
   EXPECT_TRUE(std::isnan(c.points[15 * 1800 + 7].x));
 }
 
+TEST(Lidar3d, VelodyneFieldsRingTimeAndIntensity) {
+  // A post 3 m ahead (+x) and a grass patch behind (−x): the solid return is brighter than the
+  // vegetation one at a similar range, and both fall with range.
+  sim::WorldConfig w = test::emptyWorld(40, 40);
+  w.obstacles.push_back(test::post(23, 20, 0.15, 2.0));
+  w.patches.push_back(test::grass(12, 17, 18.5, 23, 400, 1.5, 0.05));
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  Lidar3dConfig lc;
+  lc.range_noise = 0;
+  const Lidar3d lidar(lc, world, veg);
+  Rng rng(3);
+  const msgs::PointCloud c = lidar.scan(sensorAt(20, 20, 0.75), msgs::Time::fromSeconds(1.0), rng);
+  ASSERT_EQ(c.intensity.size(), c.size());
+  ASSERT_EQ(c.ring.size(), c.size());
+  ASSERT_EQ(c.time.size(), c.size());
+  EXPECT_TRUE(c.channelsConsistent());
+  const std::size_t cols = c.width;
+  // Ring index = row; time = column / (columns · rate), the last column just short of 0.1 s.
+  EXPECT_EQ(c.ring[0], 0);
+  EXPECT_EQ(c.ring[5 * cols + 17], 5);
+  EXPECT_EQ(c.ring[15 * cols + cols - 1], 15);
+  EXPECT_FLOAT_EQ(c.time[3 * cols], 0.0F);
+  EXPECT_FLOAT_EQ(c.time[3 * cols + 900], static_cast<float>(900.0 / (1800 * 10.0)));
+  EXPECT_NEAR(c.time[cols - 1], 0.1 - 1.0 / (1800 * 10.0), 1e-7);
+  // Ring 8 (+1°) at column 900 (az 0, +x) hits the post at ~2.85 m (solid); at column 0 (az −180°,
+  // −x) it meets the grass 1.5 m away (vegetation: 1.5 m tall, dense).
+  const std::size_t ahead = 8 * cols + 900, behind = 8 * cols + 0;
+  ASSERT_FALSE(std::isnan(c.points[ahead].x));
+  ASSERT_FALSE(std::isnan(c.points[behind].x));
+  const double r_ahead = std::hypot(c.points[ahead].x, c.points[ahead].y, c.points[ahead].z);
+  const double r_behind = std::hypot(c.points[behind].x, c.points[behind].y, c.points[behind].z);
+  EXPECT_NEAR(c.intensity[ahead], lidarIntensity(BeamReturn::kSolid, r_ahead), 1e-3) << r_ahead;
+  EXPECT_NEAR(c.intensity[behind], lidarIntensity(BeamReturn::kVegetation, r_behind), 1e-3) << r_behind;
+  EXPECT_GT(c.intensity[ahead], 2.0 * c.intensity[behind]);
+  // A NaN point (a ring above the horizon, into the open sky sideways) has intensity 0.
+  EXPECT_TRUE(std::isnan(c.points[15 * cols + 450].x));
+  EXPECT_EQ(c.intensity[15 * cols + 450], 0.0F);
+  EXPECT_GT(lidarIntensity(BeamReturn::kSolid, 2.0), lidarIntensity(BeamReturn::kSolid, 20.0));
+  EXPECT_EQ(lidarIntensity(BeamReturn::kNone, 2.0), 0.0F);
+}
+
+TEST(Lidar3d, ReturnKindsLeaveTheRandomDrawsAndRangesAlone) {
+  sim::WorldConfig w = test::emptyWorld(40, 40);
+  w.patches.push_back(test::grass(15, 15, 25, 25, 300, 0.6, 0.1));
+  const Scene scene = Scene::build(w, 2);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  std::vector<Eigen::Vector3d> dirs;
+  for (int i = 0; i < 360; ++i)
+    dirs.emplace_back(std::cos(i * M_PI / 180) * std::cos(-0.1), std::sin(i * M_PI / 180) * std::cos(-0.1),
+                      std::sin(-0.1));
+  BeamScratch scratch;
+  std::vector<double> a, b;
+  std::vector<BeamReturn> kinds;
+  Rng ra(7), rb(7);
+  castBeams(dirs, sensorAt(20, 20, 0.75), 30.0, {0.009, 0.003}, 0.03, 0.0, world, veg, ra, scratch, a);
+  castBeams(dirs, sensorAt(20, 20, 0.75), 30.0, {0.009, 0.003}, 0.03, 0.0, world, veg, rb, scratch, b,
+            &kinds);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "beam " << i;
+  EXPECT_EQ(ra(), rb());  // the same number of draws
+  int veg_returns = 0;
+  for (const auto k : kinds) veg_returns += k == BeamReturn::kVegetation ? 1 : 0;
+  EXPECT_GT(veg_returns, 100);  // inside the grass, most beams end on a blade
+}
+
 }  // namespace
 }  // namespace ob::sim
