@@ -139,6 +139,7 @@ class RunLoop {
     pipeline_.addPose(now, pose3(after));
     for (auto& frame : out.camera) camera_.add(std::move(frame));
     for (const auto& scan : out.scans) pipeline_.addLaserScan(scan);
+    for (const auto& cloud : out.clouds) pipeline_.addPointCloud(cloud);  // the 3-D LiDAR's
     pipeline_.spinUntil(now);
     segmentation_.update(pipeline_);
     for (const auto& c : out.collisions) {

@@ -76,6 +76,8 @@ std::string perceptionJson(const RunArtefacts& a) {
   pj["empty_masks"] = st.empty_masks;
   pj["traversable_points"] = st.traversable_points;
   pj["scans"] = st.scans;
+  pj["lidar3d_clouds"] = st.lidar3d_clouds;
+  pj["lidar3d_points"] = st.lidar3d_points;
   if (a.external) {
     const auto& x = a.external->stats;
     pj["external"] = {

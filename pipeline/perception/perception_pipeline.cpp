@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 #include "common/error.hpp"
 #include "pipeline/perception/depth_cloud.hpp"
 #include "pipeline/perception/masked_depth.hpp"
@@ -48,8 +50,10 @@ PerceptionConfig PerceptionConfig::fromParams(const YamlParams& root, const std:
   c.traversable_topic = p.get<std::string>("traversable_topic", c.traversable_topic);
   c.obstacle_topic = p.get<std::string>("obstacle_topic", c.obstacle_topic);
   c.scan_topic = p.get<std::string>("scan_topic", c.scan_topic);
+  c.lidar3d_topic = p.get<std::string>("lidar3d_topic", c.lidar3d_topic);
   c.camera_mount = readMount(p, "camera_pose", c.camera_mount);
   c.laser_mount = readMount(p, "laser_pose", c.laser_mount);
+  c.lidar3d_mount = readMount(p, "lidar3d_pose", c.lidar3d_mount);
   c.pose_buffer_length = p.getInRange("pose_buffer_length", c.pose_buffer_length, 0.01, 3600.0);
   c.transform_queue_size = p.getInRange<unsigned>("transform_queue_size", c.transform_queue_size, 1U, 1000U);
   if (c.max_range > 0.0 && c.max_range < c.min_range) p.fail("cloud", "max_range >= min_range");
@@ -86,6 +90,7 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& config, std::uniq
   config_.traversable_topic = normaliseTopic(config_.traversable_topic);
   config_.obstacle_topic = normaliseTopic(config_.obstacle_topic);
   config_.scan_topic = normaliseTopic(config_.scan_topic);
+  config_.lidar3d_topic = normaliseTopic(config_.lidar3d_topic);
   sync_ = std::make_unique<FrameSync>(config_, segmenter_->needsLabels());
   sync_->setCallback([this](const ImageConstPtr& rgb, const ImageConstPtr& depth,
                             const ImageConstPtr& labels) { addSyncedFrame(rgb, depth, labels); });
@@ -146,6 +151,40 @@ bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
   tf.rotation = laser_in_global.orientation;
   sink_->addLaserScan(config_.scan_topic, scan, tf);
   ++stats_.scans;
+  return true;
+}
+
+void PerceptionPipeline::addPointCloud(const msgs::PointCloud& cloud) {
+  if (config_.lidar3d_topic.empty() || sink_ == nullptr) return;
+  if (!forwardLidar3d(cloud)) {
+    lidar3d_waiting_.push_back(cloud);
+    if (lidar3d_waiting_.size() > config_.transform_queue_size) {
+      lidar3d_waiting_.pop_front();
+      ++stats_.dropped_transform_queue;
+    }
+  }
+}
+
+bool PerceptionPipeline::forwardLidar3d(const msgs::PointCloud& cloud) {
+  const msgs::Time t = cloud.header.stamp;
+  if (!poses_.canLookup(t)) {
+    if (!poses_.empty() && t < poses_.oldest()) {
+      ++stats_.dropped_no_pose;
+      return true;  // handled: dropped
+    }
+    return false;  // wait for odometry at this stamp
+  }
+  const msgs::Pose sensor_in_global = compose(poses_.lookup(t), config_.lidar3d_mount.pose());
+  msgs::PointCloud finite = cloud;
+  finite.keepPoints([&](std::size_t i) {
+    const auto& p = cloud.points[i];
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  });
+  finite.is_dense = true;
+  msgs::PointCloud global = transformCloud(std::move(finite), sensor_in_global, config_.global_frame);
+  sink_->addPointCloud(config_.lidar3d_topic, global, sensor_in_global.position);
+  ++stats_.lidar3d_clouds;
+  stats_.lidar3d_points += global.size();
   return true;
 }
 
@@ -244,6 +283,10 @@ void PerceptionPipeline::retryWaiting() {
   scans.swap(scans_waiting_);
   for (auto& scan : scans)
     if (!forwardScan(scan)) scans_waiting_.push_back(std::move(scan));
+  std::deque<msgs::PointCloud> clouds;
+  clouds.swap(lidar3d_waiting_);
+  for (auto& cloud : clouds)
+    if (!forwardLidar3d(cloud)) lidar3d_waiting_.push_back(std::move(cloud));
   deliverReady();
 }
 

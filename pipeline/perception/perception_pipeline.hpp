@@ -14,6 +14,7 @@
 //   pipeline.addOdometry(odom);
 //   pipeline.addImage(rgb);  pipeline.addDepth(depth);  pipeline.addLabels(labels);
 //   pipeline.addLaserScan(scan);
+//   pipeline.addPointCloud(velodyne_cloud);  // the 3-D LiDAR's, sensor frame
 //   pipeline.spinUntil(now);  // hands over results whose (simulated) latency has passed
 //
 // The input stage (sync + rate gate) is a FrameSync (frame_sync.hpp); a producer that runs its
@@ -73,11 +74,16 @@ struct PerceptionConfig {
   std::string traversable_topic = "traversable_cloud";
   std::string obstacle_topic;       // empty: no obstacle-class cloud
   std::string scan_topic = "scan";  // the LiDAR scans are forwarded under it; empty: not forwarded
+  //! The 3-D LiDAR's clouds are forwarded under it (velodyne_driver's topic); empty: not forwarded.
+  std::string lidar3d_topic = "velodyne_points";
   //! camera_link in base_link [x y z roll pitch yaw]; the optical frame (z forward, x right,
   //! y down) is derived from it, as camera drivers publish it. Defaults: the simulator's Husky
   //! (OAK-D 0.62 m up, pitched down 0.25 rad; LMS111 0.40 m up).
   msgs::SensorMount camera_mount{0.30, 0.0, 0.62, 0.0, 0.25, 0.0};
   msgs::SensorMount laser_mount{0.42, 0.0, 0.40, 0.0, 0.0, 0.0};  // laser frame in base_link
+  //! The 3-D LiDAR's frame in base_link (`lidar3d_pose`); default: the simulator's VLP-16 mount,
+  //! 0.75 m above base_link over the centre of the robot.
+  msgs::SensorMount lidar3d_mount{0.0, 0.0, 0.75, 0.0, 0.0, 0.0};
   double pose_buffer_length = 10.0;        // [s] of odometry kept (tf2's default buffer)
   std::uint32_t transform_queue_size = 5;  // frames waiting for a pose at their stamp
 
@@ -99,6 +105,8 @@ struct PerceptionStats {
   std::uint64_t traversable_clouds = 0;       // clouds handed to the traversable topic
   std::uint64_t obstacle_clouds = 0;
   std::uint64_t scans = 0;               // scans forwarded
+  std::uint64_t lidar3d_clouds = 0;      // 3-D LiDAR clouds forwarded
+  std::uint64_t lidar3d_points = 0;      // their finite points, in total (NaN returns dropped)
   std::uint64_t empty_masks = 0;         // segmented frames without traversable pixels (nothing published)
   std::uint64_t traversable_points = 0;  // points handed on, in total
 };
@@ -135,6 +143,14 @@ class PerceptionPipeline {
   //! Ground-truth labels (8UC1 msgs::Label), only used (and only synchronised) for the oracle.
   void addLabels(ImageConstPtr labels);
   void addLaserScan(const msgs::LaserScan& scan);
+  //! A 3-D LiDAR cloud in its sensor frame (x, y, z and any intensity/ring/time channels):
+  //! placed in the global frame with the pose at its stamp composed with lidar3d_mount, its
+  //! non-finite points dropped (as Nav2's ObservationBuffer drops them; the cloud becomes
+  //! unorganised), and handed to the sink under lidar3d_topic with the sensor's origin. Waits for
+  //! odometry at the stamp like the scans; not forwarded when lidar3d_topic is empty. The whole
+  //! sweep is placed with the pose at the stamp: the per-point `time` is carried, not deskewed
+  //! (the simulator casts a sweep from one pose).
+  void addPointCloud(const msgs::PointCloud& cloud_in_sensor);
 
   //! Hands every result whose ready time (stamp + latency) is <= now to the sink.
   void spinUntil(msgs::Time now);
@@ -163,6 +179,8 @@ class PerceptionPipeline {
   void retryWaiting();
   void deliverReady();
   bool forwardScan(const msgs::LaserScan& scan);
+  //! False while waiting for a pose at the stamp; true when forwarded or dropped.
+  bool forwardLidar3d(const msgs::PointCloud& cloud);
 
   PerceptionConfig config_;
   std::unique_ptr<Segmenter> segmenter_;
@@ -172,6 +190,7 @@ class PerceptionPipeline {
   std::unique_ptr<FrameSync> sync_;
   std::deque<PerceptionFrame> waiting_for_pose_;
   std::deque<msgs::LaserScan> scans_waiting_;
+  std::deque<msgs::PointCloud> lidar3d_waiting_;
   std::deque<PerceptionFrame> ready_queue_;  // placed, waiting for their ready time
   msgs::Time now_;
   std::optional<PerceptionFrame> last_frame_;

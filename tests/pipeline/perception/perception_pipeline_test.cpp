@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -263,6 +264,102 @@ TEST(PerceptionPipeline, ForwardsScansWithTheLaserPoseAtTheirStamp) {
   EXPECT_NEAR(tf.translation.x, 0.0, 1e-9);  // 0.4 m ahead of a robot facing +y
   EXPECT_NEAR(tf.translation.y, 1.0 + 0.4, 1e-9);
   EXPECT_NEAR(tf.translation.z, 0.3, 1e-9);
+}
+
+TEST(PerceptionPipeline, Lidar3dCloudsArePlacedWithTheirMountAtTheStampWithoutTheirNaNPoints) {
+  PerceptionConfig c = oracleConfig();
+  c.lidar3d_mount = {0.1, 0.0, 0.75, 0.0, 0.0, 0.0};
+  c.lidar3d_topic = "/points";
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  // An organised 2 x 2 cloud in the sensor frame: one NaN return, the channels filled.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  msgs::PointCloud cloud;
+  cloud.header.stamp = Time::fromSeconds(1.5);
+  cloud.header.frame_id = "lidar3d";
+  cloud.height = 2;
+  cloud.width = 2;
+  cloud.is_dense = false;
+  cloud.points = {{1, 0, 0}, {nan, nan, nan}, {0, 2, -0.75F}, {3, 0, 0.25F}};
+  cloud.intensity = {10, 0, 20, 30};
+  cloud.ring = {0, 0, 1, 1};
+  cloud.time = {0.0F, 0.05F, 0.0F, 0.05F};
+  p->addPointCloud(cloud);  // no pose yet: waits
+  EXPECT_TRUE(sink.clouds.empty());
+  EXPECT_EQ(p->stats().lidar3d_clouds, 0U);
+  p->addPose(Time::fromSeconds(1.0), pose2d(0, 0, M_PI / 2));
+  p->addPose(Time::fromSeconds(2.0), pose2d(0, 2, M_PI / 2));
+  ASSERT_EQ(sink.clouds.size(), 1U);
+  const auto& out = sink.clouds[0];
+  EXPECT_EQ(out.topic, "points");
+  EXPECT_EQ(out.cloud.header.frame_id, "odom");
+  EXPECT_EQ(out.cloud.header.stamp, Time::fromSeconds(1.5));
+  // The robot at (0, 1) facing +y; the sensor 0.1 m ahead of it and 0.75 m up.
+  EXPECT_NEAR(out.origin.x, 0.0, 1e-9);
+  EXPECT_NEAR(out.origin.y, 1.1, 1e-9);
+  EXPECT_NEAR(out.origin.z, 0.75, 1e-9);
+  ASSERT_EQ(out.cloud.size(), 3U) << "the NaN point is dropped";
+  EXPECT_EQ(out.cloud.height, 1U);
+  EXPECT_EQ(out.cloud.width, 3U);
+  EXPECT_TRUE(out.cloud.is_dense);
+  ASSERT_TRUE(out.cloud.channelsConsistent());
+  // Sensor x = 1 is global +y; sensor y = 2 is global -x.
+  EXPECT_NEAR(out.cloud.points[0].x, 0.0, 1e-6);
+  EXPECT_NEAR(out.cloud.points[0].y, 2.1, 1e-6);
+  EXPECT_NEAR(out.cloud.points[0].z, 0.75, 1e-6);
+  EXPECT_NEAR(out.cloud.points[1].x, -2.0, 1e-6);
+  EXPECT_NEAR(out.cloud.points[1].y, 1.1, 1e-6);
+  EXPECT_NEAR(out.cloud.points[1].z, 0.0, 1e-6);
+  EXPECT_EQ(out.cloud.intensity, (std::vector<float>{10, 20, 30}));
+  EXPECT_EQ(out.cloud.ring, (std::vector<std::uint16_t>{0, 1, 1}));
+  EXPECT_EQ(out.cloud.time, (std::vector<float>{0.0F, 0.0F, 0.05F}));
+  EXPECT_EQ(p->stats().lidar3d_clouds, 1U);
+  EXPECT_EQ(p->stats().lidar3d_points, 3U);
+  // A cloud older than the pose buffer is dropped and counted.
+  p->addPose(Time::fromSeconds(20.0), pose2d(0, 2, 0));
+  msgs::PointCloud old = cloud;
+  old.header.stamp = Time::fromSeconds(1.0);
+  const auto dropped = p->stats().dropped_no_pose;
+  p->addPointCloud(old);
+  EXPECT_EQ(p->stats().dropped_no_pose, dropped + 1);
+  EXPECT_EQ(sink.clouds.size(), 1U);
+}
+
+TEST(PerceptionPipeline, AnEmptyLidar3dTopicForwardsNothing) {
+  PerceptionConfig c = oracleConfig();
+  c.lidar3d_topic = "";
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  p->addPose(Time::fromSeconds(1.0), pose2d(0, 0, 0));
+  msgs::PointCloud cloud;
+  cloud.header.stamp = Time::fromSeconds(1.0);
+  cloud.points = {{1, 0, 0}};
+  cloud.width = 1;
+  p->addPointCloud(cloud);
+  EXPECT_TRUE(sink.clouds.empty());
+  EXPECT_EQ(p->stats().lidar3d_clouds, 0U);
+}
+
+TEST(PerceptionConfig, ReadsTheLidar3dTopicAndMount) {
+  const auto params = YamlParams::fromString(
+      "perception:\n  ros__parameters:\n    lidar3d_topic: /velodyne\n    lidar3d_pose: [0.1, 0, 0.9, 0, 0, "
+      "0]\n",
+      "p.yaml");
+  const PerceptionConfig c = PerceptionConfig::fromParams(params, ".");
+  EXPECT_EQ(c.lidar3d_topic, "/velodyne");
+  EXPECT_DOUBLE_EQ(c.lidar3d_mount.z, 0.9);
+  EXPECT_EQ(PerceptionConfig().lidar3d_topic, "velodyne_points");
+  EXPECT_DOUBLE_EQ(PerceptionConfig().lidar3d_mount.z, 0.75);
+  try {
+    PerceptionConfig::fromParams(
+        YamlParams::fromString("perception:\n  ros__parameters:\n    lidar3d_pose: [0, 0, 1]\n", "p.yaml"),
+        ".");
+    ADD_FAILURE() << "a three-number lidar3d_pose must be refused";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:3: perception.ros__parameters.lidar3d_pose: expected"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // ---- Header-only images through an upstream FrameSync ------------------------------------------------
