@@ -10,6 +10,7 @@
 #include "pipeline/costmap/static_layer.hpp"
 #include "pipeline/perception/external_segmenter.hpp"
 #include "planner/planner_factory.hpp"
+#include "runner/sensor_wiring.hpp"
 #include "sim/ground_truth.hpp"
 
 namespace ob::runner {
@@ -38,6 +39,7 @@ RunParts assembleRun(const RunConfig& rc) {
                  {}};
   parts.perception.camera_mount = rc.sim.sensors.camera.mount;
   parts.perception.laser_mount = rc.sim.sensors.lidar.mount;
+  parts.perception.lidar3d_mount = rc.sim.sensors.lidar3d.mount;
   parts.perception.segmenter.oracle.seed = deriveSeed(rc.seed, "segmenter");
   parts.perception.segmenter.external.seed = rc.seed;  // HELLO's seed: the run's own
   parts.perception.validate();
@@ -57,8 +59,12 @@ RunParts assembleRun(const RunConfig& rc) {
 std::vector<std::string> validateScenario(const Scenario& scenario) {
   std::vector<std::string> identities;
   for (const auto& variant : scenario.variants()) {
-    identities.push_back(
-        assembleRun(buildRunConfig(scenario, scenario.seeds().front(), variant)).segmenter_identity);
+    const RunConfig rc = buildRunConfig(scenario, scenario.seeds().front(), variant);
+    const RunParts parts = assembleRun(rc);
+    checkSensorWiring(rc.sim.sensors, parts.perception,
+                      {{&parts.local, kLocalCostmap}, {&parts.global, kGlobalCostmap}},
+                      scenario.paramsOf(rc.resolved, variant), rc.nav2.params());
+    identities.push_back(parts.segmenter_identity);
   }
   return identities;
 }

@@ -38,9 +38,10 @@ struct RunParts {
 //! models or planners; builds no simulator and writes nothing.
 RunParts assembleRun(const RunConfig& rc);
 
-//! buildRunConfig() and assembleRun() for every variant (first seed), so a suite stops on bad
-//! input before any run starts. Returns each variant's segmenter identity, in variant order
-//! (the suite identity holds them: results of another model are not resumed or merged).
+//! buildRunConfig() and assembleRun() for every variant (first seed), and the sensor wiring
+//! (sensor_wiring.hpp: no enabled sensor without a consumer, no source without a publisher), so a
+//! suite stops on bad input before any run starts. Returns each variant's segmenter identity, in variant
+//! order (the suite identity holds them: results of another model are not resumed or merged).
 std::vector<std::string> validateScenario(const Scenario& scenario);
 
 //! An occupancy grid [map frame] of the SOLID objects whose kind is in `kinds` (all when empty),

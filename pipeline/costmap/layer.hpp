@@ -9,6 +9,7 @@
 #include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
 #include "pipeline/costmap/footprint.hpp"
+#include "pipeline/costmap/observation_buffer.hpp"
 #include "pipeline/costmap/occupancy_grid.hpp"
 
 namespace ob::costmap {
@@ -67,6 +68,9 @@ class Layer {
   // --- ROS-free subscriptions -----------------------------------------------------------------
   //! Topics this layer listens to, normalised (no leading '/').
   virtual std::vector<std::string> subscribedTopics() const { return {}; }
+  //! The observation sources behind those topics (name, topic, data_type...), every list the
+  //! layer reads them from, for wiring checks; a layer without sources (static, inflation) has none.
+  virtual std::vector<ObservationSourceConfig> observationSources() const { return {}; }
   //! A scan published on `topic`; `laser_in_global` is the pose of the scan's frame in the global
   //! frame at the scan's stamp.
   virtual void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,

@@ -65,6 +65,10 @@ void ObstacleLayer::onInitialize() {
   }
 }
 
+std::vector<ObservationSourceConfig> ObstacleLayer::observationSources() const {
+  return config_.observation_sources;
+}
+
 std::vector<std::string> ObstacleLayer::subscribedTopics() const {
   std::vector<std::string> topics;
   for (const auto& source : config_.observation_sources) topics.push_back(source.topic);

@@ -53,6 +53,7 @@ class ObstacleLayer : public CostmapLayer {
   void updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) override;
 
   std::vector<std::string> subscribedTopics() const override;
+  std::vector<ObservationSourceConfig> observationSources() const override;
   //! Projects the scan for every LaserScan source on `topic` (with that source's inf_is_valid)
   //! and buffers it, seen from the laser frame's origin.
   void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,

@@ -141,6 +141,12 @@ void TraversabilityLayer::reset() {
   current_ = false;  // until the next update, as Nav2's layers after a reset
 }
 
+std::vector<ObservationSourceConfig> TraversabilityLayer::observationSources() const {
+  std::vector<ObservationSourceConfig> all = config_.observation_sources;
+  all.insert(all.end(), config_.obstacle_sources.begin(), config_.obstacle_sources.end());
+  return all;
+}
+
 std::vector<std::string> TraversabilityLayer::subscribedTopics() const {
   std::vector<std::string> topics;
   for (const auto& s : config_.observation_sources) topics.push_back(s.topic);

@@ -92,6 +92,7 @@ class TraversabilityLayer : public CostmapLayer {
   void setEnabled(bool enabled) override;
 
   std::vector<std::string> subscribedTopics() const override;
+  std::vector<ObservationSourceConfig> observationSources() const override;
   void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
                    const msgs::TransformStamped& laser_in_global) override;
   void onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
