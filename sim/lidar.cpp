@@ -7,6 +7,8 @@ namespace ob::sim {
 namespace {
 
 constexpr int kSolidMask = kGroupSolid | kGroupGround;
+constexpr std::size_t kAzimuthBinningMinBeams = 4096;  // a 3-D sweep, not the LMS111's 541 beams
+constexpr int kAzimuthBins = 720;                      // 0.5° each
 
 //! Range of one beam: the nearer of the SOLID/ground hit and a vegetation return, plus noise.
 //! Returns +inf when nothing lies within max_range.
@@ -47,13 +49,23 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
   for (std::size_t i = 0; i < directions.size(); ++i)
     scratch.rays[i] = Ray{pose.translation(), pose.linear() * directions[i], range_max};
   world.castRays(scratch.rays, kSolidMask, scratch.hits);
-  const auto candidates = vegetation.near({pose.translation().x(), pose.translation().y()}, range_max);
+  const Vec2 origin{pose.translation().x(), pose.translation().y()};
+  const auto candidates = vegetation.near(origin, range_max);
   ranges.resize(directions.size());
   if (returns != nullptr) returns->resize(directions.size());
+  // A large batch (a 3-D sweep) splits the candidates by azimuth: the same returns and draws,
+  // each beam testing only the volumes it can reach (VegetationModel::candidatesByAzimuth).
+  const bool binned = directions.size() >= kAzimuthBinningMinBeams && candidates.size() > 1;
+  const auto by_azimuth = binned ? vegetation.candidatesByAzimuth(origin, candidates, kAzimuthBins)
+                                 : std::vector<std::vector<std::size_t>>{};
   BeamReturn what = BeamReturn::kNone;
   for (std::size_t i = 0; i < directions.size(); ++i) {
-    ranges[i] =
-        measure(scratch.rays[i], scratch.hits[i], vegetation, beam, candidates, noise, bias, rng, what);
+    const Ray& ray = scratch.rays[i];
+    const auto& mine =
+        binned
+            ? by_azimuth[static_cast<std::size_t>(VegetationModel::azimuthBin(ray.direction, kAzimuthBins))]
+            : candidates;
+    ranges[i] = measure(ray, scratch.hits[i], vegetation, beam, mine, noise, bias, rng, what);
     if (returns != nullptr) (*returns)[i] = what;
   }
 }

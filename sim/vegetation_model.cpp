@@ -45,6 +45,17 @@ VegetationModel::VegetationModel(const Scene& scene) : scene_(scene) {
       for (int k = 0; k < n; ++k) t.p.push_back(stemSurvival(v, t.z0 + k * t.dz));
     }
     survival_.push_back(std::move(t));
+    double top = 0.0;
+    if (v.shape == VegetationVolume::Shape::kEllipsoid) {
+      top = v.centre.z() + v.radii.z();
+    } else {
+      const GroundPlane& g = scene.ground();
+      const double ground =
+          std::max({g.height(v.bbox_min.x, v.bbox_min.y), g.height(v.bbox_min.x, v.bbox_max.y),
+                    g.height(v.bbox_max.x, v.bbox_min.y), g.height(v.bbox_max.x, v.bbox_max.y)});
+      top = ground + (v.height_std > 0 ? v.height_mean + 6.0 * v.height_std : v.height_mean);
+    }
+    top_z_ = std::max(top_z_, top);
   }
 }
 
@@ -91,6 +102,49 @@ std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
   return out;
 }
 
+std::vector<std::vector<std::size_t>> VegetationModel::candidatesByAzimuth(
+    Vec2 origin, const std::vector<std::size_t>& candidates, int bins) const {
+  std::vector<std::vector<std::size_t>> out(static_cast<std::size_t>(bins));
+  const double width = 2 * M_PI / bins;
+  constexpr double kPad = 1e-6;  // [m] and [rad]: rounding in clipToBox never reaches this far
+  for (std::size_t idx : candidates) {
+    const VegetationVolume& v = scene_.vegetation()[idx];
+    const double x0 = v.bbox_min.x - kPad, y0 = v.bbox_min.y - kPad;
+    const double x1 = v.bbox_max.x + kPad, y1 = v.bbox_max.y + kPad;
+    if (origin.x >= x0 && origin.x <= x1 && origin.y >= y0 && origin.y <= y1) {
+      for (auto& b : out) b.push_back(idx);
+      continue;
+    }
+    // Outside the box it subtends less than π: the corners' azimuths relative to the centre's
+    // give the wedge, without a wrap.
+    const double ac = std::atan2(0.5 * (y0 + y1) - origin.y, 0.5 * (x0 + x1) - origin.x);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& [cx, cy] :
+         {std::pair{x0, y0}, std::pair{x0, y1}, std::pair{x1, y0}, std::pair{x1, y1}}) {
+      double d = std::atan2(cy - origin.y, cx - origin.x) - ac;
+      d = std::remainder(d, 2 * M_PI);
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    lo += ac - kPad;
+    hi += ac + kPad;
+    const auto k0 = static_cast<long>(std::floor((lo + M_PI) / width));
+    const auto k1 = static_cast<long>(std::floor((hi + M_PI) / width));
+    for (long k = k0; k <= k1; ++k) {
+      const long b = ((k % bins) + bins) % bins;
+      auto& list = out[static_cast<std::size_t>(b)];
+      if (list.empty() || list.back() != idx) list.push_back(idx);
+    }
+  }
+  return out;
+}
+
+int VegetationModel::azimuthBin(const Eigen::Vector3d& direction, int bins) {
+  const double a = std::atan2(direction.y(), direction.x());  // [−π, π]
+  const int k = static_cast<int>(std::floor((a + M_PI) / (2 * M_PI / bins)));
+  return std::clamp(k, 0, bins - 1);
+}
+
 double VegetationModel::stemSurvival(const VegetationVolume& v, double z) {
   if (z < v.height_min) return 1.0;
   if (v.height_std <= 0) return z < v.height_mean ? 1.0 : 0.0;
@@ -108,6 +162,10 @@ void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& u = ray.direction;
   const GroundPlane& g = scene_.ground();
+  // A rising ray is above every volume beyond top_z_: cut it there (with a metre to spare, so
+  // that every interval below ends where it ended without the cut, to the last bit) and the
+  // boxes of far volumes fall away at the first test. Half a VLP-16's beams rise.
+  if (u.z() > 1e-9) limit = std::min(limit, std::max(0.0, (top_z_ - o.z()) / u.z()) + 1.0);
   for (std::size_t idx : candidates) {
     const VegetationVolume& v = scene_.vegetation()[idx];
     double t0 = 0.0, t1 = limit;

@@ -40,6 +40,18 @@ class VegetationModel {
   //! the candidates of one scan.
   std::vector<std::size_t> near(Vec2 centre, double radius) const;
 
+  //! `candidates` split by the azimuth of a ray from `origin` (2-D): bin k (of `bins` over
+  //! [−π, π)) keeps, in their order, the candidates whose bounding box a ray from `origin` at an
+  //! azimuth in that bin can touch (all of them when `origin` is in the box). Every other
+  //! candidate is missed by such a ray, so sampleReturn() over the bin's list gives the very
+  //! return, and the very random draws, it gives over all of `candidates`. For the many beams of
+  //! one scan from one origin (Lidar3d): each beam then tests a few volumes instead of all.
+  std::vector<std::vector<std::size_t>> candidatesByAzimuth(Vec2 origin,
+                                                            const std::vector<std::size_t>& candidates,
+                                                            int bins) const;
+  //! The bin of candidatesByAzimuth() a direction falls in.
+  static int azimuthBin(const Eigen::Vector3d& direction, int bins);
+
   //! The first vegetation return along `ray` before `limit` [m] (e.g. the SOLID hit), drawn
   //! from the model with `rng`; distance +inf when the beam gets through. Only `candidates`
   //! (from near()) are considered.
@@ -82,6 +94,9 @@ class VegetationModel {
     std::vector<double> p;          // P(h > z) at z0 + i·dz
   };
   std::vector<SurvivalTable> survival_;  // per volume (empty for ellipsoids)
+  //! [m] world z above which no volume reaches (stem tops over their patch's highest ground,
+  //! foliage tops): a rising ray is done with the vegetation there, whatever its range.
+  double top_z_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace ob::sim

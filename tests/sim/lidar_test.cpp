@@ -310,5 +310,41 @@ TEST(Lidar3d, ReturnKindsLeaveTheRandomDrawsAndRangesAlone) {
   EXPECT_GT(veg_returns, 100);  // inside the grass, most beams end on a blade
 }
 
+TEST(VegetationModel, CandidatesByAzimuthGiveTheSameReturnsAndDraws) {
+  // Patches, bushes and canopies all round the sensor; rays in every direction, rising and falling.
+  sim::WorldConfig w = test::emptyWorld(40, 40);
+  w.rows.count = 3;
+  w.rows.origin = {4, 4};
+  w.rows.row_spacing = 6;
+  w.rows.tree_spacing = 4;
+  w.rows.trees_per_row = 8;
+  w.patches.push_back(test::grass(6, 8, 30, 12, 150, 0.6, 0.1));
+  w.patches.push_back(test::grass(12, 13, 14, 15, 80, 0.3, 0.05));
+  const Scene scene = Scene::build(w, 4);
+  const VegetationModel veg(scene);
+  for (const Vec2 origin : {Vec2{10, 10}, Vec2{20, 3}, Vec2{13, 14}}) {
+    const auto all = veg.near(origin, 100.0);
+    ASSERT_GT(all.size(), 10U);
+    const auto bins = veg.candidatesByAzimuth(origin, all, 720);
+    std::size_t binned_total = 0;
+    for (const auto& b : bins) binned_total += b.size();
+    EXPECT_LT(binned_total, all.size() * 720 / 4) << "the bins should hold far fewer than all candidates";
+    Rng pick(11);
+    std::uniform_real_distribution<double> az(-M_PI, M_PI), el(-0.3, 0.3);
+    for (int i = 0; i < 4000; ++i) {
+      const double a = az(pick), e = el(pick);
+      Ray ray{Eigen::Vector3d(origin.x, origin.y, 0.75),
+              Eigen::Vector3d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)), 60.0};
+      Rng ra(static_cast<std::uint64_t>(i)), rb(static_cast<std::uint64_t>(i));
+      const auto full = veg.sampleReturn(ray, 60.0, {0.009, 0.003}, all, ra);
+      const auto& mine = bins[static_cast<std::size_t>(VegetationModel::azimuthBin(ray.direction, 720))];
+      const auto part = veg.sampleReturn(ray, 60.0, {0.009, 0.003}, mine, rb);
+      ASSERT_EQ(full.distance, part.distance) << "ray " << i << " azimuth " << a << " elevation " << e;
+      ASSERT_EQ(full.object_id, part.object_id) << "ray " << i;
+      ASSERT_EQ(ra(), rb()) << "ray " << i << ": another number of draws";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ob::sim
