@@ -50,3 +50,9 @@ if(OB_BUILD_TESTS)
                              OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>")
   add_dependencies(runner_engine_test orchard-bench segmenter_peer)
 endif()
+
+# The 3-D LiDAR path per sweep: a VLP-16 scan in orchard_grass, placed by the pipeline, and the
+# local costmap's update with it (issue 13: <= 15 ms per 0.1 s sweep, one core).
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_lidar3d SOURCES bench_lidar3d.cpp LIBS ob_sim ob_perception ob_costmap)
+endif()
