@@ -51,6 +51,13 @@ if(OB_BUILD_TESTS)
   add_dependencies(runner_engine_test orchard-bench segmenter_peer)
 endif()
 
+# What the estimated frames (RobotFrames, CostmapFanOut's map ← odom) cost per simulated second.
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_runner
+    SOURCES bench_runner.cpp
+    LIBS ob_runner)
+endif()
+
 # The 3-D LiDAR path per sweep: a VLP-16 scan in orchard_grass, placed by the pipeline, and the
 # local costmap's update with it (issue 13: <= 15 ms per 0.1 s sweep, one core).
 if(OB_BUILD_BENCHMARKS)
