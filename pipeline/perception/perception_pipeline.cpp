@@ -306,6 +306,10 @@ void PerceptionPipeline::spinUntil(msgs::Time now) {
     scans_waiting_.pop_front();
     ++stats_.dropped_transform_timeout;
   }
+  while (!lidar3d_waiting_.empty() && expired(lidar3d_waiting_.front().header.stamp)) {
+    lidar3d_waiting_.pop_front();
+    ++stats_.dropped_transform_timeout;
+  }
   deliverReady();
 }
 

@@ -100,13 +100,14 @@ struct PerceptionConfig {
 
 //! Counters of what happened to the frames (for reports and tests).
 struct PerceptionStats {
-  std::uint64_t synced_sets = 0;                // RGB/depth(/labels) sets the synchroniser published
-  std::uint64_t skipped_by_rate = 0;            // sets not segmented because of segmentation_rate
-  std::uint64_t segmented = 0;                  // segmenter calls
-  std::uint64_t dropped_no_pose = 0;            // frames or scans whose stamp fell out of the pose buffer
-  std::uint64_t dropped_transform_queue = 0;    // frames dropped while waiting for a pose
-  std::uint64_t dropped_transform_timeout = 0;  // frames and scans without a pose within transform_tolerance
-  std::uint64_t traversable_clouds = 0;         // clouds handed to the traversable topic
+  std::uint64_t synced_sets = 0;              // RGB/depth(/labels) sets the synchroniser published
+  std::uint64_t skipped_by_rate = 0;          // sets not segmented because of segmentation_rate
+  std::uint64_t segmented = 0;                // segmenter calls
+  std::uint64_t dropped_no_pose = 0;          // frames or scans whose stamp fell out of the pose buffer
+  std::uint64_t dropped_transform_queue = 0;  // frames dropped while waiting for a pose
+  std::uint64_t dropped_transform_timeout =
+      0;  // frames, scans and 3-D clouds without a pose within transform_tolerance
+  std::uint64_t traversable_clouds = 0;  // clouds handed to the traversable topic
   std::uint64_t obstacle_clouds = 0;
   std::uint64_t scans = 0;               // scans forwarded
   std::uint64_t lidar3d_clouds = 0;      // 3-D LiDAR clouds forwarded
@@ -151,7 +152,8 @@ class PerceptionPipeline {
   //! placed in the global frame with the pose at its stamp composed with lidar3d_mount, its
   //! non-finite points dropped (as Nav2's ObservationBuffer drops them; the cloud becomes
   //! unorganised), and handed to the sink under lidar3d_topic with the sensor's origin. Waits for
-  //! odometry at the stamp like the scans; not forwarded when lidar3d_topic is empty. The whole
+  //! odometry at the stamp like the scans (given up transform_tolerance after it); not forwarded
+  //! when lidar3d_topic is empty. The whole
   //! sweep is placed with the pose at the stamp: the per-point `time` is carried, not deskewed
   //! (the simulator casts a sweep from one pose).
   void addPointCloud(const msgs::PointCloud& cloud_in_sensor);

@@ -325,6 +325,25 @@ TEST(PerceptionPipeline, Lidar3dCloudsArePlacedWithTheirMountAtTheStampWithoutTh
   EXPECT_EQ(sink.clouds.size(), 1U);
 }
 
+TEST(PerceptionPipeline, ALidar3dCloudWithoutAPoseWithinTheTransformToleranceIsGivenUp) {
+  PerceptionConfig c = oracleConfig();
+  c.transform_tolerance = 0.3;
+  RecordingSink sink;
+  auto p = oraclePipeline(c, &sink);
+  p->addPose(Time::fromSeconds(1.0), pose2d(0, 0, 0));
+  msgs::PointCloud cloud;
+  cloud.header.stamp = Time::fromSeconds(2.0);
+  cloud.points = {{1, 0, 0}};
+  cloud.width = 1;
+  p->addPointCloud(cloud);  // newer than the newest pose: waits
+  p->spinUntil(Time::fromSeconds(2.2));
+  EXPECT_EQ(p->stats().dropped_transform_timeout, 0U);
+  p->spinUntil(Time::fromSeconds(2.4));
+  EXPECT_EQ(p->stats().dropped_transform_timeout, 1U);
+  p->addPose(Time::fromSeconds(3.0), pose2d(1, 0, 0));
+  EXPECT_TRUE(sink.clouds.empty()) << "a cloud given up is not placed later";
+}
+
 TEST(PerceptionPipeline, AnEmptyLidar3dTopicForwardsNothing) {
   PerceptionConfig c = oracleConfig();
   c.lidar3d_topic = "";
