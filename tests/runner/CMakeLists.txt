@@ -1,6 +1,6 @@
 if(OB_BUILD_TESTS)
   ob_add_gtest(runner_test
-    SOURCES scenario_test.cpp run_config_test.cpp
+    SOURCES scenario_test.cpp run_config_test.cpp sensor_wiring_test.cpp
     LIBS ob_runner)
 endif()
 
@@ -56,4 +56,10 @@ if(OB_BUILD_BENCHMARKS)
   ob_add_benchmark(bench_runner
     SOURCES bench_runner.cpp
     LIBS ob_runner)
+endif()
+
+# The 3-D LiDAR path per sweep: a VLP-16 scan in orchard_grass, placed by the pipeline, and the
+# local costmap's update with it (issue 13: <= 15 ms per 0.1 s sweep, one core).
+if(OB_BUILD_BENCHMARKS)
+  ob_add_benchmark(bench_lidar3d SOURCES bench_lidar3d.cpp LIBS ob_sim ob_perception ob_costmap)
 endif()
