@@ -90,16 +90,18 @@ void BM_Lidar3dSweepAndVoxelUpdate(benchmark::State& state) {
   Rng rng(1);
   const msgs::Duration sweep = msgs::Duration::fromSeconds(1.0 / lc.timing.rate);
   msgs::Time t = msgs::Time::fromSeconds(1.0);
-  const msgs::PointCloud fixed =
-      lidar.scan(sim::Robot::pose3dAt(robotAt(0), w.scene.ground()) * sim::mountTransform(lc.mount), t, rng);
+  const msgs::PointCloud fixed = lidar.scan(
+      sim::Robot::pose3dAt(robotAt(0), w.scene.ground(), w.sim.world.robot) * sim::mountTransform(lc.mount),
+      t, rng);
   std::int64_t i = 0;
   for (auto _ : state) {
     const msgs::Pose2D robot = robotAt(i++);
     t = t + sweep;
     msgs::PointCloud cloud;
     if (what != 2) {
-      cloud =
-          lidar.scan(sim::Robot::pose3dAt(robot, w.scene.ground()) * sim::mountTransform(lc.mount), t, rng);
+      cloud = lidar.scan(
+          sim::Robot::pose3dAt(robot, w.scene.ground(), w.sim.world.robot) * sim::mountTransform(lc.mount), t,
+          rng);
     } else {
       cloud = fixed;
       cloud.header.stamp = t;
