@@ -124,27 +124,60 @@ PerceptionStats PerceptionPipeline::stats() const {
   return s;
 }
 
+namespace {
+
+//! Keeps a message that waits for odometry at its stamp, the oldest let go past `limit`.
+template <class Message>
+void keepWaiting(std::deque<Message>& queue, Message message, std::size_t limit, std::uint64_t& dropped) {
+  queue.push_back(std::move(message));
+  if (queue.size() > limit) {
+    queue.pop_front();
+    ++dropped;
+  }
+}
+
+//! Forwards what can be forwarded now; the rest keeps waiting, in order.
+template <class Message, class Forward>
+void retry(std::deque<Message>& queue, Forward forward) {
+  std::deque<Message> waiting;
+  waiting.swap(queue);
+  for (auto& m : waiting)
+    if (!forward(m)) queue.push_back(std::move(m));
+}
+
+//! Gives up the messages still waiting `tolerance` after their stamp.
+template <class Message>
+void expire(std::deque<Message>& queue, msgs::Time now, msgs::Duration tolerance, std::uint64_t& dropped) {
+  while (!queue.empty() && now - queue.front().header.stamp > tolerance) {
+    queue.pop_front();
+    ++dropped;
+  }
+}
+
+}  // namespace
+
+std::optional<msgs::Pose> PerceptionPipeline::poseToForward(msgs::Time t, bool& dropped) {
+  dropped = false;
+  if (poses_.canLookup(t)) return poses_.lookup(t);
+  if (!poses_.empty() && t < poses_.oldest()) {
+    ++stats_.dropped_no_pose;
+    dropped = true;
+  }
+  return std::nullopt;
+}
+
 void PerceptionPipeline::addLaserScan(const msgs::LaserScan& scan) {
   if (config_.scan_topic.empty() || sink_ == nullptr) return;
-  if (!forwardScan(scan)) {
-    scans_waiting_.push_back(scan);
-    if (scans_waiting_.size() > 4 * config_.transform_queue_size) {
-      scans_waiting_.pop_front();
-      ++stats_.dropped_transform_queue;
-    }
-  }
+  if (!forwardScan(scan))
+    keepWaiting(scans_waiting_, scan, 4 * config_.transform_queue_size, stats_.dropped_transform_queue);
 }
 
 bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
   const msgs::Time t = scan.header.stamp;
-  if (!poses_.canLookup(t)) {
-    if (!poses_.empty() && t < poses_.oldest()) {
-      ++stats_.dropped_no_pose;
-      return true;  // handled: dropped
-    }
-    return false;  // wait for odometry at this stamp
-  }
-  const msgs::Pose laser_in_global = compose(poses_.lookup(t), config_.laser_mount.pose());
+  bool dropped = false;
+  const std::optional<msgs::Pose> base = poseToForward(t, dropped);
+  if (!base) return dropped;  // handled when dropped, else it waits for odometry at its stamp
+  const msgs::Pose laser_in_global = compose(*base, config_.laser_mount.pose());
   msgs::TransformStamped tf;
   tf.header.stamp = t;
   tf.header.frame_id = config_.global_frame;
@@ -158,25 +191,15 @@ bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
 
 void PerceptionPipeline::addPointCloud(const msgs::PointCloud& cloud) {
   if (config_.lidar3d_topic.empty() || sink_ == nullptr) return;
-  if (!forwardLidar3d(cloud)) {
-    lidar3d_waiting_.push_back(cloud);
-    if (lidar3d_waiting_.size() > config_.transform_queue_size) {
-      lidar3d_waiting_.pop_front();
-      ++stats_.dropped_transform_queue;
-    }
-  }
+  if (!forwardLidar3d(cloud))
+    keepWaiting(lidar3d_waiting_, cloud, config_.transform_queue_size, stats_.dropped_transform_queue);
 }
 
 bool PerceptionPipeline::forwardLidar3d(const msgs::PointCloud& cloud) {
-  const msgs::Time t = cloud.header.stamp;
-  if (!poses_.canLookup(t)) {
-    if (!poses_.empty() && t < poses_.oldest()) {
-      ++stats_.dropped_no_pose;
-      return true;  // handled: dropped
-    }
-    return false;  // wait for odometry at this stamp
-  }
-  const msgs::Pose sensor_in_global = compose(poses_.lookup(t), config_.lidar3d_mount.pose());
+  bool dropped = false;
+  const std::optional<msgs::Pose> base = poseToForward(cloud.header.stamp, dropped);
+  if (!base) return dropped;
+  const msgs::Pose sensor_in_global = compose(*base, config_.lidar3d_mount.pose());
   msgs::PointCloud finite = cloud;
   finite.keepPoints([&](std::size_t i) {
     const auto& p = cloud.points[i];
@@ -281,14 +304,8 @@ void PerceptionPipeline::retryWaiting() {
     }
   }
   waiting_for_pose_ = std::move(still_waiting);
-  std::deque<msgs::LaserScan> scans;
-  scans.swap(scans_waiting_);
-  for (auto& scan : scans)
-    if (!forwardScan(scan)) scans_waiting_.push_back(std::move(scan));
-  std::deque<msgs::PointCloud> clouds;
-  clouds.swap(lidar3d_waiting_);
-  for (auto& cloud : clouds)
-    if (!forwardLidar3d(cloud)) lidar3d_waiting_.push_back(std::move(cloud));
+  retry(scans_waiting_, [this](const msgs::LaserScan& scan) { return forwardScan(scan); });
+  retry(lidar3d_waiting_, [this](const msgs::PointCloud& cloud) { return forwardLidar3d(cloud); });
   deliverReady();
 }
 
@@ -297,19 +314,9 @@ void PerceptionPipeline::spinUntil(msgs::Time now) {
   // A message still without a transform transform_tolerance after its stamp is given up
   // (tf2_ros::MessageFilter's buffer timeout; counted from the stamp here).
   const msgs::Duration tolerance = msgs::Duration::fromSeconds(config_.transform_tolerance);
-  auto expired = [&](msgs::Time stamp) { return now_ - stamp > tolerance; };
-  while (!waiting_for_pose_.empty() && expired(waiting_for_pose_.front().header.stamp)) {
-    waiting_for_pose_.pop_front();
-    ++stats_.dropped_transform_timeout;
-  }
-  while (!scans_waiting_.empty() && expired(scans_waiting_.front().header.stamp)) {
-    scans_waiting_.pop_front();
-    ++stats_.dropped_transform_timeout;
-  }
-  while (!lidar3d_waiting_.empty() && expired(lidar3d_waiting_.front().header.stamp)) {
-    lidar3d_waiting_.pop_front();
-    ++stats_.dropped_transform_timeout;
-  }
+  expire(waiting_for_pose_, now_, tolerance, stats_.dropped_transform_timeout);
+  expire(scans_waiting_, now_, tolerance, stats_.dropped_transform_timeout);
+  expire(lidar3d_waiting_, now_, tolerance, stats_.dropped_transform_timeout);
   deliverReady();
 }
 

@@ -184,6 +184,9 @@ class PerceptionPipeline {
   bool place(PerceptionFrame& frame);
   void retryWaiting();
   void deliverReady();
+  //! The pose at `t` for a scan or cloud to forward; none when it must wait for odometry, or
+  //! (`dropped` set, counted) when `t` is older than the buffer and never can be placed.
+  std::optional<msgs::Pose> poseToForward(msgs::Time t, bool& dropped);
   bool forwardScan(const msgs::LaserScan& scan);
   //! False while waiting for a pose at the stamp; true when forwarded or dropped.
   bool forwardLidar3d(const msgs::PointCloud& cloud);
