@@ -22,6 +22,8 @@ msgs::Pose spatial(const msgs::Pose2D& p) {
 RobotFrames::RobotFrames(const sim::LocalisationConfig& config, const sim::Simulator& sim, std::uint64_t seed,
                          double history)
     : sim_(sim), mode_(config.mode), map_to_odom_history_(history, msgs::frames::kMap, msgs::frames::kOdom) {
+  const sim::GroundConfig& g = sim.worldConfig().ground;
+  level_ = g.slope_x == 0.0 && g.slope_y == 0.0 && g.roughness.std == 0.0;
   const msgs::Pose2D truth = sim.robot().pose();
   if (config.mode == sim::LocalisationMode::kPerfect) {
     odom_pose_ = truth;

@@ -1,6 +1,6 @@
 if(OB_BUILD_TESTS)
   ob_add_gtest(runner_test
-    SOURCES scenario_test.cpp run_config_test.cpp sensor_wiring_test.cpp
+    SOURCES scenario_test.cpp run_config_test.cpp sensor_wiring_test.cpp robot_frames_test.cpp
     LIBS ob_runner)
 endif()
 
