@@ -20,6 +20,7 @@
 #include "runner/run_assembly.hpp"
 #include "runner/run_metrics.hpp"
 #include "runner/sim_bridge.hpp"
+#include "sim/polygon.hpp"
 #include "sim/simulator.hpp"
 
 namespace ob::runner {
@@ -63,6 +64,7 @@ class RunLoop {
     footprint_ = sim_.robot().footprint();
     control_steps_ = static_cast<int>(std::lround(rc.limits.control_period / rc.sim.world.robot.step));
     lost_threshold_ = inflationRadius();
+    checkGoalsAreClear();
   }
 
   std::vector<records::GoalRecord> execute() {
@@ -131,6 +133,24 @@ class RunLoop {
     if (layer == nullptr) layer = parts_.global.findLayerOfType<costmap::TraversabilityLayer>();
     if (layer == nullptr) return std::nullopt;
     return records::parseClearingPolicy(costmap::toString(layer->config().clearing_policy));
+  }
+
+  //! A goal whose position lies inside a SOLID object's outline can never be reached (no plan
+  //! ends in a lethal cell): refused before the run, as a start inside one is (the objects of a
+  //! scattered region depend on the seed, so this is checked per run).
+  void checkGoalsAreClear() const {
+    for (std::size_t i = 0; i < rc_.goals.size(); ++i) {
+      const msgs::Pose2D& g = rc_.goals[i];
+      for (const sim::ObjectInfo& o : sim_.groundTruth().objects()) {
+        if (o.group != sim::kGroupSolid || o.footprint.size() < 3 ||
+            !sim::pointInPolygon(o.footprint, {g.x, g.y}))
+          continue;
+        throw UserError(rc_.goals_where + ": goals[" + std::to_string(i) +
+                        "]: expected a goal clear of SOLID objects, got (" + std::to_string(g.x) + ", " +
+                        std::to_string(g.y) + ") inside " + sim::toString(o.kind) + " " +
+                        std::to_string(o.id) + " (seed " + std::to_string(rc_.seed) + ")");
+      }
+    }
   }
 
   //! The global costmap's inflation_radius (else the local one's) [m]: the margin a localisation

@@ -103,6 +103,7 @@ RunConfig buildRunConfig(const Scenario& scenario, std::uint64_t seed, const Var
   }
   if (rc.goals.empty()) root.fail("goals", "at least one goal");
   fillYaws(rc.goals, rc.sim.world);
+  rc.goals_where = root.fileOf("goals") + ":" + std::to_string(root.line("goals"));
   const auto& b = rc.sim.world.ground;
   for (std::size_t i = 0; i < rc.goals.size(); ++i) {
     const auto& g = rc.goals[i];

@@ -46,6 +46,7 @@ struct RunConfig {
   sim::SimScenario sim;             //!< world + sensors
   Nav2Params nav2;                  //!< the Nav2 params document the run uses
   std::vector<msgs::Pose2D> goals;  //!< world frame
+  std::string goals_where;          //!< "FILE:LINE" of `goals:`, for messages about a goal
   Limits limits;
   StaticSettings static_settings;
   KnownMapSettings known_map;

@@ -50,7 +50,7 @@ void addDatasetCommand(CommandRegistry& registry) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML (its world: and sensors: sections)")->required();
   cmd->add_option("--frames", args->options.frames, "Number of images")->required();
   cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
-  cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
+  cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)")->check(unsignedInteger());
   cmd->add_option("--val", args->options.val_fraction, "Share of images in val/ (default 0.2)")
       ->check(finiteNumber());
   cmd->add_option("--test", args->options.test_fraction, "Share of images in test/ (default 0)")

@@ -139,7 +139,8 @@ void addPlanCommand(CommandRegistry& registry) {
   o->max_iterations_flag = sub->add_option("--max-iterations", o->max_iterations,
                                            "iteration budget of this request, >= 1 (default: the planner's)");
   o->seed_flag = sub->add_option("--seed", o->seed,
-                                 "seed of a sampling planner (default: the params file's seed, else 42)");
+                                 "seed of a sampling planner (default: the params file's seed, else 42)")
+                     ->check(unsignedInteger());
   sub->add_option("--out", o->out, "output folder")->required();
 }
 

@@ -143,7 +143,8 @@ void addPlanBenchCommand(CommandRegistry& registry) {
       ->delimiter(',');
   sub->add_option("--pairs", o->pairs, "random start/goal pairs (default 100)");
   sub->add_option("--trials", o->trials, "runs per pair and planner (default 1)");
-  sub->add_option("--seed", o->seed, "seed of the pairs and the sampling planners (default 1)");
+  sub->add_option("--seed", o->seed, "seed of the pairs and the sampling planners (default 1)")
+      ->check(unsignedInteger());
   o->max_iterations_flag =
       sub->add_option("--max-iterations", o->max_iterations,
                       "iteration budget of every request, >= 1 (default: each planner's)");

@@ -99,7 +99,7 @@ void addRenderCommand(CommandRegistry& registry) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML (its world: and sensors: sections)")->required();
   cmd->add_option("--frames", args->frames, "Number of frames, one per camera period")->required();
   cmd->add_option("--out", args->out, "Output folder (new or empty)")->required();
-  cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)");
+  cmd->add_option("--seed", args->seed, "Seed (default: the scenario's seed:)")->check(unsignedInteger());
   cmd->add_option("--speed", args->speed, "Robot forward speed between frames [m/s]")->check(finiteNumber());
   cmd->add_option("--yaw-rate", args->yaw_rate, "Robot yaw rate between frames [rad/s]")
       ->check(finiteNumber());

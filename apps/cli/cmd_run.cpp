@@ -58,7 +58,7 @@ void addRunCommand(CommandRegistry& registry) {
         return res.interrupted ? 130 : (res.failed > 0 ? 1 : 0);
       });
   app->add_option("scenario", o->scenario, "Scenario file (scenarios/*.yaml)")->required();
-  app->add_option("--seed", o->seed, "Seed (default: the scenario's first)");
+  app->add_option("--seed", o->seed, "Seed (default: the scenario's first)")->check(unsignedInteger());
   app->add_option("--variant", o->variant, "One variant: write a single run folder to --out");
   app->add_option("--out", o->out, "Output folder")->required();
   app->add_option("--run-id", o->run_id, "Run id recorded in the results (the suite sets it)");

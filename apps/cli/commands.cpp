@@ -34,4 +34,15 @@ const CLI::Validator& finiteNumber() {
   return validator;
 }
 
+const CLI::Validator& unsignedInteger() {
+  static const CLI::Validator validator(
+      [](std::string& s) -> std::string {
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+          return "expected an unsigned integer (digits only), got " + s;
+        return {};
+      },
+      "UINT");
+  return validator;
+}
+
 }  // namespace ob::cli

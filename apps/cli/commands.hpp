@@ -36,6 +36,9 @@ void addTrainSegmenterCommand(CommandRegistry& registry);
 //! A CLI11 check that a number flag is finite: CLI11 reads "nan" and "inf" as numbers, and
 //! CLI::Range lets NaN through (every comparison with it is false).
 const CLI::Validator& finiteNumber();
+//! A CLI11 check that an unsigned flag (a seed) is written as digits only: CLI11 reads "-1" into
+//! an unsigned integer as 18446744073709551615.
+const CLI::Validator& unsignedInteger();
 
 //! The command line as parsed (subcommand and its options), recorded in result manifests.
 std::string commandLine(const CLI::App& app);

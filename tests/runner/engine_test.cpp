@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.hpp"
 #include "records/results.hpp"
 #include "tests/support/helpers.hpp"
 
@@ -181,6 +182,25 @@ TEST(Engine, TheRobotNavigatesOnItsEstimatedFramesAndTheirErrorIsMeasured) {
   EXPECT_LT(corr.localisation.max_xy, odo.localisation.max_xy);
   EXPECT_EQ(corr.outcome, records::Outcome::kSucceeded) << describe(corr);
   EXPECT_EQ(deterministicPart(corr), deterministicPart(runOne(kDir + "tiny_drift.yaml", "corrected", 1)));
+}
+
+TEST(Engine, AGoalInsideASolidObjectIsRefusedBeforeTheRunAsAStartIs) {
+  // A crate stands on the goal: no plan can end there, so the run would only burn its timeout.
+  const Scenario s = Scenario::load(kDir + "bad/goal_in_solid.yaml");
+  RunRequest req;
+  req.scenario = &s;
+  req.seed = 1;
+  req.variant = &s.variant("layer_on");
+  req.out_dir = freshDir("goal_in_solid").string();
+  try {
+    executeRun(req);
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), kDir +
+                                         "bad/goal_in_solid.yaml:6: goals[0]: expected a goal clear of SOLID "
+                                         "objects, got (13.000000, 4.500000) inside crate 3 (seed 1)");
+  }
+  EXPECT_FALSE(fs::exists(req.out_dir)) << "nothing is written";
 }
 
 TEST(Engine, RunFolderHoldsTheResultContract) {

@@ -94,13 +94,17 @@ elseif(MODE STREQUAL "bad_scenario")
   endif()
 elseif(MODE STREQUAL "bad_flags")
   # Each case: the arguments, then the start of the one error line. Non-finite numbers parse as
-  # doubles, so they need their own check; a folder given as the scenario must not be read as one.
+  # doubles, so they need their own check; a folder given as the scenario must not be read as one;
+  # CLI11 reads "-1" into an unsigned seed as 2^64 - 1, so seeds are digits only.
   set(cases
       "render|${world}|--frames|1|--speed|nan@--speed: expected a finite number, got nan"
       "render|${world}|--frames|1|--yaw-rate|inf@--yaw-rate: expected a finite number, got inf"
       "dataset|${world}|--frames|2|--val|nan@--val: expected a finite number, got nan"
       "dataset|${world}|--frames|2|--test|-inf@--test: expected a finite number, got -inf"
-      "render|scenarios|--frames|1@scenarios: cannot read file (it is a directory)")
+      "render|scenarios|--frames|1@scenarios: cannot read file (it is a directory)"
+      "render|${world}|--frames|1|--seed|-1@--seed: expected an unsigned integer (digits only), got -1"
+      "dataset|${world}|--frames|2|--seed|3.5@--seed: expected an unsigned integer (digits only), got 3.5"
+      "run|scenarios/ci/open_grass.yaml|--seed|-1@--seed: expected an unsigned integer (digits only), got -1")
   foreach(c ${cases})
     string(FIND "${c}" "@" at)
     string(SUBSTRING "${c}" 0 ${at} args)
