@@ -10,19 +10,11 @@
 namespace ob::sim {
 namespace {
 
-//! [m] distance from p to the segment ab.
-double segmentDistance(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 bool withinPolygon(const std::vector<Vec2>& polygon, Vec2 p, double margin) {
   if (pointInPolygon(polygon, p)) return true;
   if (margin <= 0.0) return false;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    if (segmentDistance(p, polygon[i], polygon[(i + 1) % polygon.size()]) <= margin) return true;
+    if (segmentPointDistance(polygon[i], polygon[(i + 1) % polygon.size()], p) <= margin) return true;
   }
   return false;
 }

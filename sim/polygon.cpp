@@ -30,8 +30,6 @@ bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
 }
 
-namespace {
-
 double segmentPointDistance(Vec2 a, Vec2 b, Vec2 p) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
@@ -39,6 +37,8 @@ double segmentPointDistance(Vec2 a, Vec2 b, Vec2 p) {
   t = std::clamp(t, 0.0, 1.0);
   return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
 }
+
+namespace {
 
 //! True when the projections of a and b on the normals of a's edges are disjoint for some edge.
 bool separatedByEdgesOf(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {

@@ -22,6 +22,8 @@ bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 std::vector<Vec2> convexHull(std::vector<Vec2> points);
 //! Separating-axis overlap test of two convex polygons.
 bool convexOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+//! Distance [m] from p to the segment ab.
+double segmentPointDistance(Vec2 a, Vec2 b, Vec2 p);
 //! Distance between two convex polygons, 0 when they overlap.
 double convexDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 //! Whether two simple polygons (convex or not) overlap: one contains a vertex of the other or
