@@ -28,6 +28,17 @@ inline Pose2D inverse(const Pose2D& a) {
   return {-(c * a.x + s * a.y), s * a.x - c * a.y, normalizeAngle(-a.theta)};
 }
 
+//! The planar part of a 3-D pose: x, y and the yaw (tf2::getYaw).
+inline Pose2D toPose2D(const Pose& p) { return {p.position.x, p.position.y, p.orientation.yaw()}; }
+
+//! A planar pose as a 3-D one: z 0, rotation about +z only.
+inline Pose toPose(const Pose2D& p) {
+  Pose out;
+  out.position = {p.x, p.y, 0.0};
+  out.orientation = Quaternion::fromYaw(p.theta);
+  return out;
+}
+
 //! True for the identity transform exactly (a perfect localiser's map → odom).
 inline bool isIdentity(const Pose2D& a) { return a.x == 0.0 && a.y == 0.0 && a.theta == 0.0; }
 

@@ -181,7 +181,7 @@ class RunLoop {
       pipeline_.addPose(now, frames_.withAttitude(after));
     } else {
       for (msgs::Odometry& o : out.odometry) {
-        o.pose = frames_.withAttitude({o.pose.position.x, o.pose.position.y, o.pose.orientation.yaw()});
+        o.pose = frames_.withAttitude(msgs::toPose2D(o.pose));
         pipeline_.addOdometry(o);
       }
     }

@@ -3,21 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "msgs/pose2d.hpp"
 #include "sim/simulator.hpp"
 
 namespace ob::runner {
-namespace {
-
-msgs::Pose2D planar(const msgs::Pose& p) { return {p.position.x, p.position.y, p.orientation.yaw()}; }
-
-msgs::Pose spatial(const msgs::Pose2D& p) {
-  msgs::Pose out;
-  out.position = {p.x, p.y, 0.0};
-  out.orientation = msgs::Quaternion::fromYaw(p.theta);
-  return out;
-}
-
-}  // namespace
 
 RobotFrames::RobotFrames(const sim::LocalisationConfig& config, const sim::Simulator& sim, std::uint64_t seed,
                          double history)
@@ -30,12 +19,12 @@ RobotFrames::RobotFrames(const sim::LocalisationConfig& config, const sim::Simul
     return;
   }
   const msgs::Odometry odom = sim.robot().odometry(sim.now());
-  odom_pose_ = planar(odom.pose);
+  odom_pose_ = msgs::toPose2D(odom.pose);
   velocity_ = odom.twist;
   odom_stamp_ = sim.now();
   localiser_.emplace(config, sim.scene(), seed, truth, odom_pose_);
   map_to_odom_ = localiser_->mapToOdom();
-  map_to_odom_history_.insert(sim.now(), spatial(map_to_odom_));
+  map_to_odom_history_.insert(sim.now(), msgs::toPose(map_to_odom_));
 }
 
 void RobotFrames::step(msgs::Time now, const std::vector<msgs::Odometry>& odometry) {
@@ -48,25 +37,25 @@ void RobotFrames::step(msgs::Time now, const std::vector<msgs::Odometry>& odomet
   }
   for (const msgs::Odometry& o : odometry) {
     if (o.header.stamp < odom_stamp_) continue;  // an older message than one already applied
-    odom_pose_ = planar(o.pose);
+    odom_pose_ = msgs::toPose2D(o.pose);
     velocity_ = o.twist;
     odom_stamp_ = o.header.stamp;
   }
   // The localiser measures at `now` and reads odom → base_link at that instant (TF at its stamp).
   const msgs::Odometry at_now = sim_.robot().odometry(now);
-  localiser_->update(now, sim_.robot().pose(), planar(at_now.pose));
+  localiser_->update(now, sim_.robot().pose(), msgs::toPose2D(at_now.pose));
   map_to_odom_ = localiser_->mapToOdom();
-  map_to_odom_history_.insert(now, spatial(map_to_odom_));
+  map_to_odom_history_.insert(now, msgs::toPose(map_to_odom_));
 }
 
 std::optional<msgs::Pose2D> RobotFrames::mapToOdomAt(msgs::Time stamp) const {
   if (perfect()) return msgs::Pose2D{};
   if (!map_to_odom_history_.canLookup(stamp)) return std::nullopt;
-  return planar(map_to_odom_history_.lookup(stamp));
+  return msgs::toPose2D(map_to_odom_history_.lookup(stamp));
 }
 
 msgs::Pose RobotFrames::withAttitude(const msgs::Pose2D& planar) const {
-  msgs::Pose out = spatial(planar);
+  msgs::Pose out = msgs::toPose(planar);
   if (level_) return out;
   const Eigen::Matrix3d r = sim_.robot().pose3d().linear();  // the body on its wheel contacts
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), roll = std::atan2(r(2, 1), r(2, 2));

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "common/error.hpp"
+#include "msgs/pose2d.hpp"
 #include "sim/transforms.hpp"
 
 namespace ob::sim {
@@ -154,7 +155,7 @@ msgs::PointCloud Simulator::captureCloud(const msgs::Pose2D& robot_pose, msgs::T
 void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Pose2D& o0, msgs::Time t1) {
   const msgs::Pose2D& p1 = robot_->pose();
   const msgs::Odometry odom1 = robot_->odometry(t1);
-  const msgs::Pose2D o1{odom1.pose.position.x, odom1.pose.position.y, odom1.pose.orientation.yaw()};
+  const msgs::Pose2D o1 = msgs::toPose2D(odom1.pose);
   for (std::size_t c = 0; c < clocks_.size(); ++c) {
     SensorClock& clock = clocks_[c];
     while (clock.next().stamp <= t1) {
@@ -202,7 +203,7 @@ SimOutput Simulator::step(msgs::Duration dt) {
     const msgs::Time t0 = now_;
     const msgs::Pose2D p0 = robot_->pose();
     const msgs::Odometry odom0 = robot_->odometry(t0);
-    const msgs::Pose2D o0{odom0.pose.position.x, odom0.pose.position.y, odom0.pose.orientation.yaw()};
+    const msgs::Pose2D o0 = msgs::toPose2D(odom0.pose);
     now_ = now_ + step_;
     robot_->step(now_);
     for (CollisionEvent& e : robot_->takeCollisionEvents()) out.collisions.push_back(e);
