@@ -90,6 +90,7 @@ class RunLoop {
                            std::nullopt,
                            stats,
                            &records};
+    artefacts.dropped_no_map_transform = fan_out_.droppedNoTransform();
     if (const auto* external = dynamic_cast<const perception::ExternalSegmenter*>(&pipeline_.segmenter())) {
       artefacts.external =
           RunArtefacts::ExternalTiming{external->childName(), external->replyForm(), external->childClasses(),

@@ -46,8 +46,6 @@ class RobotFrames {
   std::optional<msgs::Pose2D> mapToOdomAt(msgs::Time stamp) const;
   //! Body twist from the newest odometry (perfect: the simulator's true body twist).
   const msgs::Twist& velocity() const { return velocity_; }
-  //! The stamp of the newest odometry (perfect: the last step).
-  msgs::Time odomStamp() const { return odom_stamp_; }
 
   //! base_link in odom as a 3-D pose for the pipeline's pose buffer: `planar` (x, y, yaw) at z 0,
   //! with roll and pitch as an IMU gives them (robot_localization fusing one, not in two_d_mode)
@@ -63,9 +61,8 @@ class RobotFrames {
   //! implied by the estimate and the truth at this instant. None when perfect (the identity).
   std::optional<msgs::Pose2D> worldFromEstimated(const msgs::Pose2D& truth, bool map_frame) const;
 
-  //! Corrections the localiser applied, and whether it is in an outage now.
+  //! Corrections the localiser applied (0 when perfect).
   std::uint64_t corrections() const { return localiser_ ? localiser_->corrections() : 0; }
-  bool inOutage() const { return localiser_ && localiser_->inOutage(); }
 
  private:
   const sim::Simulator& sim_;

@@ -74,6 +74,7 @@ std::string perceptionJson(const RunArtefacts& a) {
   pj["dropped_no_pose"] = st.dropped_no_pose;
   pj["dropped_transform_queue"] = st.dropped_transform_queue;
   pj["dropped_transform_timeout"] = st.dropped_transform_timeout;
+  pj["dropped_no_map_transform"] = a.dropped_no_map_transform;
   pj["traversable_clouds"] = st.traversable_clouds;
   pj["empty_masks"] = st.empty_masks;
   pj["traversable_points"] = st.traversable_points;

@@ -77,6 +77,8 @@ struct RunArtefacts {
   std::optional<ExternalTiming> external;
   perception::PerceptionStats perception;  //!< the pipeline's counters (sync: the camera feed's)
   const std::vector<records::GoalRecord>* records = nullptr;
+  //! Clouds and scans the map-frame costmap did not get: no map → odom at their stamp.
+  std::uint64_t dropped_no_map_transform = 0;
 };
 void writeRunArtefacts(const std::string& dir, const RunArtefacts& a);
 
