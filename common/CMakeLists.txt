@@ -1,4 +1,7 @@
 ob_add_library(ob_common
-  SOURCES atomic_file.cpp child_process.cpp detection_metrics.cpp sha256.cpp version.cpp yaml_params.cpp
-  PUBLIC_LIBS yaml-cpp)
+  SOURCES atomic_file.cpp child_process.cpp detection_metrics.cpp did_you_mean.cpp nav2_plugins.cpp sha256.cpp
+          version.cpp
+          yaml_params.cpp
+  PUBLIC_LIBS yaml-cpp
+  PRIVATE_LIBS spdlog::spdlog)
 add_dependencies(ob_common ob_version_info)

@@ -1,10 +1,16 @@
 #include "common/yaml_params.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <type_traits>
+
+#include "common/did_you_mean.hpp"
 
 namespace ob {
 namespace {
@@ -368,14 +374,68 @@ std::vector<std::string> YamlParams::unusedKeys() const {
   return out;
 }
 
+namespace {
+
+//! "unknown key, did you mean `x`? (expected one of: a, b)" without the hint when none is close.
+std::string unknownKeyMessage(const std::string& key, const std::set<std::string>& known) {
+  const std::vector<std::string> candidates(known.begin(), known.end());
+  const std::string hint = didYouMean(key, candidates);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return "unknown key" + (hint.empty() ? std::string() : ", " + hint) +
+         (list.empty() ? std::string() : " (expected one of: " + list + ")");
+}
+
+//! Warnings already logged, "FILE:KEY", so a key repeated by every run of a suite warns once.
+bool firstWarning(const std::string& id) {
+  static std::mutex mutex;
+  static std::set<std::string> seen;
+  const std::lock_guard<std::mutex> lock(mutex);
+  return seen.insert(id).second;
+}
+
+}  // namespace
+
 void YamlParams::rejectUnknownKeys() const {
   const auto unused = unusedKeys();
   if (unused.empty()) return;
-  std::string known;
-  for (const auto& k : *used_) known += (known.empty() ? "" : ", ") + k;
-  throw UserError(fileOf(keyPath(unused.front())) + ":" + std::to_string(line(unused.front())) + ": " +
-                  keyPath(unused.front()) + ": unknown key" +
-                  (known.empty() ? std::string() : " (expected one of: " + known + ")"));
+  const std::string& key = unused.front();
+  throw UserError(fileOf(keyPath(key)) + ":" + std::to_string(line(key)) + ": " + keyPath(key) + ": " +
+                  unknownKeyMessage(key, *used_));
+}
+
+void YamlParams::checkNav2Keys(const std::vector<std::string>& nav2_unmodelled,
+                               const std::vector<std::string>& no_effect) const {
+  auto listed = [](const std::vector<std::string>& list, const std::string& key) {
+    return std::find(list.begin(), list.end(), key) != list.end();
+  };
+  for (const auto& key : unusedKeys()) {
+    if (listed(no_effect, key)) {
+      markUsed(key);
+      continue;
+    }
+    const bool nav2_key = listed(nav2_unmodelled, key);
+    if (!nav2_key && closestMatch(key, std::vector<std::string>(used_->begin(), used_->end()))) {
+      throw UserError(fileOf(keyPath(key)) + ":" + std::to_string(line(key)) + ": " + keyPath(key) + ": " +
+                      unknownKeyMessage(key, *used_));
+    }
+    const std::string file = fileOf(keyPath(key));
+    if (!firstWarning(file + ":" + keyPath(key))) continue;
+    const YAML::Node value = static_cast<const YAML::Node&>(node_)[key];
+    if (nav2_key) {
+      spdlog::warn("{}:{}: {}: a Nav2 parameter this project does not model, ignored", file, line(key),
+                   keyPath(key));
+    } else if (value.IsMap() && value["plugin"]) {
+      // e.g. a goal checker's section while goal_checker_plugins names another id: Nav2 does not
+      // load it, so its values do nothing.
+      spdlog::warn("{}:{}: {}: a plugin section that no plugin list names, not loaded (as by Nav2), ignored",
+                   file, line(key), keyPath(key));
+    } else {
+      const std::string hint = didYouMean(key, nav2_unmodelled);
+      spdlog::warn("{}:{}: {}: unknown parameter, ignored (Nav2 ignores parameters nobody declares){}", file,
+                   line(key), keyPath(key), hint.empty() ? "" : "; " + hint);
+    }
+  }
 }
 
 void YamlParams::markUsed(const std::string& key) const { used_->insert(key); }

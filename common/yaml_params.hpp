@@ -91,8 +91,19 @@ class YamlParams {
 
   //! Keys of this mapping that no get/require/child call has read (not recursive).
   std::vector<std::string> unusedKeys() const;
-  //! Throws on the first unread key: `FILE:LINE: KEY: unknown key (expected one of: a, b, ...)`.
+  //! The project's rule for its own sections: throws on the first unread key,
+  //! `FILE:LINE: KEY: unknown key, did you mean `b`? (expected one of: a, b, ...)` (the hint only
+  //! when a read key is close, see closestMatch in common/did_you_mean.hpp).
   void rejectUnknownKeys() const;
+  //! Nav2's rule for the mapping of a Nav2 node or plugin (Nav2 ignores parameters nobody
+  //! declared). For each unread key: a misspelling of a key that was read is an error,
+  //! `FILE:LINE: KEY: unknown key, did you mean `X`? (...)`; a key in `no_effect` (a Nav2
+  //! parameter that means nothing without ROS: topics, QoS, use_sim_time) is accepted silently;
+  //! any other key (one of `nav2_unmodelled`, Nav2's parameters of this node that this project
+  //! does not model, which are never taken for misspellings, or a key Nav2 does not know either)
+  //! is a warning, logged once per file and key. Call it after every read, as rejectUnknownKeys().
+  void checkNav2Keys(const std::vector<std::string>& nav2_unmodelled = {},
+                     const std::vector<std::string>& no_effect = {}) const;
   //! Marks keys as read without reading them (e.g. keys handled by another component).
   void markUsed(const std::string& key) const;
 
