@@ -1,7 +1,10 @@
 #include "planner/grid_planners.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "common/error.hpp"
 
@@ -9,6 +12,8 @@ namespace ob::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+constexpr long kNavfnTimingInterval = 1024;  // [expansions] this NavFn's own time check
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -127,7 +132,17 @@ SmacPlanner2DConfig SmacPlanner2DConfig::fromParams(const YamlParams& p) {
   c.allow_unknown = p.get("allow_unknown", c.allow_unknown);
   c.max_iterations = p.get("max_iterations", c.max_iterations);
   c.max_on_approach_iterations = p.get("max_on_approach_iterations", c.max_on_approach_iterations);
+  c.terminal_checking_interval =
+      p.getInRange("terminal_checking_interval", c.terminal_checking_interval, 1L, 1000000000L);
   c.max_planning_time = p.get("max_planning_time", c.max_planning_time);
+  if (c.max_planning_time <= 0.0) {
+    // Smac accepts it too, and then fails every plan before its first expansion.
+    spdlog::warn(
+        "{}:{}: {}: {} <= 0 s: Smac ends every search before its first expansion, so every plan "
+        "fails (Smac's default is 2.0)",
+        p.fileOf(p.keyPath("max_planning_time")), p.line("max_planning_time"), p.keyPath("max_planning_time"),
+        c.max_planning_time);
+  }
   c.use_final_approach_orientation =
       p.get("use_final_approach_orientation", c.use_final_approach_orientation);
   if (p.get("downsample_costmap", false))
@@ -140,8 +155,9 @@ SmacPlanner2DConfig SmacPlanner2DConfig::fromParams(const YamlParams& p) {
   c.smoother.w_data = s.getInRange("w_data", c.smoother.w_data, 0.0, 1.0);
   c.smoother.w_smooth = s.getInRange("w_smooth", c.smoother.w_smooth, 0.0, 1.0);
   c.smoother.do_refinement = s.get("do_refinement", c.smoother.do_refinement);
-  s.rejectUnknownKeys();
-  p.rejectUnknownKeys();
+  // Nav2's rule: misspellings of these keys are errors, Nav2's other keys warnings.
+  s.checkNav2Keys({"refinement_num"});
+  p.checkNav2Keys();
   return c;
 }
 
@@ -168,7 +184,9 @@ PlanResult SmacPlanner2D::plan(const costmap::Costmap2D& costmap, const msgs::Po
   params.use_heuristic = true;
   params.cost_travel_multiplier = config_.cost_travel_multiplier;
   params.max_iterations = budget.max_iterations.value_or(config_.max_iterations);
+  // Smac's semantics: the clock is read before the first expansion, so a limit <= 0 fails the plan.
   params.max_planning_time = budget.max_planning_time.value_or(config_.max_planning_time);
+  params.timing_interval = config_.terminal_checking_interval;
   params.tolerance = config_.tolerance / costmap.getResolution();
   params.tolerance_mode = ToleranceMode::kBestHeuristic;
   params.max_on_approach_iterations = config_.max_on_approach_iterations;
@@ -194,7 +212,7 @@ NavfnPlannerConfig NavfnPlannerConfig::fromParams(const YamlParams& p) {
       p.get("use_final_approach_orientation", c.use_final_approach_orientation);
   c.max_iterations = p.get("max_iterations", c.max_iterations);
   c.max_planning_time = p.get("max_planning_time", c.max_planning_time);
-  p.rejectUnknownKeys();
+  p.checkNav2Keys({"max_cycles_factor"});  // NavFn's path extraction cycles: no gradient descent here
   return c;
 }
 
@@ -215,7 +233,10 @@ PlanResult NavfnPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pos
   params.cost_model = TravelCostModel::kNavFn;
   params.use_heuristic = config_.use_astar;
   params.max_iterations = budget.max_iterations.value_or(config_.max_iterations);
-  params.max_planning_time = budget.max_planning_time.value_or(config_.max_planning_time);
+  // NavFn has no time limit in Nav2; this one's (an addition) means no limit when <= 0.
+  const double limit = budget.max_planning_time.value_or(config_.max_planning_time);
+  params.max_planning_time = limit > 0.0 ? limit : std::numeric_limits<double>::infinity();
+  params.timing_interval = kNavfnTimingInterval;
   params.tolerance = config_.tolerance / costmap.getResolution();
   params.tolerance_mode = ToleranceMode::kNearestReached;
   params.treat_start_as_free = true;  // navfn_planner.cpp clearRobotCell()

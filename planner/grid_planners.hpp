@@ -16,7 +16,12 @@ struct SmacPlanner2DConfig {
   bool allow_unknown = true;               // NO_INFORMATION cells are traversable
   long max_iterations = 1000000;           // expansions; <= 0: no limit
   long max_on_approach_iterations = 1000;  // expansions after getting within tolerance; <= 0: no limit
-  double max_planning_time = 2.0;  // [s] wall clock; <= 0: no limit (not reproducible: prefer iterations)
+  //! [s] wall clock for the search, read as Smac reads it: before the first expansion and every
+  //! terminal_checking_interval after, so <= 0 fails every plan (as on a robot). Not reproducible under load:
+  //! the shipped params keep it far above a plan's time and budget with max_iterations.
+  double max_planning_time = 2.0;
+  //! [expansions] between two reads of the clock; Jazzy's parameter, Humble's fixed value, >= 1.
+  long terminal_checking_interval = 5000;
   bool use_final_approach_orientation = false;  // last pose faces along the approach, not the goal heading
   SmootherParams smoother;                      // `smoother:` sub-mapping
 

@@ -10,8 +10,6 @@ namespace ob::planner {
 namespace {
 
 constexpr double kSqrt2 = 1.4142135623730951;
-// The wall clock is read every this many expansions (Smac reads it every 5000).
-constexpr long kTimingInterval = 1024;
 
 std::uint32_t floatBits(float v) {
   std::uint32_t bits = 0;
@@ -215,6 +213,7 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
                                                                   : std::numeric_limits<long>::max();
   const bool smac_tolerance =
       params.tolerance_mode == ToleranceMode::kBestHeuristic && params.tolerance > 0.0;
+  const long timing_interval = std::max(1L, params.timing_interval);
   long approach_iterations = 0;
   int end_index = -1;
   GridSearchStatus end_status = GridSearchStatus::kExhausted;
@@ -224,7 +223,8 @@ GridSearchResult GridSearch::search(const GridCollisionChecker& checker, costmap
       end_status = GridSearchStatus::kIterationLimit;
       break;
     }
-    if (params.max_planning_time > 0.0 && result.expansions % kTimingInterval == 0 &&
+    if (params.max_planning_time < std::numeric_limits<double>::infinity() &&
+        result.expansions % timing_interval == 0 &&
         std::chrono::duration<double>(Clock::now() - t0).count() >= params.max_planning_time) {
       end_status = GridSearchStatus::kTimeLimit;
       break;

@@ -53,8 +53,12 @@ struct GridSearchParams {
   bool use_heuristic = true;            // A* with the octile heuristic; false: Dijkstra
   double cost_travel_multiplier = 1.0;  // Smac's cost penalty, >= 0
   long max_iterations = 1000000;        // expansions; <= 0: no limit
-  double max_planning_time = 2.0;       // [s] wall clock; <= 0: no limit
-  double tolerance = 0.0;               // [cells]
+  //! [s] wall clock, checked as Smac's AStarAlgorithm::createPath checks it: before the first
+  //! expansion and then every `timing_interval` expansions, the search ends once the time spent is
+  //! >= this, so a value <= 0 ends every search before its first expansion. Infinity: no limit.
+  double max_planning_time = 2.0;
+  long timing_interval = 5000;  // expansions between clock reads (Smac's _timing_interval), >= 1
+  double tolerance = 0.0;       // [cells]
   ToleranceMode tolerance_mode = ToleranceMode::kBestHeuristic;
   long max_on_approach_iterations = 1000;  // kBestHeuristic only; <= 0: no limit
   bool treat_start_as_free = false;        // NavFn clears the robot's cell before planning

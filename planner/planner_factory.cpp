@@ -38,8 +38,8 @@ std::unique_ptr<GlobalPlanner> createPlanner(const std::string& name) {
   return createPlanner(name, YamlParams(YAML::Node(), "<defaults>", ""));
 }
 
-std::unique_ptr<GlobalPlanner> createPlannerFromPlugin(const YamlParams& p) {
-  std::string plugin = p.require<std::string>("plugin");
+std::unique_ptr<GlobalPlanner> createPlannerFromPlugin(const YamlParams& p, const std::string& type) {
+  std::string plugin = type.empty() || p.has("plugin") ? p.require<std::string>("plugin") : type;
   for (auto pos = plugin.find("::"); pos != std::string::npos; pos = plugin.find("::"))
     plugin.replace(pos, 2, "/");
   if (plugin == "nav2_smac_planner/SmacPlanner2D") return createPlanner("smac_2d", p);

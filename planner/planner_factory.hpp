@@ -23,6 +23,8 @@ std::unique_ptr<GlobalPlanner> createPlanner(const std::string& name);
 //! The planner a Nav2 planner_server plugin mapping describes, e.g. the `GridBased:` mapping with
 //! `plugin: "nav2_smac_planner/SmacPlanner2D"` or `"nav2_navfn_planner/NavfnPlanner"` (`::` also
 //! accepted); `plugin: "ompl/<name>"` selects an OMPL planner. Throws UserError otherwise.
-std::unique_ptr<GlobalPlanner> createPlannerFromPlugin(const YamlParams& plugin_params);
+//! `type`, when given, stands for an absent `plugin:` (Nav2's default type of a default id).
+std::unique_ptr<GlobalPlanner> createPlannerFromPlugin(const YamlParams& plugin_params,
+                                                       const std::string& type = "");
 
 }  // namespace ob::planner

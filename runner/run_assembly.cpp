@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/nav2_plugins.hpp"
 #include "common/random.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/static_layer.hpp"
@@ -17,14 +18,45 @@ namespace ob::runner {
 
 namespace {
 
-//! The global planner the params name (planner_server's first plugin), smac_2d by default.
+//! The global planner of the params: planner_server's first plugin, read as Nav2 Humble's
+//! planner_server reads its list (default ["GridBased"], whose type defaults to NavFn). Every
+//! listed planner is built, as Nav2 configures them all, so a bad block fails before the run.
 std::unique_ptr<planner::GlobalPlanner> makePlanner(const YamlParams& params) {
   const YamlParams server = params.child("planner_server").child("ros__parameters");
-  if (!server.has("planner_plugins") && !server.has("GridBased")) return planner::createPlanner("smac_2d");
-  const auto ids = server.getList<std::string>("planner_plugins", {"GridBased"});
-  if (ids.empty()) server.fail("planner_plugins", "at least one planner id");
-  return planner::createPlannerFromPlugin(server.requireChild(ids.front()));
+  const auto plugins =
+      readNav2Plugins(server, "planner_plugins", {"GridBased"}, "nav2_navfn_planner/NavfnPlanner");
+  std::unique_ptr<planner::GlobalPlanner> first;
+  for (const auto& p : plugins) {
+    auto made = planner::createPlannerFromPlugin(p.params, p.type);
+    if (!first) first = std::move(made);
+  }
+  server.checkNav2Keys({"allow_partial_planning", "costmap_update_timeout"},
+                       {"use_sim_time", "expected_planner_frequency", "introspection_mode"});
+  return first;
 }
+
+// Nav2 nodes that this project does not run: their sections are ignored with a warning.
+const std::vector<std::string> kNav2NodesNotRun = {"amcl",
+                                                   "bt_navigator",
+                                                   "bt_navigator_navigate_through_poses_rclcpp_node",
+                                                   "bt_navigator_navigate_to_pose_rclcpp_node",
+                                                   "map_server",
+                                                   "map_saver",
+                                                   "smoother_server",
+                                                   "waypoint_follower",
+                                                   "velocity_smoother",
+                                                   "collision_monitor",
+                                                   "docking_server",
+                                                   "route_server",
+                                                   "robot_state_publisher",
+                                                   "loopback_simulator",
+                                                   "keepout_filter_mask_server",
+                                                   "keepout_costmap_filter_info_server",
+                                                   "speed_filter_mask_server",
+                                                   "speed_costmap_filter_info_server",
+                                                   "lifecycle_manager",
+                                                   "opennav_docking",
+                                                   "graceful_controller"};
 
 }  // namespace
 
@@ -53,6 +85,7 @@ RunParts assembleRun(const RunConfig& rc) {
   parts.planner->setSeed(deriveSeed(rc.seed, "planner"));
   parts.navigator = navigation::NavigatorConfig::fromNav2Params(params);
   parts.navigator.max_navigation_time = rc.limits.goal_timeout;
+  params.checkNav2Keys(kNav2NodesNotRun);
   return parts;
 }
 

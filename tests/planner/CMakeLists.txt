@@ -24,6 +24,16 @@ if(TARGET orchard-bench)
   ob_add_cli_test(cli.plan.unknown_planner RC 2 ABSENT ${_bad}
     REGEX "error: --planner: expected a planner_server plugin id .* got \"astar\""
     COMMAND ${_ob} plan ${_plan_args} --start 1,0.75 --goal 9,5.25 --planner astar --out ${_bad})
+  # Nav2's own bringup params (Humble, and the main branch's Jazzy-and-later keys), as a robot has
+  # them: `plan` reads them; what is not modelled (max_cycles_factor, amcl, filters, ...) warns.
+  ob_add_cli_test(cli.plan.nav2_humble_bringup_params RC 0
+    REGEX "navfn: Success, [0-9.]+ m.*wrote"
+    COMMAND ${_ob} plan --map assets/maps/planner/two_rows.yaml --params tests/fixtures/nav2/humble_nav2_params.yaml
+            --start 1,0.75 --goal 9,5.25 --planner GridBased --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_humble)
+  ob_add_cli_test(cli.plan.nav2_main_bringup_params RC 0
+    REGEX "GridBased.max_cycles_factor: a Nav2 parameter this project does not model, ignored.*navfn: Success"
+    COMMAND ${_ob} plan --map assets/maps/planner/two_rows.yaml --params tests/fixtures/nav2/main_nav2_params.yaml
+            --start 1,0.75 --goal 9,5.25 --planner GridBased --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_main)
   ob_add_cli_test(cli.plan.bad_pose RC 2 ABSENT ${_bad}
     REGEX "error: --start: expected X,Y or X,Y,YAW"
     COMMAND ${_ob} plan ${_plan_args} --start 1,a --goal 9,5.25 --out ${_bad})

@@ -4,6 +4,7 @@
 // Figures go to results/BENCHMARKS.md; nothing here asserts on time.
 #include <benchmark/benchmark.h>
 
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -54,7 +55,7 @@ void timePlans(benchmark::State& state, ob::planner::GlobalPlanner& planner) {
 //! SmacPlanner2D::plan: search + smoothing + conversion, as the navigator calls it.
 void BM_SmacPlanner2D(benchmark::State& state) {
   ob::planner::SmacPlanner2DConfig c;
-  c.max_planning_time = -1.0;  // iteration-limited only
+  c.max_planning_time = std::numeric_limits<double>::infinity();  // iteration-limited only
   ob::planner::SmacPlanner2D planner(c);
   timePlans(state, planner);
 }
@@ -64,7 +65,7 @@ BENCHMARK(BM_SmacPlanner2D)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 //! is the cost penalty, which the octile heuristic does not see.
 void BM_SmacPlanner2DNoCostPenalty(benchmark::State& state) {
   ob::planner::SmacPlanner2DConfig c;
-  c.max_planning_time = -1.0;
+  c.max_planning_time = std::numeric_limits<double>::infinity();
   c.cost_travel_multiplier = 0.0;
   ob::planner::SmacPlanner2D planner(c);
   timePlans(state, planner);
@@ -76,7 +77,7 @@ void BM_GridSearchAStar(benchmark::State& state) {
   const Costmap2D& map = orchard(static_cast<int>(state.range(0)));
   ob::planner::GridSearch search;
   ob::planner::GridSearchParams p;
-  p.max_planning_time = -1.0;
+  p.max_planning_time = std::numeric_limits<double>::infinity();
   ob::costmap::MapLocation s, g;
   map.worldToMap(startOf(map).x, startOf(map).y, s.x, s.y);
   map.worldToMap(goalOf(map).x, goalOf(map).y, g.x, g.y);

@@ -138,8 +138,11 @@ TEST(SmacPlanner2DConfig, BadValuesAreOneLineErrorsNamingFileLineAndKey) {
       {"      smoother:\n        do_refinement: often\n",
        "p.yaml:6: " + key + "smoother.do_refinement: expected"},
       {"      smoother: 3\n", "p.yaml:5: " + key + "smoother: expected"},
-      {"      smoother:\n        w_smoth: 0.3\n", "p.yaml:6: " + key + "smoother.w_smoth: unknown key"},
-      {"      use_astar: true\n", "p.yaml:5: " + key + "use_astar: unknown key"},  // a NavFn key
+      {"      smoother:\n        w_smoth: 0.3\n",
+       "p.yaml:6: " + key + "smoother.w_smoth: unknown key, did you mean `w_smooth`?"},
+      {"      max_planing_time: 1.0\n",
+       "p.yaml:5: " + key + "max_planing_time: unknown key, did you mean `max_planning_time`?"},
+      {"      terminal_checking_interval: 0\n", "p.yaml:5: " + key + "terminal_checking_interval: expected"},
   };
   for (const BadParam& c : cases) {
     const std::string e = errorOf([&] { SmacPlanner2DConfig::fromParams(gridBased(c.block, "p.yaml")); });
@@ -183,8 +186,8 @@ TEST(NavfnPlannerConfig, BadValuesAreOneLineErrorsNamingFileLineAndKey) {
       {"      use_astar: 2\n", "p.yaml:5: " + key + "use_astar: expected"},
       {"      allow_unknown: perhaps\n", "p.yaml:5: " + key + "allow_unknown: expected"},
       {"      max_iterations: lots\n", "p.yaml:5: " + key + "max_iterations: expected"},
-      {"      plugin: x\n      cost_travel_multiplier: 2.0\n",
-       "p.yaml:6: " + key + "cost_travel_multiplier: unknown key"},
+      {"      plugin: x\n      use_astr: true\n",
+       "p.yaml:6: " + key + "use_astr: unknown key, did you mean `use_astar`?"},
   };
   for (const BadParam& c : cases) {
     const std::string e = errorOf([&] { NavfnPlannerConfig::fromParams(gridBased(c.block, "p.yaml")); });
@@ -193,6 +196,29 @@ TEST(NavfnPlannerConfig, BadValuesAreOneLineErrorsNamingFileLineAndKey) {
         << c.block << "error:    " << e << "\nexpected: " << c.expected << "...";
     EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
   }
+}
+
+//! Nav2 ignores parameters a plugin does not declare: another plugin's keys, Nav2's keys of later
+//! distributions (NavFn's max_cycles_factor, as in the main-branch nav2_bringup file) and unknown
+//! ones load, with a warning; only misspellings of keys the planner reads are errors.
+TEST(GridPlannerConfigs, Nav2KeysThatAreNotModelledAreAccepted) {
+  EXPECT_EQ(errorOf([] { NavfnPlannerConfig::fromParams(gridBased("      max_cycles_factor: 4\n")); }),
+            test::kNoError);
+  EXPECT_EQ(errorOf([] { NavfnPlannerConfig::fromParams(gridBased("      cost_travel_multiplier: 2.0\n")); }),
+            test::kNoError);
+  EXPECT_EQ(errorOf([] { SmacPlanner2DConfig::fromParams(gridBased("      use_astar: true\n")); }),
+            test::kNoError);
+  EXPECT_EQ(errorOf([] {
+              SmacPlanner2DConfig::fromParams(gridBased("      smoother:\n        refinement_num: 2\n"));
+            }),
+            test::kNoError);
+}
+
+TEST(SmacPlanner2DConfig, ReadsJazzysTerminalCheckingInterval) {
+  EXPECT_EQ(SmacPlanner2DConfig{}.terminal_checking_interval, 5000) << "Humble's fixed _timing_interval";
+  EXPECT_EQ(SmacPlanner2DConfig::fromParams(gridBased("      terminal_checking_interval: 100\n"))
+                .terminal_checking_interval,
+            100);
 }
 
 //! Configs built in code go through validate() in the constructor: the first bad field is named.
@@ -382,6 +408,30 @@ TEST_F(Yard, IterationCapFromTheParamsIsATimeoutAndTheRequestBudgetOverridesIt) 
   tight.max_iterations = 2;
   EXPECT_EQ(NavfnPlanner().plan(map, start, goal, tight).iterations, 2)
       << "a request budget caps an uncapped planner";
+}
+
+//! Smac reads the clock before its first expansion (a_star.cpp, humble): a max_planning_time
+//! <= 0 fails every plan (a robot's file with 0.0 plans nothing), except the one-cell corner
+//! case, which Smac answers before searching. NavFn's limit is ours: <= 0 means none.
+TEST_F(Yard, SmacMaxPlanningTimeOfZeroOrLessFailsEveryPlanAsOnARobot) {
+  for (const double t : {0.0, -1.0}) {
+    SmacPlanner2DConfig c;
+    c.max_planning_time = t;
+    SmacPlanner2D smac(c);
+    const PlanResult r = smac.plan(map, start, goal);
+    EXPECT_EQ(r.status, PlanStatus::kTimeout) << "max_planning_time " << t << "\n" << show(map, r);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_TRUE(r.path.empty());
+    EXPECT_EQ(smac.plan(map, start, start).status, PlanStatus::kSuccess) << "start == goal: no search";
+    PlanBudget budget;
+    budget.max_planning_time = 10.0;
+    EXPECT_EQ(smac.plan(map, start, goal, budget).status, PlanStatus::kSuccess) << "a request's limit wins";
+    NavfnPlannerConfig n;
+    n.max_planning_time = t;
+    EXPECT_EQ(NavfnPlanner(n).plan(map, start, goal).status, PlanStatus::kSuccess);
+  }
+  SmacPlanner2DConfig c;  // Smac's default 2 s is far above a plan of this yard
+  EXPECT_EQ(SmacPlanner2D(c).plan(map, start, goal).status, PlanStatus::kSuccess);
 }
 
 TEST_F(Yard, AStarAndDijkstraNavfnAgreeOnTheCost) {

@@ -294,7 +294,7 @@ TEST(GridSearch, ExpandsInTheOrderOfAPlainOrderedSetOpenList) {
     map.setCost(s.x, s.y, 0);
     map.setCost(g.x, g.y, 0);
     GridSearchParams p;
-    p.max_planning_time = -1.0;
+    p.max_planning_time = std::numeric_limits<double>::infinity();
     p.cost_model = trial % 2 ? TravelCostModel::kNavFn : TravelCostModel::kSmac;
     p.use_heuristic = trial % 3 != 0;
     p.cost_travel_multiplier = (trial % 5) * 0.7;
@@ -310,7 +310,7 @@ TEST(GridSearch, ExpandsInTheOrderOfAPlainOrderedSetOpenList) {
   const MapLocation s{20, 15}, g{380, 385};  // the benchmark's corner-to-corner request
   for (const double multiplier : {1.0, 2.0}) {
     GridSearchParams p;
-    p.max_planning_time = -1.0;
+    p.max_planning_time = std::numeric_limits<double>::infinity();
     p.cost_travel_multiplier = multiplier;
     compare(orchard, s, g, p, true, "orchard 400, multiplier " + std::to_string(multiplier));
   }
