@@ -1,6 +1,7 @@
 #include "navigation/navigator.hpp"
 
 #include "common/error.hpp"
+#include "common/nav2_plugins.hpp"
 #include "msgs/pose2d.hpp"
 
 namespace ob::navigation {
@@ -26,33 +27,107 @@ const char* navStateName(NavState state) {
   return "unknown";
 }
 
+namespace {
+
+// Nav2 Humble's controller_server defaults (controller_server.cpp): ids, and the type of each
+// default id when its `plugin:` is not set.
+const std::vector<std::string> kDefaultControllerIds = {"FollowPath"};
+constexpr const char* kDefaultControllerType = "dwb_core::DWBLocalPlanner";
+const std::vector<std::string> kDefaultGoalCheckerIds = {"goal_checker"};
+const std::vector<std::string> kDefaultProgressCheckerIds = {"progress_checker"};
+constexpr const char* kRppType = "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController";
+constexpr const char* kSimpleGoalCheckerType = "nav2_controller::SimpleGoalChecker";
+constexpr const char* kSimpleProgressCheckerType = "nav2_controller::SimpleProgressChecker";
+
+// Keys of controller_server that mean nothing without ROS (topics, QoS, scheduling).
+const std::vector<std::string> kControllerNoEffect = {"use_sim_time", "speed_limit_topic", "odom_topic",
+                                                      "use_realtime_priority", "introspection_mode"};
+// controller_server keys of Humble and later that this project does not model.
+const std::vector<std::string> kControllerUnmodelled = {"min_x_velocity_threshold",
+                                                        "min_y_velocity_threshold",
+                                                        "min_theta_velocity_threshold",
+                                                        "failure_tolerance",
+                                                        "publish_zero_velocity",
+                                                        "costmap_update_timeout",
+                                                        "odom_duration",
+                                                        "path_handler_plugins",
+                                                        "search_window",
+                                                        "enable_stamped_cmd_vel",
+                                                        "PathHandler"};
+const std::vector<std::string> kBehaviorNoEffect = {
+    "use_sim_time",         "costmap_topic",         "footprint_topic",        "local_costmap_topic",
+    "global_costmap_topic", "local_footprint_topic", "global_footprint_topic", "global_frame",
+    "local_frame",          "robot_base_frame",      "transform_tolerance"};
+const std::vector<std::string> kBehaviorUnmodelled = {"behavior_plugins",
+                                                      "simulate_ahead_time",
+                                                      "max_rotational_vel",
+                                                      "min_rotational_vel",
+                                                      "rotational_acc_lim",
+                                                      "enable_stamped_cmd_vel",
+                                                      "spin",
+                                                      "backup",
+                                                      "drive_on_heading",
+                                                      "wait",
+                                                      "assisted_teleop"};
+
+}  // namespace
+
 NavigatorConfig NavigatorConfig::fromNav2Params(const YamlParams& root) {
   NavigatorConfig c;
   const YamlParams controller = root.child("controller_server").child("ros__parameters");
   c.controller_frequency = controller.getInRange("controller_frequency", c.controller_frequency, 1.0, 1000.0);
-  const YamlParams progress = controller.child("progress_checker");
+
+  // Humble's progress_checker_plugin (one id); Jazzy's progress_checker_plugins (a list).
+  if (controller.has("progress_checker_plugin") && controller.has("progress_checker_plugins")) {
+    controller.fail("progress_checker_plugins",
+                    "either progress_checker_plugin (Humble) or progress_checker_plugins (Jazzy), not both");
+  }
+  const std::string progress_key =
+      controller.has("progress_checker_plugins") ? "progress_checker_plugins" : "progress_checker_plugin";
+  controller.markUsed("progress_checker_plugin");
+  controller.markUsed("progress_checker_plugins");
+  const auto progress_checkers =
+      readNav2Plugins(controller, progress_key, kDefaultProgressCheckerIds, kSimpleProgressCheckerType);
+  const Nav2Plugin& progress_plugin = theOnlyPlugin(
+      controller, progress_key, progress_checkers,
+      "the navigator's FollowPath requests name no progress checker, so Nav2 needs exactly one");
+  requirePluginType(progress_plugin, {kSimpleProgressCheckerType});
+  const YamlParams& progress = progress_plugin.params;
+  progress.markUsed("plugin");
   c.progress_checker.required_movement_radius = progress.getInRange(
       "required_movement_radius", c.progress_checker.required_movement_radius, 0.0, 100.0);
   c.progress_checker.movement_time_allowance =
       progress.getInRange("movement_time_allowance", c.progress_checker.movement_time_allowance, 0.0, 1e6);
-  const YamlParams goal = controller.child("general_goal_checker");
+  progress.checkNav2Keys();
+
+  const auto goal_checkers =
+      readNav2Plugins(controller, "goal_checker_plugins", kDefaultGoalCheckerIds, kSimpleGoalCheckerType);
+  const Nav2Plugin& goal_plugin =
+      theOnlyPlugin(controller, "goal_checker_plugins", goal_checkers,
+                    "the navigator's FollowPath requests name no goal checker, so Nav2 needs exactly one");
+  requirePluginType(goal_plugin, {kSimpleGoalCheckerType});
+  const YamlParams& goal = goal_plugin.params;
+  goal.markUsed("plugin");
   c.goal_checker.xy_goal_tolerance =
       goal.getInRange("xy_goal_tolerance", c.goal_checker.xy_goal_tolerance, 0.0, 100.0);
   c.goal_checker.yaw_goal_tolerance =
       goal.getInRange("yaw_goal_tolerance", c.goal_checker.yaw_goal_tolerance, 0.0, 7.0);
   c.goal_checker.stateful = goal.get("stateful", c.goal_checker.stateful);
-  if (controller.has("FollowPath")) {
-    const YamlParams follow = controller.child("FollowPath");
-    const std::string plugin = follow.get<std::string>(
-        "plugin", "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController");
-    if (plugin.find("RegulatedPurePursuit") == std::string::npos) {
-      follow.fail("plugin", "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController");
-    }
-    c.controller = RegulatedPurePursuitConfig::fromParams(follow);
-  }
+  goal.checkNav2Keys({"symmetric_yaw_tolerance", "path_length_tolerance", "xy_goal_tolerance_buffer"});
+
+  const auto controllers =
+      readNav2Plugins(controller, "controller_plugins", kDefaultControllerIds, kDefaultControllerType);
+  const Nav2Plugin& follow =
+      theOnlyPlugin(controller, "controller_plugins", controllers,
+                    "the navigator's FollowPath requests name no controller, so Nav2 needs exactly one");
+  requirePluginType(follow, {kRppType});
+  c.controller = RegulatedPurePursuitConfig::fromParams(follow.params);
+  controller.checkNav2Keys(kControllerUnmodelled, kControllerNoEffect);
+
   const YamlParams behavior = root.child("behavior_server").child("ros__parameters");
   c.behavior_cycle_frequency =
       behavior.getInRange("cycle_frequency", c.behavior_cycle_frequency, 1.0, 1000.0);
+  behavior.checkNav2Keys(kBehaviorUnmodelled, kBehaviorNoEffect);
   c.validate();
   return c;
 }

@@ -137,8 +137,13 @@ RegulatedPurePursuitConfig RegulatedPurePursuitConfig::fromParams(const YamlPara
   c.max_robot_pose_search_dist = p.get("max_robot_pose_search_dist", c.max_robot_pose_search_dist);
   c.use_interpolation = p.get("use_interpolation", c.use_interpolation);
   if (p.get("allow_reversing", false)) p.fail("allow_reversing", "false (reversing is not implemented)");
-  p.markUsed("transform_tolerance");  // no tf here
-  p.rejectUnknownKeys();
+  // Nav2's rule: misspellings of the keys above are errors; RPP's keys of later distributions warn.
+  p.checkNav2Keys(
+      {"allow_obstacle_checking_beyond_goal", "cancel_deceleration", "curvature_lookahead_dist",
+       "interpolate_curvature_after_goal", "max_angular_decel", "max_angular_vel", "max_linear_accel",
+       "max_linear_decel", "max_linear_vel", "min_angular_vel", "min_distance_to_obstacle", "min_linear_vel",
+       "use_cancel_deceleration", "use_dynamic_window", "use_fixed_curvature_lookahead", "stateful"},
+      {"transform_tolerance"});  // no tf here
   c.validate();
   return c;
 }

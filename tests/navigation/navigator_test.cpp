@@ -11,6 +11,7 @@
 #include "planner/ompl_planner.hpp"
 #include "tests/navigation/fake_robot.hpp"
 #include "tests/support/ascii_path.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::navigation {
 namespace {
@@ -228,11 +229,13 @@ TEST(NavigatorConfig, ReadsANav2ParamsFile) {
 controller_server:
   ros__parameters:
     controller_frequency: 10.0
+    goal_checker_plugins: ["general_goal_checker"]
     progress_checker:
       plugin: "nav2_controller::SimpleProgressChecker"
       required_movement_radius: 0.4
       movement_time_allowance: 8.0
     general_goal_checker:
+      plugin: "nav2_controller::SimpleGoalChecker"
       xy_goal_tolerance: 0.3
     FollowPath:
       plugin: "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController"
@@ -253,6 +256,136 @@ behavior_server:
       "controller_server:\n  ros__parameters:\n    FollowPath:\n      plugin: dwb_core::DWBLocalPlanner\n",
       "n.yaml");
   EXPECT_THROW(NavigatorConfig::fromNav2Params(dwb), UserError);
+}
+
+//! controller_server's part of a Nav2 params file, `body` at 4 spaces (its lines from 3 on).
+std::string controllerServerError(const std::string& body) {
+  return test::errorOf([&] {
+    NavigatorConfig::fromNav2Params(
+        YamlParams::fromString("controller_server:\n  ros__parameters:\n" + body, "c.yaml"));
+  });
+}
+
+const std::string kRpp =
+    "    FollowPath:\n      plugin: nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController\n";
+
+//! The checkers and the controller are the ones the lists name, as controller_server reads them
+//! (Humble: progress_checker_plugin, goal_checker_plugins, controller_plugins; Jazzy's
+//! progress_checker_plugins too), with Nav2's default ids and types when a list is absent.
+TEST(NavigatorConfig, ReadsThePluginsTheListsName) {
+  const auto read = [](const std::string& body) {
+    return NavigatorConfig::fromNav2Params(
+        YamlParams::fromString("controller_server:\n  ros__parameters:\n" + body, "c.yaml"));
+  };
+  // Listed ids, Humble's spellings.
+  NavigatorConfig c = read(R"(    controller_plugins: ["Rpp"]
+    progress_checker_plugin: "slow_progress"
+    goal_checker_plugins: ["coarse"]
+    slow_progress:
+      plugin: "nav2_controller::SimpleProgressChecker"
+      movement_time_allowance: 30.0
+    coarse:
+      plugin: "nav2_controller::SimpleGoalChecker"
+      xy_goal_tolerance: 0.8
+    Rpp:
+      plugin: "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController"
+      desired_linear_vel: 0.3
+)");
+  EXPECT_DOUBLE_EQ(c.progress_checker.movement_time_allowance, 30.0);
+  EXPECT_DOUBLE_EQ(c.goal_checker.xy_goal_tolerance, 0.8);
+  EXPECT_DOUBLE_EQ(c.controller.desired_linear_vel, 0.3);
+  // Jazzy's list of progress checkers.
+  c = read(
+      "    progress_checker_plugins: [\"p\"]\n    p:\n      plugin: nav2_controller::SimpleProgressChecker\n"
+      "      required_movement_radius: 0.2\n" +
+      kRpp);
+  EXPECT_DOUBLE_EQ(c.progress_checker.required_movement_radius, 0.2);
+  // No lists: Nav2's default ids (progress_checker, goal_checker); a section under another id is
+  // not loaded, so its values do not apply (as on a robot).
+  c = read(
+      "    goal_checker:\n      xy_goal_tolerance: 0.5\n    general_goal_checker:\n      "
+      "xy_goal_tolerance: 0.9\n" +
+      kRpp);
+  EXPECT_DOUBLE_EQ(c.goal_checker.xy_goal_tolerance, 0.5);
+  // Humble's `pkg/Name` spelling and Jazzy's `pkg::Name` name the same class.
+  c = read("    goal_checker:\n      plugin: nav2_controller/SimpleGoalChecker\n      stateful: false\n" +
+           kRpp);
+  EXPECT_FALSE(c.goal_checker.stateful);
+}
+
+//! Nav2's own bringup files (tests/fixtures/nav2): their controllers (DWB on Humble, MPPI on the
+//! main branch) are not implemented, which is one line naming the key; with FollowPath swapped for
+//! RPP, everything else of the controller and behaviour servers loads (Nav2's unmodelled keys warn).
+TEST(NavigatorConfig, ReadsNav2sBringupFilesOfHumbleAndMain) {
+  struct Fixture {
+    const char* file;
+    const char* controller;
+  } fixtures[] = {{"tests/fixtures/nav2/humble_nav2_params.yaml", "dwb_core::DWBLocalPlanner"},
+                  {"tests/fixtures/nav2/main_nav2_params.yaml", "nav2_mppi_controller::MPPIController"}};
+  for (const auto& f : fixtures) {
+    const YamlParams root = YamlParams::loadFile(f.file);
+    const std::string e = test::errorOf([&] { NavigatorConfig::fromNav2Params(root); });
+    EXPECT_NE(e.find("controller_server.ros__parameters.FollowPath.plugin: expected one of: "
+                     "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController (the types "
+                     "implemented here), got \"" +
+                     std::string(f.controller) + "\""),
+              std::string::npos)
+        << e;
+    YAML::Node doc = YAML::LoadFile(f.file);
+    YAML::Node rpp(YAML::NodeType::Map);
+    rpp["plugin"] = "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController";
+    doc["controller_server"]["ros__parameters"]["FollowPath"] = rpp;
+    const NavigatorConfig c = NavigatorConfig::fromNav2Params(YamlParams(doc, f.file, ""));
+    EXPECT_DOUBLE_EQ(c.controller_frequency, 20.0) << f.file;
+    EXPECT_DOUBLE_EQ(c.goal_checker.xy_goal_tolerance, 0.25) << f.file;
+    EXPECT_DOUBLE_EQ(c.progress_checker.required_movement_radius, 0.5) << f.file;
+    EXPECT_DOUBLE_EQ(c.behavior_cycle_frequency, 10.0) << f.file;
+  }
+}
+
+TEST(NavigatorConfig, PluginListsAndTypesThatCannotWorkAreOneLineErrors) {
+  struct Case {
+    std::string body;
+    std::string expected;  // the start of the message
+  } cases[] = {
+      // Humble's default controller type is DWB, which is not implemented here.
+      {"    controller_frequency: 20.0\n",
+       "c.yaml:3: controller_server.ros__parameters.FollowPath.plugin: expected one of: "
+       "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController (the types implemented here), "
+       "got \"dwb_core::DWBLocalPlanner\" (Nav2's default type for \"FollowPath\""},
+      {"    goal_checker:\n      plugin: nav2_controller::StoppedGoalChecker\n" + kRpp,
+       "c.yaml:4: controller_server.ros__parameters.goal_checker.plugin: expected one of: "
+       "nav2_controller::SimpleGoalChecker (the types implemented here), got "
+       "\"nav2_controller::StoppedGoalChecker\""},
+      {"    goal_checker_plugins: [\"a\", \"b\"]\n    a: {plugin: nav2_controller::SimpleGoalChecker}\n"
+       "    b: {plugin: nav2_controller::SimpleGoalChecker}\n" +
+           kRpp,
+       "c.yaml:3: controller_server.ros__parameters.goal_checker_plugins: expected one plugin id (the "
+       "navigator's FollowPath requests name no goal checker"},
+      {"    goal_checker_plugins: [\"precise\"]\n" + kRpp,
+       "c.yaml:3: controller_server.ros__parameters.precise.plugin: missing key"},
+      {"    progress_checker_plugin: p\n    progress_checker_plugins: [p]\n" + kRpp,
+       "c.yaml:4: controller_server.ros__parameters.progress_checker_plugins: expected either "
+       "progress_checker_plugin (Humble) or progress_checker_plugins (Jazzy), not both"},
+      {"    controller_frequncy: 10.0\n" + kRpp,
+       "c.yaml:3: controller_server.ros__parameters.controller_frequncy: unknown key, did you mean "
+       "`controller_frequency`?"},
+      {"    goal_checker:\n      xy_goal_tolerence: 0.3\n" + kRpp,
+       "c.yaml:4: controller_server.ros__parameters.goal_checker.xy_goal_tolerence: unknown key, did you "
+       "mean "
+       "`xy_goal_tolerance`?"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = controllerServerError(c.body);
+    EXPECT_EQ(e.rfind(c.expected, 0), 0U) << "params:\n"
+                                          << c.body << "error:    " << e << "\nexpected: " << c.expected;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  // Nav2's own keys that are not modelled (Humble's bringup sets them) only warn.
+  EXPECT_EQ(controllerServerError("    min_x_velocity_threshold: 0.001\n    failure_tolerance: 0.3\n"
+                                  "    goal_checker:\n      symmetric_yaw_tolerance: false\n" +
+                                  kRpp),
+            test::kNoError);
 }
 
 }  // namespace
