@@ -129,7 +129,7 @@ CostmapStack CostmapStack::fromParams(const ob::YamlParams& root, const std::str
   for (std::size_t i = 0; i < config.plugins.size(); ++i) {
     stack.addLayer(config.plugins[i], factory.create(ros, config.plugins[i], types[i]));
   }
-  warnUnusedKeys(ros, kNoEffectParams);
+  checkCostmapKeys(ros, kNoEffectParams);
   return stack;
 }
 

@@ -26,7 +26,7 @@ DenoiseLayerConfig DenoiseLayerConfig::fromParams(const ob::YamlParams& p) {
     c.group_connectivity_type = 8;
   }
   p.markUsed("plugin");
-  warnUnusedKeys(p);
+  checkCostmapKeys(p);
   return c;
 }
 

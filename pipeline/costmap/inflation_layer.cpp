@@ -23,7 +23,7 @@ InflationLayerConfig InflationLayerConfig::fromParams(const ob::YamlParams& p) {
   c.inflate_around_unknown = p.get("inflate_around_unknown", c.inflate_around_unknown);
   c.custom_inscribed_radius = p.get("custom_inscribed_radius", c.custom_inscribed_radius);
   p.markUsed("plugin");
-  warnUnusedKeys(p);
+  checkCostmapKeys(p);
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "pipeline/costmap/layer_factory.hpp"
 
+#include "common/nav2_plugins.hpp"
 #include "pipeline/costmap/denoise_layer.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/obstacle_layer.hpp"
@@ -30,9 +31,11 @@ LayerFactory::LayerFactory() {
   registerType(kDenoiseLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
     return std::make_unique<DenoiseLayer>(DenoiseLayerConfig::fromParams(layer));
   });
-  registerType(kTraversabilityLayerType, [](const ob::YamlParams& layer, const ob::YamlParams&) {
-    return std::make_unique<TraversabilityLayer>(TraversabilityLayerConfig::fromParams(layer));
-  });
+  for (const char* type : {kTraversabilityLayerType, kTraversabilityLayerRosType}) {
+    registerType(type, [](const ob::YamlParams& layer, const ob::YamlParams&) {
+      return std::make_unique<TraversabilityLayer>(TraversabilityLayerConfig::fromParams(layer));
+    });
+  }
 }
 
 void LayerFactory::registerType(const std::string& type, Maker maker) { makers_[type] = std::move(maker); }
@@ -57,6 +60,9 @@ std::string LayerFactory::typeOf(const ob::YamlParams& costmap, const std::strin
                         }() +
                         ")");
   }
+  // Either spelling names the class (`pkg::Name`, and Humble's `pkg/Name` of planners).
+  const std::string canonical = ob::canonicalPluginType(section.get<std::string>("plugin", ""));
+  if (hasType(canonical)) return canonical;
   return section.getChoice("plugin", "", types());
 }
 

@@ -17,6 +17,8 @@ inline constexpr const char* kObstacleLayerType = "nav2_costmap_2d::ObstacleLaye
 inline constexpr const char* kVoxelLayerType = "nav2_costmap_2d::VoxelLayer";
 inline constexpr const char* kInflationLayerType = "nav2_costmap_2d::InflationLayer";
 inline constexpr const char* kTraversabilityLayerType = "orchard_bench::TraversabilityLayer";
+//! The name a ROS 2 port of the layer would export (docs/costmap.md): the same layer here.
+inline constexpr const char* kTraversabilityLayerRosType = "orchard_costmap_plugins::TraversabilityLayer";
 
 //! Creates layers by plugin type name — the ROS-free stand-in for pluginlib.
 class LayerFactory {

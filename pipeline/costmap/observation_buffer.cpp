@@ -36,7 +36,7 @@ ObservationSourceConfig ObservationSourceConfig::fromParams(const ob::YamlParams
   c.raytrace_max_range = getNonNegative(p, "raytrace_max_range", c.raytrace_max_range);
   c.raytrace_min_range = getNonNegative(p, "raytrace_min_range", c.raytrace_min_range);
   // sensor_frame overrides the origin frame in Nav2; here every message comes with its origin.
-  warnUnusedKeys(p, {"sensor_frame"});
+  checkCostmapKeys(p, {"sensor_frame"});
 
   if (c.max_obstacle_height < c.min_obstacle_height) {
     spdlog::warn(

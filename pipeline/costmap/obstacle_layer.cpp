@@ -20,7 +20,7 @@ CombinationMethod readCombinationMethod(const ob::YamlParams& params, Combinatio
 
 ObstacleLayerConfig ObstacleLayerConfig::fromParams(const ob::YamlParams& p) {
   ObstacleLayerConfig c = read(p);
-  warnUnusedKeys(p);
+  checkCostmapKeys(p);
   return c;
 }
 

@@ -18,7 +18,7 @@ StaticLayerConfig StaticLayerConfig::fromParams(const ob::YamlParams& layer, con
   c.footprint_clearing_enabled = layer.get("footprint_clearing_enabled", c.footprint_clearing_enabled);
   layer.markUsed("plugin");
   // Without ROS there is no subscription to configure and no tf lookup to wait for.
-  warnUnusedKeys(layer, {"subscribe_to_updates", "map_subscribe_transient_local", "transform_tolerance"});
+  checkCostmapKeys(layer, {"subscribe_to_updates", "map_subscribe_transient_local", "transform_tolerance"});
 
   c.costmap_map_topic = normalizeTopic(costmap.get<std::string>("map_topic", c.costmap_map_topic));
   const int lethal = costmap.get("lethal_cost_threshold", c.lethal_cost_threshold);

@@ -60,7 +60,7 @@ TraversabilityLayerConfig TraversabilityLayerConfig::fromParams(const ob::YamlPa
   c.min_points_per_cell = p.getInRange("min_points_per_cell", c.min_points_per_cell, 1, 65535);
   c.clear_radius = p.getInRange("clear_radius", c.clear_radius, 0.0, 2.0);
   p.markUsed("plugin");
-  warnUnusedKeys(p);
+  checkCostmapKeys(p);
   if (c.observation_sources.empty()) {
     spdlog::warn("{}:{}: {}: no observation_sources: the layer never clears anything", p.file(), p.line(),
                  p.path());

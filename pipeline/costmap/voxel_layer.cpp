@@ -20,7 +20,7 @@ VoxelLayerConfig VoxelLayerConfig::fromParams(const ob::YamlParams& p) {
   c.z_resolution = getPositive(p, "z_resolution", c.z_resolution);
   c.unknown_threshold = p.getInRange("unknown_threshold", c.unknown_threshold, 0, 16);
   c.mark_threshold = p.getInRange("mark_threshold", c.mark_threshold, 0, 16);
-  warnUnusedKeys(p, {"publish_voxel_map"});
+  checkCostmapKeys(p, {"publish_voxel_map"});
   return c;
 }
 

@@ -243,6 +243,31 @@ TEST(CostmapStack, BuiltFromCode) {
   EXPECT_TRUE(LayerFactory::instance().hasType("orchard_bench::TraversabilityLayer"));
 }
 
+//! Nav2's rule: a misspelling of a key this project reads is an error with a hint; a key it does
+//! not know (Nav2 ignores undeclared parameters) is a warning.
+TEST(CostmapStack, MisspelledKeysAreErrorsWithAHint) {
+  const auto misspelt = [](const std::string& body) {
+    return ob::test::errorOf([&] {
+      CostmapStack::fromParams(
+          ob::YamlParams::fromString("c:\n  c:\n    ros__parameters:\n" + body, "typo.yaml"), "c");
+    });
+  };
+  const std::string w = misspelt("      wdith: 3\n");
+  EXPECT_EQ(
+      w.rfind("typo.yaml:4: c.c.ros__parameters.wdith: unknown key, did you mean `width`? (expected one of: ",
+              0),
+      0U)
+      << w;
+  const std::string e = misspelt(
+      "      plugins: [\"inflation_layer\"]\n      inflation_layer:\n        plugin: "
+      "nav2_costmap_2d::InflationLayer\n        inflation_radus: 0.5\n");
+  EXPECT_EQ(e.rfind("typo.yaml:7: c.c.ros__parameters.inflation_layer.inflation_radus: unknown key, did you "
+                    "mean `inflation_radius`?",
+                    0),
+            0U)
+      << e;
+}
+
 TEST(CostmapStack, UnknownKeysWarnWithFileLineAndKey) {
   std::ostringstream log;
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log);
@@ -252,11 +277,11 @@ TEST(CostmapStack, UnknownKeysWarnWithFileLineAndKey) {
   const auto root = ob::YamlParams::fromString(R"(c:
   c:
     ros__parameters:
-      wdith: 3
+      paint_colour: 3
       plugins: ["inflation_layer"]
       inflation_layer:
         plugin: nav2_costmap_2d::InflationLayer
-        inflation_radus: 0.5
+        num_threads: 2
       publish_frequency: 2.0
 )",
                                                "typo.yaml");
@@ -265,11 +290,14 @@ TEST(CostmapStack, UnknownKeysWarnWithFileLineAndKey) {
   const std::string text = log.str();
   EXPECT_NE(
       text.find(
-          "typo.yaml:8: c.c.ros__parameters.inflation_layer.inflation_radus: unknown parameter, ignored"),
+          "typo.yaml:8: c.c.ros__parameters.inflation_layer.num_threads: a Nav2 parameter this project does "
+          "not model, ignored"),
       std::string::npos)
       << text;
-  EXPECT_NE(text.find("typo.yaml:4: c.c.ros__parameters.wdith: unknown parameter, ignored"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("typo.yaml:4: c.c.ros__parameters.paint_colour: unknown parameter, ignored (Nav2 ignores "
+                "parameters nobody declares)"),
+      std::string::npos)
       << text;
   EXPECT_EQ(text.find("publish_frequency"), std::string::npos)
       << "a Nav2 parameter without effect is accepted";
@@ -309,18 +337,19 @@ TEST(CostmapStack, BadParamsFilesFailWithTheExactLineAndKey) {
                                               "\"[[0, 0], [1, 1]]\""},
       {"plugins: [a, a]\na: {plugin: nav2_costmap_2d::InflationLayer}",
        p + "4: " + k + "plugins: expected distinct plugin names (\"a\" twice), got a list"},
-      {"plugins: [foo]", p + "4: " + k +
-                             "foo.plugin: missing key (expected the plugin type, one of: "
-                             "nav2_costmap_2d::DenoiseLayer, nav2_costmap_2d::InflationLayer, "
-                             "nav2_costmap_2d::ObstacleLayer, "
-                             "nav2_costmap_2d::StaticLayer, nav2_costmap_2d::VoxelLayer, "
-                             "orchard_bench::TraversabilityLayer)"},
+      {"plugins: [foo]",
+       p + "4: " + k +
+           "foo.plugin: missing key (expected the plugin type, one of: "
+           "nav2_costmap_2d::DenoiseLayer, nav2_costmap_2d::InflationLayer, "
+           "nav2_costmap_2d::ObstacleLayer, "
+           "nav2_costmap_2d::StaticLayer, nav2_costmap_2d::VoxelLayer, "
+           "orchard_bench::TraversabilityLayer, orchard_costmap_plugins::TraversabilityLayer)"},
       {"plugins: [foo]\nfoo:\n  plugin: nav2_costmap_2d::FooLayer",
        p + "6: " + k +
            "foo.plugin: expected one of: nav2_costmap_2d::DenoiseLayer, nav2_costmap_2d::InflationLayer, "
            "nav2_costmap_2d::ObstacleLayer, "
            "nav2_costmap_2d::StaticLayer, nav2_costmap_2d::VoxelLayer, orchard_bench::TraversabilityLayer, "
-           "got "
+           "orchard_costmap_plugins::TraversabilityLayer, got "
            "\"nav2_costmap_2d::FooLayer\""},
       {"plugins: [o]\no:\n  plugin: nav2_costmap_2d::ObstacleLayer\n  combination_method: 3",
        p + "7: " + k + "o.combination_method: expected an integer in [0, 2], got \"3\""},

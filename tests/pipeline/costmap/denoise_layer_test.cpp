@@ -20,6 +20,7 @@
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/layered_costmap.hpp"
 #include "tests/pipeline/costmap/costmap_test_util.hpp"
+#include "tests/support/helpers.hpp"
 
 namespace ob::costmap {
 namespace {
@@ -434,11 +435,13 @@ TEST(DenoiseLayerConfig, OutOfRangeValuesWarnWithFileLineAndKeyAndFallBackAsNav2
     EXPECT_EQ(log.text(), "") << "good values warn about nothing";
   }
   {
-    LogCapture log;
-    fromBody("minimal_group_sise: 3");
-    EXPECT_NE(log.text().find("p.yaml:3: denoise_layer.minimal_group_sise: unknown parameter, ignored"),
-              std::string::npos)
-        << log.text();
+    // A misspelling of a key the layer reads is an error (Nav2's own keys would only warn).
+    const std::string e = ob::test::errorOf([] { fromBody("minimal_group_sise: 3"); });
+    EXPECT_EQ(
+        e.rfind("p.yaml:3: denoise_layer.minimal_group_sise: unknown key, did you mean `minimal_group_size`?",
+                0),
+        0U)
+        << e;
   }
 }
 
