@@ -72,6 +72,7 @@ ExternalParams ExternalParams::fromYaml(const YamlParams& p, const std::string& 
   e.send_depth = p.get<bool>("send_depth", e.send_depth);
   e.min_instance_area = p.getInRange("min_instance_area", e.min_instance_area, 1, 1 << 24);
   e.seed = p.get<unsigned long long>("seed", e.seed);
+  p.rejectUnknownKeys();
   if (!check_files) return e;
 
   if (e.command.empty()) p.fail("command", "a non-empty list of strings (the program and its arguments)");

@@ -45,6 +45,7 @@ OracleParams OracleParams::fromYaml(const YamlParams& p) {
   o.seed = p.get<unsigned long long>("seed", o.seed);
   o.min_instance_area = p.getInRange("min_instance_area", o.min_instance_area, 1, 1 << 24);
   o.region_closing_px = p.getInRange("region_closing_px", o.region_closing_px, 0, 64);
+  p.rejectUnknownKeys();
   return o;
 }
 

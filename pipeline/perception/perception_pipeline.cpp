@@ -59,8 +59,9 @@ PerceptionConfig PerceptionConfig::fromParams(const YamlParams& root, const std:
   c.transform_tolerance = p.getInRange("transform_tolerance", c.transform_tolerance, 0.0, 3600.0);
   if (c.max_range > 0.0 && c.max_range < c.min_range) p.fail("cloud", "max_range >= min_range");
   if (c.traversable_topic.empty()) p.fail("traversable_topic", "a topic name");
-  for (const auto& key : p.unusedKeys())
-    spdlog::warn("{}:{}: {}: unknown perception parameter, ignored", p.file(), p.line(key), p.keyPath(key));
+  // The project's own section (no Nav2 node): an unknown key is an error, with a hint.
+  cloud.rejectUnknownKeys();
+  p.rejectUnknownKeys();
   c.validate();
   return c;
 }

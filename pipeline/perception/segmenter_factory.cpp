@@ -26,8 +26,9 @@ SegmenterConfig SegmenterConfig::fromParams(const YamlParams& p, const std::stri
   c.oracle = OracleParams::fromYaml(p.child("oracle"));
   c.yolo = YoloParams::fromYaml(p.child("yolov8_onnx"));
   c.external = ExternalParams::fromYaml(p.child("external"), base_dir, c.backend == "external");
-  c.forest_min_instance_area =
-      p.child("forest").getInRange("min_instance_area", c.forest_min_instance_area, 1, 1 << 24);
+  const YamlParams forest = p.child("forest");
+  c.forest_min_instance_area = forest.getInRange("min_instance_area", c.forest_min_instance_area, 1, 1 << 24);
+  forest.rejectUnknownKeys();
   if ((c.backend == "forest" || c.backend == "yolov8-onnx") && c.model.empty())
     p.fail("model", "a model file for the '" + c.backend + "' segmenter");
   return c;

@@ -86,6 +86,7 @@ YoloParams YoloParams::fromYaml(const YamlParams& p) {
   y.decode.max_det = p.getInRange("max_det", y.decode.max_det, 1, 100000);
   y.traversable_classes = p.getList<int>("traversable_classes", {});
   y.obstacle_classes = p.getList<int>("obstacle_classes", {});
+  p.rejectUnknownKeys();
   return y;
 }
 
