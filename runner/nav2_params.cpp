@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "common/nav2_plugins.hpp"
 #include "pipeline/costmap/layer_factory.hpp"
 #include "runner/scenario.hpp"
 
@@ -61,7 +62,9 @@ std::vector<std::string> Nav2Params::pluginsOfType(const std::string& costmap_no
   for (const auto& name : ros["plugins"]) {
     if (!name.IsScalar()) continue;
     const YAML::Node layer = ros[name.Scalar()];  // const: a missing layer section is just absent
-    if (layer && layer["plugin"] && layer["plugin"].Scalar() == type) out.push_back(name.Scalar());
+    if (layer && layer["plugin"] && layer["plugin"].IsScalar() &&
+        samePluginType(layer["plugin"].Scalar(), type))
+      out.push_back(name.Scalar());
   }
   return out;
 }
@@ -118,11 +121,13 @@ Nav2Params composeNav2Params(const Scenario& scenario, const YamlParams& root, c
   overlay("pipeline", {"perception", "ros__parameters"});
   overlay("planner", {"planner_server", "ros__parameters", firstPlannerId(p.doc)});
   if (root.has("navigator")) {
+    // The section's own keys are the project's (an error, with a hint); what lies below them is
+    // Nav2's, checked by the navigator with Nav2's rule once merged (messages name this file).
     const YamlParams nav = root.child("navigator");
+    nav.markUsed("controller_server");
+    nav.markUsed("behavior_server");
+    nav.rejectUnknownKeys();
     for (const auto& k : nav.keys()) {
-      if (k != "controller_server" && k != "behavior_server") {
-        nav.fail(k, "one of: controller_server, behavior_server (mappings of their ros__parameters)");
-      }
       const YamlParams sub = nav.child(k);
       for (const auto& kk : sub.keys())
         (*p.sources)[k + ".ros__parameters." + kk] = root.fileOf(sub.keyPath(kk));
@@ -133,7 +138,9 @@ Nav2Params composeNav2Params(const Scenario& scenario, const YamlParams& root, c
   // The variant's switch: every TraversabilityLayer of both costmaps.
   int traversability_layers = 0;
   for (const char* node : {kLocalCostmap, kGlobalCostmap}) {
-    for (const auto& name : p.pluginsOfType(node, costmap::kTraversabilityLayerType)) {
+    std::vector<std::string> names = p.pluginsOfType(node, costmap::kTraversabilityLayerType);
+    for (const auto& n : p.pluginsOfType(node, costmap::kTraversabilityLayerRosType)) names.push_back(n);
+    for (const auto& name : names) {
       ++traversability_layers;
       YAML::Node patch(YAML::NodeType::Map);
       patch["enabled"] = variant.layer;

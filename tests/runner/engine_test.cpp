@@ -331,6 +331,21 @@ TEST(EngineCli, BadScenarioFilesGiveOneLineExitTwoAndWriteNothing) {
        "bad/external_model.yaml:7: perception.ros__parameters.external.model_files: expected a regular file "
        "at "},
       {"no_layer.yaml", "bad/no_layer.yaml:3: no orchard_bench::TraversabilityLayer in the plugins of "},
+      // Issue 15, class 1: every mapping's keys are checked; the project's sections with a hint,
+      // Nav2's sections by Nav2's rule (a misspelling of a modelled key is an error).
+      {"oracle_typo.yaml",
+       "bad/oracle_typo.yaml:4: perception.ros__parameters.oracle.mis_rate: unknown key, did you mean "
+       "`miss_rate`?"},
+      {"navigator_typo.yaml",
+       "bad/navigator_typo.yaml:5: controller_server.ros__parameters.general_goal_checker.xy_goal_tolerence: "
+       "unknown key, did you mean `xy_goal_tolerance`?"},
+      {"navigator_section.yaml",
+       "bad/navigator_section.yaml:3: navigator.controler_server: unknown key, did you mean "
+       "`controller_server`?"},
+      {"controller_type.yaml",
+       "bad/controller_type.yaml:5: controller_server.ros__parameters.FollowPath.plugin: expected one of: "
+       "nav2_regulated_pure_pursuit_controller::RegulatedPurePursuitController (the types implemented here), "
+       "got \"nav2_mppi_controller::MPPIController\""},
       {"traverse_one_row.yaml",
        "bad/traverse_one_row.yaml:5: goals.traverse_rows: traverse_rows needs world.rows.count >= 2"},
   };
