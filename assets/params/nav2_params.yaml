@@ -1,5 +1,6 @@
-# Costmap parameters for the orchard benchmark, in Nav2's format and with Nav2's parameter names
-# (nav2_bringup/params/nav2_params.yaml), so that sections can be pasted to and from a real robot.
+# Costmap parameters for the orchard benchmark, in Nav2 Humble's format and with its parameter
+# names (the layout of nav2_bringup/params/nav2_params.yaml), so that sections can be pasted to and
+# from a real robot.
 # Read by ob::costmap::CostmapStack::fromParams(params, "local_costmap" | "global_costmap").
 # Parameters not set here take Nav2's defaults (docs/costmap.md lists them).
 #

@@ -188,16 +188,21 @@ planner_server:
     GridBased:
       plugin: "nav2_smac_planner/SmacPlanner2D"
       tolerance: 0.125                # [m]
-      cost_travel_multiplier: 2.0     # nav2_bringup's value: prefer the middle of the lane
+      cost_travel_multiplier: 2.0     # nav2_smac_planner README's "reasonable tradeoff" (Smac's default 1.0): prefer the middle of the lane
       allow_unknown: true
-      max_iterations: 1000000         # a deterministic budget (max_planning_time is wall clock)
-      max_planning_time: 0.0          # [s] 0: no wall-clock limit, so results do not depend on load
+      max_iterations: 1000000         # the budget that ends a search here: deterministic
+      max_planning_time: 2.0          # [s] Smac's default; wall clock, never reached by these plans (ms); <= 0 fails every plan on Smac
       use_final_approach_orientation: false
 
 controller_server:
   ros__parameters:
     controller_frequency: 20.0        # [Hz]
-    failure_tolerance: 0.0
+    # failure_tolerance is not set: Nav2's 0.0 (a controller failure ends FollowPath at once) is
+    # the only behaviour here. The plugin lists name the sections below (Humble's keys; Jazzy
+    # has progress_checker_plugins: [...]); a section not listed is ignored, as by Nav2.
+    controller_plugins: ["FollowPath"]
+    progress_checker_plugin: "progress_checker"
+    goal_checker_plugins: ["general_goal_checker"]
     progress_checker:
       plugin: "nav2_controller::SimpleProgressChecker"
       required_movement_radius: 0.5   # [m]
