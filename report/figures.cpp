@@ -389,72 +389,160 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
   return plot::encodePng(img);
 }
 
-std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<SweepPoint>& points) {
+std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<SweepPoint>& points,
+                                       const std::string& baseline_label,
+                                       const std::optional<SweepOutcome>& baseline) {
+  // Families in order of first appearance; the undegraded arm ("" family) belongs to each.
+  std::vector<std::string> families;
+  for (const auto& p : points) {
+    if (!p.family.empty() && std::find(families.begin(), families.end(), p.family) == families.end()) {
+      families.push_back(p.family);
+    }
+  }
+  const SweepPoint* reference = nullptr;
+  for (const auto& p : points) {
+    if (p.family.empty()) reference = &p;
+  }
+  const auto familyColour = [&](const std::string& f) {
+    return armColour(
+        1 + static_cast<std::size_t>(std::find(families.begin(), families.end(), f) - families.begin()));
+  };
+
   std::vector<LegendEntry> legend;
-  for (const auto& p : points) legend.push_back({p.label, plot::bgr(p.colour), LegendEntry::Style::kDot});
+  for (const auto& f : families) legend.push_back({f, plot::bgr(familyColour(f)), LegendEntry::Style::kLine});
+  if (reference)
+    legend.push_back({reference->label + " (undegraded: open circle)", plot::kInk, LegendEntry::Style::kDot});
+  if (baseline) legend.push_back({baseline_label + " (baseline)", plot::kInk, LegendEntry::Style::kDashed});
   const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
+  constexpr int kRows = 4;
   const int top = kTitleHeight + legend_h + 30;
-  const int left = 86, gap_x = 96, plot_w = (kWidth - left - gap_x - kMargin - 10) / 2, plot_h = 240;
-  const int gap_y = 92;
-  cv::Mat img = blank(kWidth, top + 2 * plot_h + gap_y + 56);
+  const int left = 86, gap_x = 96, plot_w = (kWidth - left - gap_x - kMargin - 10) / 2, plot_h = 200;
+  const int gap_y = 88;
+  cv::Mat img = blank(kWidth, top + kRows * plot_h + (kRows - 1) * gap_y + 56);
   title(img, t);
   plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
 
-  const auto range = [&](auto get) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& p : points) {
-      if (const auto v = get(p)) {
-        lo = std::min(lo, *v);
-        hi = std::max(hi, *v);
-      }
-    }
-    if (!std::isfinite(lo)) lo = 0, hi = 1;
-    const double pad = std::max(0.02, (hi - lo) * 0.08);
-    return std::make_pair(lo - pad, hi + pad);
+  // y of row r for an outcome, with its interval where it is a rate.
+  struct YValue {
+    double v;
+    std::optional<Interval> ci;
   };
-  const auto [rlo, rhi] = range([](const SweepPoint& p) { return std::optional<double>(p.recall); });
-  const auto [plo, phi] = range([](const SweepPoint& p) { return std::optional<double>(p.precision); });
-  const auto [qlo, qhi] = range([](const SweepPoint& p) { return p.path_ratio; });
-  const Axis ax_recall = plot::niceAxis(std::max(0.0, rlo), std::min(1.0, rhi), 6);
-  const Axis ax_precision = plot::niceAxis(std::max(0.0, plo), std::min(1.0, phi), 6);
-  const Axis ax_success = plot::niceAxis(0, 100, 5);
-  const Axis ax_ratio = plot::niceAxis(qlo, qhi, 5);
+  const auto yOf = [](int row, const SweepOutcome& o) -> std::optional<YValue> {
+    if (o.goals == 0) return std::nullopt;
+    switch (row) {
+      case 0:
+        return YValue{100.0 * o.aborted / o.goals,
+                      Interval{100.0 * o.aborted_ci.lo, 100.0 * o.aborted_ci.hi}};
+      case 1:
+        if (!o.path_ratio) return std::nullopt;
+        return YValue{*o.path_ratio, std::nullopt};
+      case 2:
+        return YValue{o.false_clears_per_goal, std::nullopt};
+      default:
+        return YValue{100.0 * o.goals_with_collision / o.goals,
+                      Interval{100.0 * o.collision_ci.lo, 100.0 * o.collision_ci.hi}};
+    }
+  };
+  const char* const kRowTitle[kRows] = {"Aborted goals", "Path ratio", "False clears",
+                                        "Goals with a collision"};
+  const char* const kRowLabel[kRows] = {"aborted goals [%]", "path / straight line (median)",
+                                        "false clears per goal (mean)", "goals with a collision [%]"};
 
-  for (int row = 0; row < 2; ++row) {
+  const auto xRange = [&](bool recall) {
+    double lo = 1, hi = 1;
+    for (const auto& p : points) lo = std::min(lo, recall ? p.recall : p.precision);
+    for (const auto& p : points) hi = std::max(hi, recall ? p.recall : p.precision);
+    const double pad = std::max(0.02, (hi - lo) * 0.08);
+    return plot::niceAxis(std::max(0.0, lo - pad), std::min(1.0, hi + pad), 6);
+  };
+  const Axis ax_recall = xRange(true), ax_precision = xRange(false);
+  std::vector<Axis> ax_rows;
+  for (int row = 0; row < kRows; ++row) {
+    if (row == 0 || row == 3) {
+      ax_rows.push_back(plot::niceAxis(0, 100, 5));
+      continue;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    const auto take = [&](const SweepOutcome& o) {
+      if (const auto y = yOf(row, o)) lo = std::min(lo, y->v), hi = std::max(hi, y->v);
+    };
+    for (const auto& p : points) take(p.outcome);
+    if (baseline) take(*baseline);
+    if (!std::isfinite(lo)) lo = 0, hi = 1;
+    if (row == 2) lo = 0;  // a count: from zero
+    const double pad = std::max(row == 2 ? 0.5 : 0.02, (hi - lo) * 0.08);
+    ax_rows.push_back(plot::niceAxis(row == 2 ? 0.0 : lo - pad, hi + pad, 5));
+  }
+
+  for (int row = 0; row < kRows; ++row) {
     for (int col = 0; col < 2; ++col) {
+      const bool recall = col == 0;
       Frame f;
       f.area = cv::Rect(left + col * (plot_w + gap_x), top + row * (plot_h + gap_y), plot_w, plot_h);
-      f.x = col == 0 ? ax_recall : ax_precision;
-      f.y = row == 0 ? ax_success : ax_ratio;
-      const std::string xl =
-          col == 0 ? "recall, traversable class (pixels)" : "precision, traversable class (pixels)";
-      const std::string yl = row == 0 ? "goals reached [%]" : "path / straight line (median)";
-      plot::text(img,
-                 (row == 0 ? "Goals reached vs " : "Path ratio vs ") +
-                     std::string(col == 0 ? "recall" : "precision"),
+      f.x = recall ? ax_recall : ax_precision;
+      f.y = ax_rows[row];
+      plot::text(img, std::string(kRowTitle[row]) + " vs " + (recall ? "recall" : "precision"),
                  {f.area.x, f.area.y - 10}, Font{0.5, 1});
-      f.draw(img, xl, yl);
-      for (const auto& p : points) {
-        const double xv = col == 0 ? p.recall : p.precision;
-        std::optional<double> yv;
-        if (row == 0 && p.goals > 0) yv = 100.0 * p.succeeded / p.goals;
-        if (row == 1) yv = p.path_ratio;
-        if (!yv) continue;
-        const cv::Point c = f.at(xv, *yv);
-        if (row == 0) {
-          const cv::Point a = f.at(xv, 100.0 * p.success_ci.lo), b = f.at(xv, 100.0 * p.success_ci.hi);
-          cv::line(img, a, b, plot::bgr(p.colour), 1, cv::LINE_AA);
-          cv::line(img, {a.x - 4, a.y}, {a.x + 4, a.y}, plot::bgr(p.colour), 1);
-          cv::line(img, {b.x - 4, b.y}, {b.x + 4, b.y}, plot::bgr(p.colour), 1);
+      f.draw(img, recall ? "recall, traversable class (pixels)" : "precision, traversable class (pixels)",
+             kRowLabel[row]);
+      if (baseline) {
+        if (const auto y = yOf(row, *baseline)) {
+          const double py = f.py(std::clamp(y->v, f.y.lo, f.y.hi));
+          plot::dashedPolyline(img, {{double(f.area.x), py}, {double(f.area.x + f.area.width), py}},
+                               plot::kInk, 1);
         }
-        cv::circle(img, c, 6, plot::bgr(p.colour), cv::FILLED, cv::LINE_AA);
-        cv::circle(img, c, 6, plot::kInk, 1, cv::LINE_AA);
-        // Label beside the point, kept inside the frame (away from the top edge and the right edge).
-        const int w = plot::textSize(p.label, plot::kSmall).width;
-        const bool left = c.x + 9 + w > f.area.x + f.area.width;
-        const int ly = c.y - 8 < f.area.y + 12 ? c.y + 20 : c.y - 8;
-        plot::text(img, p.label, {left ? c.x - 9 : c.x + 9, ly}, plot::kSmall, plot::kInk,
-                   left ? Align::kRight : Align::kLeft);
+      }
+      const auto xOf = [&](const SweepPoint& p) { return recall ? p.recall : p.precision; };
+      for (const auto& fam : families) {
+        // The family's points (and the undegraded arm) in order of the measured x.
+        std::vector<const SweepPoint*> line;
+        for (const auto& p : points) {
+          if (p.family == fam || (reference && &p == reference)) line.push_back(&p);
+        }
+        std::stable_sort(line.begin(), line.end(),
+                         [&](const SweepPoint* a, const SweepPoint* b) { return xOf(*a) < xOf(*b); });
+        double xlo = INFINITY, xhi = -INFINITY;
+        for (const auto* p : line) xlo = std::min(xlo, xOf(*p)), xhi = std::max(xhi, xOf(*p));
+        // Only a family that moves this axis is labelled on it; the others sit at one x.
+        const bool varies = xhi - xlo > 0.02;
+        const cv::Scalar colour = plot::bgr(familyColour(fam));
+        std::vector<cv::Point> poly;
+        for (const auto* p : line) {
+          if (const auto y = yOf(row, p->outcome)) poly.push_back(f.at(xOf(*p), y->v));
+        }
+        if (poly.size() >= 2) cv::polylines(img, poly, false, colour, 2, cv::LINE_AA);
+        for (const auto* p : line) {
+          if (p == reference) continue;
+          const auto y = yOf(row, p->outcome);
+          if (!y) continue;
+          const cv::Point c = f.at(xOf(*p), y->v);
+          if (y->ci) {
+            const cv::Point a = f.at(xOf(*p), y->ci->lo), b = f.at(xOf(*p), y->ci->hi);
+            cv::line(img, a, b, colour, 1, cv::LINE_AA);
+            cv::line(img, {a.x - 4, a.y}, {a.x + 4, a.y}, colour, 1);
+            cv::line(img, {b.x - 4, b.y}, {b.x + 4, b.y}, colour, 1);
+          }
+          cv::circle(img, c, 5, colour, cv::FILLED, cv::LINE_AA);
+          cv::circle(img, c, 5, plot::kInk, 1, cv::LINE_AA);
+          if (varies && !p->level.empty()) {
+            const int w = plot::textSize(p->level, plot::kSmall).width;
+            const bool to_left = c.x + 8 + w > f.area.x + f.area.width;
+            const int ly = c.y - 8 < f.area.y + 12 ? c.y + 18 : c.y - 8;
+            plot::text(img, p->level, {to_left ? c.x - 8 : c.x + 8, ly}, plot::kSmall, plot::kInk,
+                       to_left ? Align::kRight : Align::kLeft);
+          }
+        }
+      }
+      if (reference) {
+        if (const auto y = yOf(row, reference->outcome)) {
+          const cv::Point c = f.at(xOf(*reference), y->v);
+          if (y->ci) {
+            const cv::Point a = f.at(xOf(*reference), y->ci->lo), b = f.at(xOf(*reference), y->ci->hi);
+            cv::line(img, a, b, plot::kInk, 1, cv::LINE_AA);
+          }
+          cv::circle(img, c, 6, plot::kWhite, cv::FILLED, cv::LINE_AA);
+          cv::circle(img, c, 6, plot::kInk, 2, cv::LINE_AA);
+        }
       }
     }
   }

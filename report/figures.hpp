@@ -90,17 +90,32 @@ struct CostmapPanel {
 //! axes [m] and a key of the RViz costmap palette. Throws std::runtime_error on an unreadable PNG.
 std::vector<unsigned char> costmapFigure(const std::string& title, const std::vector<CostmapPanel>& panels);
 
+//! Navigation outcome of one arm: what a sweep figure draws on its y axes.
+struct SweepOutcome {
+  int goals = 0;  //!< goals with an outcome
+  int aborted = 0;
+  Interval aborted_ci;               //!< Wilson 95%
+  std::optional<double> path_ratio;  //!< median over succeeded goals
+  double false_clears_per_goal = 0;  //!< mean over goals
+  int goals_with_collision = 0;
+  Interval collision_ci;  //!< Wilson 95% of goals_with_collision / goals
+};
 //! One setting of a segmenter sweep: its measured segmentation and navigation.
 struct SweepPoint {
-  std::string label;  //!< variant
-  Rgb colour;
+  std::string label;                 //!< variant
+  std::string family;                //!< the setting(s) it changes from the undegraded arm ("" for that arm)
+  std::string level;                 //!< their value(s), drawn beside the point
   double recall = 0, precision = 0;  //!< traversable class, pixel level
-  int succeeded = 0, goals = 0;
-  Interval success_ci;
-  std::optional<double> path_ratio;  //!< median over succeeded goals
+  SweepOutcome outcome;
 };
-//! 2 x 2 scatter: success rate and median path ratio against measured recall and precision.
-std::vector<unsigned char> sweepFigure(const std::string& title, const std::vector<SweepPoint>& points);
+//! 4 x 2 scatter: aborted-goal rate, median path ratio, false clears per goal and goals with a
+//! collision (rows) against measured recall and precision (columns). The points of one family
+//! are joined in the order of the measured value, each family in its own colour, the undegraded
+//! arm ("" family) ends every family's line, and `baseline` (the layer off, no segmentation) is a
+//! dashed line across each panel.
+std::vector<unsigned char> sweepFigure(const std::string& title, const std::vector<SweepPoint>& points,
+                                       const std::string& baseline_label,
+                                       const std::optional<SweepOutcome>& baseline);
 
 //! One line of a line chart: (x, y) in drawing order; non-finite points are left out.
 struct LineSeries {

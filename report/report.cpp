@@ -520,36 +520,96 @@ void ReportWriter::sweep(const ScenarioAnalysis& sa) {
   }
   if (arms.size() < 2 || differing.empty()) return;
 
+  // The undegraded arm: the one that sets the fewest of the differing keys. Each other arm's
+  // family is what it sets differently from that one (e.g. `oracle.miss_rate`).
+  const auto setCount = [&](std::size_t i) {
+    return std::count_if(differing.begin(), differing.end(),
+                         [&](const std::string& k) { return settings[i].count(k) > 0; });
+  };
+  std::size_t ref = 0;
+  for (std::size_t i = 1; i < arms.size(); ++i) {
+    if (setCount(i) < setCount(ref)) ref = i;
+  }
+  const auto outcomeOf = [](const VariantSummary& v) {
+    SweepOutcome o;
+    o.goals = v.goals;
+    o.aborted = v.aborted;
+    o.aborted_ci = v.aborted_ci;
+    const auto& pr = v.metric("path_ratio");
+    if (pr.n) o.path_ratio = pr.median;
+    o.false_clears_per_goal = v.goals ? static_cast<double>(v.false_clears) / v.goals : 0.0;
+    o.goals_with_collision = v.goals_with_collision;
+    o.collision_ci = wilsonInterval(v.goals_with_collision, v.goals);
+    return o;
+  };
+  const auto value = [](const std::map<std::string, std::string>& m, const std::string& k) {
+    const auto it = m.find(k);
+    return it == m.end() ? std::string("(unset)") : it->second;
+  };
+
   doc.heading(4, "Segmenter sweep");
+  doc.paragraph(
+      "Each arm below degrades the segmentation in one way (its settings, beside the arm that "
+      "degrades nothing, **" +
+      arms[ref]->variant +
+      "**); recall and precision are the ones each arm measured on the traversable class "
+      "(pixels, all frames of all seeds), the navigation columns are per goal of all seeds. "
+      "The baseline row has the layer off: no segmentation reaches the costmap.");
   Table t;
-  t.header = {"variant", "settings", "recall (trav.)", "precision (trav.)", "reached", "path ratio: median"};
-  t.right = {false, false, true, true, true, true};
+  t.header = {"variant", "settings",           "recall (trav.)",      "precision (trav.)",
+              "aborted", "path ratio: median", "false clears / goal", "goals with a collision"};
+  t.right = {false, false, true, true, true, true, true, true};
+  const VariantSummary* base = nullptr;
+  for (const auto& v : sa.variants) {
+    if (v.variant == sa.baseline && !v.layer) base = &v;
+  }
+  const auto navColumns = [&](const VariantSummary& v, std::vector<std::string>& row) {
+    const auto& pr = v.metric("path_ratio");
+    row.push_back(fmtRate(v.aborted, v.goals));
+    row.push_back(pr.n ? fmt(pr.median, 3) : kMissing);
+    row.push_back(v.goals ? fmt(static_cast<double>(v.false_clears) / v.goals, 2) : kMissing);
+    row.push_back(fmtRate(v.goals_with_collision, v.goals));
+  };
+  if (base) {
+    std::vector<std::string> row = {base->variant + " (baseline)", "layer off", kMissing, kMissing};
+    navColumns(*base, row);
+    t.rows.push_back(std::move(row));
+  }
   std::vector<SweepPoint> points;
   for (std::size_t i = 0; i < arms.size(); ++i) {
     const auto& v = *arms[i];
-    std::vector<std::string> kv;
+    std::vector<std::string> kv, family, level;
     for (const auto& k : differing) {
-      const auto it = settings[i].find(k);
-      kv.push_back(k + "=" + (it == settings[i].end() ? std::string("(unset)") : it->second));
+      kv.push_back(k + "=" + value(settings[i], k));
+      if (i != ref && value(settings[i], k) != value(settings[ref], k)) {
+        family.push_back(k);
+        level.push_back(value(settings[i], k));
+      }
     }
     const auto scores = segmentationScores(v.segmentation);
-    const auto& pr = v.metric("path_ratio");
-    t.rows.push_back({v.variant, code(join(kv)), fmt(scores.recall[1], 3), fmt(scores.precision[1], 3),
-                      fmtRate(v.succeeded, v.goals), pr.n ? fmt(pr.median, 3) : kMissing});
+    std::vector<std::string> row = {v.variant, code(join(kv)), fmt(scores.recall[1], 3),
+                                    fmt(scores.precision[1], 3)};
+    navColumns(v, row);
+    t.rows.push_back(std::move(row));
     if (scores.recall[1] && scores.precision[1]) {
-      points.push_back({v.variant, colours[v.variant], *scores.recall[1], *scores.precision[1], v.succeeded,
-                        v.goals, v.success_ci, pr.n ? std::optional<double>(pr.median) : std::nullopt});
+      points.push_back(
+          {v.variant, join(family), join(level), *scores.recall[1], *scores.precision[1], outcomeOf(v)});
     }
   }
   doc.table(t);
   if (points.size() >= 2) {
-    doc.figure({"report_figures/" + fileSafe(sa.name) + "_sweep.png",
-                sa.name + ": navigation against measured segmentation",
-                sa.name +
-                    ": goals reached (Wilson 95% interval) and median path ratio of each segmenter setting "
-                    "against the recall and precision it measured on the traversable class (pixels, all "
-                    "frames of all seeds).",
-                sweepFigure(sa.name + ": segmenter sweep", points)});
+    std::optional<SweepOutcome> base_outcome;
+    if (base) base_outcome = outcomeOf(*base);
+    doc.figure(
+        {"report_figures/" + fileSafe(sa.name) + "_sweep.png",
+         sa.name + ": navigation against measured segmentation",
+         sa.name + ": aborted-goal rate and goals with a collision (Wilson 95% intervals), median path ratio "
+                   "and false clears per goal of each segmenter setting against the recall and precision it "
+                   "measured on the traversable class (pixels, all frames of all seeds). A family's points "
+                   "are joined and labelled with its setting on the axis it moves; the open circle is the "
+                   "undegraded arm, the dashed line the baseline with the layer off.",
+         sweepFigure(sa.name + ": segmenter sweep", points, base ? base->variant : std::string(),
+                     base_outcome)});
   }
 }
 

@@ -62,6 +62,13 @@ TEST(Report, WritesMarkdownHtmlAndEveryFigure) {
   EXPECT_EQ(line.find("scores constant"), std::string::npos) << line;
   EXPECT_NE(md.find("#### Segmenter sweep"), std::string::npos);
   EXPECT_NE(md.find("`segmenter.confidence=0.45`"), std::string::npos);
+  // The sweep table carries the baseline (layer off) and the navigation outcomes the figure draws.
+  const std::size_t sweep = md.find("#### Segmenter sweep");
+  const std::string sweep_md = md.substr(sweep, md.find("![", sweep) - sweep);
+  EXPECT_NE(sweep_md.find("| aborted | path ratio: median | false clears / goal | goals with a collision |"),
+            std::string::npos)
+      << sweep_md;
+  EXPECT_NE(sweep_md.find(" (baseline) | layer off |"), std::string::npos) << sweep_md;
 }
 
 //! The data URIs of every <img> of an HTML page, in order.
