@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "msgs/geometry.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
@@ -41,6 +43,10 @@ struct PlanBudget {
 };
 
 //! What a planner returns: the path or a typed failure, and what it cost to find it.
+//! A planner's parameters as OMPL's Benchmark records them (ParamSet::getParams): name and value
+//! as text, e.g. {"range", "2.5"}, {"goal_bias", "0.05"}.
+using PlannerSettings = std::vector<std::pair<std::string, std::string>>;
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoValidPath;
   Path path;                   // empty unless status is kSuccess or kApproximate
@@ -69,6 +75,15 @@ class GlobalPlanner {
   virtual void validateBudget(const PlanBudget& budget) const { (void)budget; }
   //! Seed of a sampling-based planner's random numbers; deterministic planners ignore it.
   virtual void setSeed(std::uint64_t seed) { (void)seed; }
+  //! Its parameters for a benchmark log (OMPL's "common properties"). OMPL planners add the
+  //! values OMPL itself used in the last request (e.g. the range its setup() chose).
+  virtual PlannerSettings settings() const { return {}; }
+  //! [s] The wall-clock limit a request under `budget` runs with; nullopt when it has none (an
+  //! iteration budget only, or no limit).
+  virtual std::optional<double> timeLimit(const PlanBudget& budget) const {
+    if (budget.max_planning_time && *budget.max_planning_time > 0.0) return budget.max_planning_time;
+    return std::nullopt;
+  }
 };
 
 }  // namespace ob::planner

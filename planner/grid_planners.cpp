@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <sstream>
 
 #include "common/error.hpp"
 
@@ -239,6 +241,59 @@ PlanResult NavfnPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pos
   result.length = pathLength(result.path);
   result.planning_time = secondsSince(t0);
   return result;
+}
+
+// --- Benchmark log ----------------------------------------------------------------------------
+
+namespace {
+
+std::string settingText(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+std::string settingText(bool v) { return v ? "1" : "0"; }  // as OMPL's ParamSet prints a bool
+
+std::optional<double> gridTimeLimit(const PlanBudget& budget, double configured) {
+  const double t = budget.max_planning_time.value_or(configured);
+  return t > 0.0 ? std::optional<double>(t) : std::nullopt;  // <= 0: no limit
+}
+
+}  // namespace
+
+PlannerSettings SmacPlanner2D::settings() const {
+  const auto& c = config_;
+  return {{"tolerance", settingText(c.tolerance)},
+          {"cost_travel_multiplier", settingText(c.cost_travel_multiplier)},
+          {"allow_unknown", settingText(c.allow_unknown)},
+          {"max_iterations", std::to_string(c.max_iterations)},
+          {"max_on_approach_iterations", std::to_string(c.max_on_approach_iterations)},
+          {"max_planning_time", settingText(c.max_planning_time)},
+          {"use_final_approach_orientation", settingText(c.use_final_approach_orientation)},
+          {"smoother.max_iterations", std::to_string(c.smoother.max_iterations)},
+          {"smoother.w_data", settingText(c.smoother.w_data)},
+          {"smoother.w_smooth", settingText(c.smoother.w_smooth)},
+          {"smoother.tolerance", settingText(c.smoother.tolerance)},
+          {"smoother.do_refinement", settingText(c.smoother.do_refinement)}};
+}
+
+std::optional<double> SmacPlanner2D::timeLimit(const PlanBudget& budget) const {
+  return gridTimeLimit(budget, config_.max_planning_time);
+}
+
+PlannerSettings NavfnPlanner::settings() const {
+  const auto& c = config_;
+  return {{"tolerance", settingText(c.tolerance)},
+          {"use_astar", settingText(c.use_astar)},
+          {"allow_unknown", settingText(c.allow_unknown)},
+          {"use_final_approach_orientation", settingText(c.use_final_approach_orientation)},
+          {"max_iterations", std::to_string(c.max_iterations)},
+          {"max_planning_time", settingText(c.max_planning_time)}};
+}
+
+std::optional<double> NavfnPlanner::timeLimit(const PlanBudget& budget) const {
+  return gridTimeLimit(budget, config_.max_planning_time);
 }
 
 }  // namespace ob::planner

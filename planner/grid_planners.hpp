@@ -37,6 +37,8 @@ class SmacPlanner2D : public GlobalPlanner {
   PlanResult plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start, const msgs::Pose2D& goal,
                   const PlanBudget& budget = {}) override;
   const SmacPlanner2DConfig& config() const { return config_; }
+  PlannerSettings settings() const override;
+  std::optional<double> timeLimit(const PlanBudget& budget) const override;
 
  private:
   SmacPlanner2DConfig config_;
@@ -71,6 +73,8 @@ class NavfnPlanner : public GlobalPlanner {
   PlanResult plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start, const msgs::Pose2D& goal,
                   const PlanBudget& budget = {}) override;
   const NavfnPlannerConfig& config() const { return config_; }
+  PlannerSettings settings() const override;
+  std::optional<double> timeLimit(const PlanBudget& budget) const override;
 
  private:
   NavfnPlannerConfig config_;

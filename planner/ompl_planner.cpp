@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -415,6 +416,16 @@ void appendPoses(og::PathGeometric& solution, bool se2, double goal_theta, std::
   if (se2 && !poses.empty()) poses.back().theta = goal_theta;
 }
 
+//! What ompl::tools::Benchmark records of a planner (its "common properties"): the planner's and
+//! the space information's ParamSet after setup(), prefixed "ompl.".
+void recordOmplParams(const ob_::Planner& planner, const ob_::SpaceInformation& si, PlannerSettings& out) {
+  std::map<std::string, std::string> params;
+  planner.params().getParams(params);
+  si.params().getParams(params);
+  out.clear();
+  for (const auto& [name, value] : params) out.emplace_back("ompl." + name, value);
+}
+
 }  // namespace
 
 PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose2D& start,
@@ -474,6 +485,7 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   const ob_::PlannerPtr planner = makeOmplPlanner(si, config_, iterations);
   planner->setProblemDefinition(pdef);
   planner->setup();
+  recordOmplParams(*planner, *si, ompl_params_);
 
   const ob_::PlannerTerminationCondition ptc =
       terminationOf(budget, config_, iterations, pdef, found_solution);
@@ -524,6 +536,43 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   appendPoses(solution, se2, goal.theta, result.path.poses);
   result.length = pathLength(result.path);
   return finish(result.status, std::string(status.asString()));
+}
+
+namespace {
+std::string settingText(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+PlannerSettings OmplPlanner::settings() const {
+  const auto& c = config_;
+  PlannerSettings s = {
+      {"planner", c.planner},
+      {"state_space", c.state_space},
+      {"collision_model", c.collision_model},
+      {"allow_unknown", c.allow_unknown ? "1" : "0"},
+      {"cost_travel_multiplier", settingText(c.cost_travel_multiplier)},
+      {"termination", c.termination == OmplTermination::kTime ? "time" : "iterations"},
+      {"max_iterations", std::to_string(c.max_iterations)},
+      {"max_planning_time", settingText(c.max_planning_time)},
+      {"stop_on_first_solution", c.stop_on_first_solution ? "1" : "0"},
+      {"goal_tolerance", settingText(c.goal_tolerance)},
+      {"range", settingText(c.range)},
+      {"simplify", c.simplify ? "1" : "0"},
+  };
+  s.insert(s.end(), ompl_params_.begin(), ompl_params_.end());
+  return s;
+}
+
+std::optional<double> OmplPlanner::timeLimit(const PlanBudget& budget) const {
+  // As terminationOf(): a budget replaces the configured termination.
+  if (budget.max_planning_time) return budget.max_planning_time;
+  if (budget.max_iterations) return std::nullopt;
+  if (config_.termination == OmplTermination::kTime) return config_.max_planning_time;
+  return std::nullopt;
 }
 
 }  // namespace ob::planner

@@ -66,6 +66,11 @@ class OmplPlanner : public GlobalPlanner {
   void validateBudget(const PlanBudget& budget) const override;
   void setSeed(std::uint64_t seed) override { config_.seed = seed; }
   const OmplPlannerConfig& config() const { return config_; }
+  //! The config, then OMPL's own ParamSet of the planner and the space information as the last
+  //! request's setup() left them (what ompl::tools::Benchmark records), prefixed "ompl.".
+  PlannerSettings settings() const override;
+  //! The request's max_planning_time, else the configured one under termination "time".
+  std::optional<double> timeLimit(const PlanBudget& budget) const override;
 
   //! Seconds from the start of the last request to its first exact solution (-1 when none).
   double lastTimeToFirstSolution() const { return time_to_first_solution_; }
@@ -74,6 +79,7 @@ class OmplPlanner : public GlobalPlanner {
   OmplPlannerConfig config_;
   std::string name_;
   double time_to_first_solution_ = -1.0;
+  PlannerSettings ompl_params_;  // OMPL's ParamSet after the last request's setup()
 };
 
 //! OMPL's messages go to spdlog (debug for info, warn for warnings and errors). Called by

@@ -1,5 +1,7 @@
 #include "planner/planner_benchmark.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -79,6 +81,7 @@ PlannerBenchmarkResult runPlannerBenchmark(const costmap::Costmap2D& costmap,
   const std::uint64_t base_seed = deriveSeed(config.seed, "plan-bench");
   for (GlobalPlanner* planner : planners) {
     result.planners.push_back(planner->name());
+    result.time_limits.push_back(planner->timeLimit(config.budget));
     for (int p = 0; p < static_cast<int>(result.pairs.size()); ++p) {
       for (int t = 0; t < config.trials; ++t) {
         planner->setSeed(base_seed + static_cast<std::uint64_t>(p) * config.trials + t);
@@ -96,8 +99,10 @@ PlannerBenchmarkResult runPlannerBenchmark(const costmap::Costmap2D& costmap,
         run.poses = r.path.size();
         pathCosts(costmap, r.path, run.avg_cost, run.max_cost);
         result.runs.push_back(run);
+        if (config.on_run) config.on_run();
       }
     }
+    result.settings.push_back(planner->settings());
   }
   result.total_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
@@ -106,8 +111,11 @@ PlannerBenchmarkResult runPlannerBenchmark(const costmap::Costmap2D& costmap,
 std::string toOmplBenchmarkLog(const PlannerBenchmarkResult& result, const BenchmarkLogInfo& info) {
   std::ostringstream out;
   out << "orchard-bench version " << info.version << "\n";
-  out << "Experiment " << (result.config.experiment_name.empty() ? "NO_NAME" : result.config.experiment_name)
-      << "\n";
+  std::string name = result.config.experiment_name.empty() ? "NO_NAME" : result.config.experiment_name;
+  for (char& c : name) {
+    if (std::isspace(static_cast<unsigned char>(c))) c = '_';
+  }
+  out << "Experiment " << name << "\n";
   auto props = info.experiment_properties;
   props.emplace_back("pairs INTEGER", std::to_string(result.config.pairs));
   props.emplace_back("trials INTEGER", std::to_string(result.config.trials));
@@ -120,7 +128,8 @@ std::string toOmplBenchmarkLog(const PlannerBenchmarkResult& result, const Bench
   out << "<<<|\n" << info.setup << "\n|>>>\n";
   out << "<<<|\n" << info.cpu_info << "\n|>>>\n";
   out << result.config.seed << " is the random seed\n";
-  const double max_time = result.config.budget.max_planning_time.value_or(0.0);
+  double max_time = 0.0;  // OMPL's maxTime: one limit for the experiment, the largest planner's
+  for (const auto& t : result.time_limits) max_time = std::max(max_time, t.value_or(0.0));
   out << number(max_time) << " seconds per run\n";
   out << "0 MB per run\n";
   out << result.config.pairs * result.config.trials << " runs per planner\n";
@@ -133,9 +142,16 @@ std::string toOmplBenchmarkLog(const PlannerBenchmarkResult& result, const Bench
   static const char* const kProperties[] = {
       "cost REAL",          "iterations INTEGER", "length REAL", "pair INTEGER", "path_avg_cost REAL",
       "path_max_cost REAL", "solved BOOLEAN",     "status ENUM", "time REAL",    "trial INTEGER"};
-  for (const std::string& planner : result.planners) {
+  for (std::size_t i = 0; i < result.planners.size(); ++i) {
+    const std::string& planner = result.planners[i];
     out << planner << "\n";
-    out << "0 common properties\n";
+    // OMPL's ParamSet is a std::map: its log lists the settings sorted by name.
+    PlannerSettings settings = i < result.settings.size() ? result.settings[i] : PlannerSettings{};
+    if (i < result.time_limits.size() && result.time_limits[i])
+      settings.emplace_back("time_limit", number(*result.time_limits[i]));
+    std::sort(settings.begin(), settings.end());
+    out << settings.size() << " common properties\n";
+    for (const auto& [key, value] : settings) out << key << " = " << value << "\n";
     out << std::size(kProperties) << " properties for each run\n";
     for (const char* p : kProperties) out << p << "\n";
     std::size_t n = 0;

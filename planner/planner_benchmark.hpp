@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,11 @@ struct PlannerBenchmarkConfig {
   double min_distance = 3.0;             // [m] between start and goal
   std::uint64_t seed = 1;                // pairs from ob::makeRng(seed, "plan-bench.pairs")
   PlanBudget budget;                     // applied to every request
+  //! One word: ompl_benchmark_statistics keeps the last whitespace-separated token of the
+  //! "Experiment" line, so the log writes whitespace in it as '_'.
   std::string experiment_name = "plan-bench";
+  //! Called after every run (a progress display); no part of the results.
+  std::function<void()> on_run;
 };
 
 struct PlannerBenchmarkRun {
@@ -39,6 +44,10 @@ struct PlannerBenchmarkRun {
 struct PlannerBenchmarkResult {
   PlannerBenchmarkConfig config;
   std::vector<std::string> planners;  // in run order
+  //! Per planner (same order): GlobalPlanner::settings() after its last run, so OMPL's values
+  //! are the ones its setup() chose, and its wall-clock limit under the budget [s].
+  std::vector<PlannerSettings> settings;
+  std::vector<std::optional<double>> time_limits;
   std::vector<std::pair<msgs::Pose2D, msgs::Pose2D>> pairs;
   std::vector<PlannerBenchmarkRun> runs;
   double total_time = 0.0;  // [s] wall clock
@@ -66,7 +75,11 @@ struct BenchmarkLogInfo {
 };
 
 //! The result as an OMPL benchmark log (OMPL's doc/markdown/benchmark.md), which OMPL's
-//! ompl_benchmark_statistics.py turns into an SQLite database for Planner Arena. Per run:
+//! ompl_benchmark_statistics.py turns into an SQLite database for Planner Arena. As
+//! ompl::tools::Benchmark writes it: per planner its settings as "N common properties" lines
+//! `name = value`, sorted by name (plannerConfigs.settings in the database); "T seconds per run"
+//! the largest wall-clock limit of the planners (0 only when none has one: iteration budgets).
+//! Per run:
 //! time REAL, solved BOOLEAN, status ENUM (PlanStatus names), length REAL, iterations INTEGER,
 //! cost REAL, path_avg_cost REAL, path_max_cost REAL, pair INTEGER, trial INTEGER.
 std::string toOmplBenchmarkLog(const PlannerBenchmarkResult& result, const BenchmarkLogInfo& info);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "planner/grid_planners.hpp"
@@ -80,6 +81,7 @@ std::string runLog(const costmap::Costmap2D& map, PlannerBenchmarkResult* out = 
   PlannerBenchmarkConfig c;
   c.pairs = 6;
   c.trials = 2;
+  c.experiment_name = "plan-bench synthetic orchard";  // the log makes it one word
   const auto result = runPlannerBenchmark(map, {&smac, &navfn, &rrt}, c);
   if (out) *out = result;
   BenchmarkLogInfo info;
@@ -107,6 +109,42 @@ TEST_F(BenchFixture, EveryPlannerRunsEveryPairAndTrial) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 36);
 }
 
+// As ompl::tools::Benchmark: each planner's settings as "N common properties" (`name = value`,
+// sorted), OMPL's own ParamSet after setup() for the OMPL planners (the range it chose for 0),
+// and the largest wall-clock limit (Smac's default max_planning_time 2 s) as the time per run.
+TEST_F(BenchFixture, TheLogRecordsEachPlannersSettingsAndTheTimeLimit) {
+  const std::string log = runLog(map);
+  EXPECT_NE(log.find("\nExperiment plan-bench_synthetic_orchard\n"), std::string::npos) << log.substr(0, 400);
+  EXPECT_NE(log.find("\n2 seconds per run\n"), std::string::npos) << log.substr(0, 800);
+  const auto block = [&](const std::string& planner) {
+    const auto at = log.find("\n" + planner + "\n");
+    EXPECT_NE(at, std::string::npos) << planner;
+    const auto end = log.find(" properties for each run", at);
+    return log.substr(at, end - at);
+  };
+  const std::string smac = block("smac_2d"), navfn = block("navfn"), rrt = block("rrtstar");
+  EXPECT_NE(smac.find("common properties\nallow_unknown = 1\ncost_travel_multiplier = 1\n"),
+            std::string::npos)
+      << smac;
+  EXPECT_NE(smac.find("\nmax_planning_time = 2\n"), std::string::npos) << smac;
+  EXPECT_NE(smac.find("\ntime_limit = 2\n"), std::string::npos) << smac;
+  EXPECT_EQ(navfn.find("time_limit"), std::string::npos) << "navfn has no limit (-1):\n" << navfn;
+  EXPECT_NE(rrt.find("\nmax_iterations = 300\n"), std::string::npos) << rrt;
+  EXPECT_NE(rrt.find("\nompl.goal_bias = 0.05"), std::string::npos) << rrt;
+  EXPECT_NE(rrt.find("\nompl.rewire_factor = "), std::string::npos) << rrt;
+  // range 0 in our config: OMPL's setup() chose 0.2 x the space's extent, which is what it used.
+  const auto r = rrt.find("\nompl.range = ");
+  ASSERT_NE(r, std::string::npos) << rrt;
+  EXPECT_GT(std::stod(rrt.substr(r + 14)), 0.0) << rrt;
+  // Sorted by name, as OMPL's std::map prints them.
+  std::vector<std::string> keys;
+  std::istringstream in(rrt);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(" = ") != std::string::npos) keys.push_back(line.substr(0, line.find(" = ")));
+  }
+  EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+}
+
 TEST_F(BenchFixture, OmplBenchmarkStatisticsReadsTheLog) {
   const char* tool = "/usr/bin/ompl_benchmark_statistics";
   if (!std::filesystem::exists(tool) || std::system("python3 -c 'import sqlite3' >/dev/null 2>&1") != 0) {
@@ -125,7 +163,11 @@ TEST_F(BenchFixture, OmplBenchmarkStatisticsReadsTheLog) {
       "'); r=c.execute('select p.name, count(*), sum(solved) from runs join plannerConfigs p "
       "on runs.plannerid=p.id group by p.name order by p.name').fetchall(); "
       "e=c.execute('select description from enums where name=\\\"status\\\" and value=0').fetchone(); "
-      "print(r, e); sys.exit(0 if [x[1] for x in r]==[12,12,12] and e[0]=='Success' else 1)\" > " +
+      "xp=c.execute('select name, timelimit from experiments').fetchone(); "
+      "s=dict(c.execute('select name, settings from plannerConfigs').fetchall()); "
+      "print(r, e, xp, s); sys.exit(0 if [y[1] for y in r]==[12,12,12] and e[0]=='Success' "
+      "and xp==('plan-bench_synthetic_orchard', 2.0) and 'ompl.range = ' in s['rrtstar'] "
+      "and 'tolerance = 0.125\\n;' in s['smac_2d'] else 1)\" > " +
       (dir / "query.txt").string();
   EXPECT_EQ(std::system(query.c_str()), 0) << "see " << (dir / "query.txt");
   std::filesystem::remove_all(dir);
