@@ -1,6 +1,8 @@
 #include "records/run_folder.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -49,6 +51,33 @@ GridGeometry parseGeometryJson(const std::string& text, const std::string& where
                     std::to_string(g.resolution));
   }
   return g;
+}
+
+std::string momentPngPath(const std::string& which, double t) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s/%s_t%04ld.png", run_file::kMoments, which.c_str(), std::lround(t));
+  return name;
+}
+
+std::string momentsJson(const MomentIndex& m) {
+  nlohmann::ordered_json j;
+  j["period_s"] = m.period;
+  j["times_s"] = m.times;
+  j["first_vegetation_s"] = m.first_vegetation ? nlohmann::ordered_json(*m.first_vegetation) : nullptr;
+  return j.dump(2) + "\n";
+}
+
+MomentIndex parseMomentsJson(const std::string& text, const std::string& where) {
+  MomentIndex m;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    m.period = j.at("period_s").get<double>();
+    m.times = j.at("times_s").get<std::vector<double>>();
+    if (!j.at("first_vegetation_s").is_null()) m.first_vegetation = j.at("first_vegetation_s").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(where + ": malformed moments index: " + e.what());
+  }
+  return m;
 }
 
 std::string csvRow(std::initializer_list<double> values) {

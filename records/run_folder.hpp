@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,7 +29,8 @@ inline constexpr const char* kGlobalCostmap = "costmap_global.png";  //!< final 
 inline constexpr const char* kPerception = "perception.json";        //!< the pipeline's counters
 inline constexpr const char* kRecords = "records.jsonl";             //!< one GoalRecord per goal
 inline constexpr const char* kSnapshots = "snapshots";               //!< folder of --snapshots
-inline constexpr const char* kLog = "log.txt";  //!< the run's stdout and stderr (suite runs)
+inline constexpr const char* kMoments = "moments";  //!< costmaps at fixed sim times (moments.json)
+inline constexpr const char* kLog = "log.txt";      //!< the run's stdout and stderr (suite runs)
 }  // namespace run_file
 
 //! File names of a suite's result folder OUT (docs/runner.md, "Outputs").
@@ -61,6 +63,24 @@ std::string geometryJson(const GridGeometry& g);
 //! Parses that JSON; throws UserError naming `where` when a key is missing or resolution ≤ 0.
 //! width, height and frame_id are optional (older folders).
 GridGeometry parseGeometryJson(const std::string& text, const std::string& where);
+
+//! The costmap moments of a run (moments/ in its folder): both costmaps at every multiple of
+//! kMomentPeriod of sim time the run reached, t = 0 included, and the first time the robot touched
+//! vegetation that slows it (grass, weeds). The rule needs nothing from other runs, so the report
+//! can show every variant of a seed at one common moment: the same sim time, the last before the
+//! first of them reached the grass. Artefacts only: taking them changes no number of the run.
+inline constexpr double kMomentPeriod = 5.0;  //!< [s] sim time
+struct MomentIndex {
+  double period = kMomentPeriod;           //!< [s]
+  std::vector<double> times;               //!< [s] nominal (k · period), ascending
+  std::optional<double> first_vegetation;  //!< [s] sim time of the first vegetation contact
+};
+//! moments/<which>_tNNNN.png for `which` "local" or "global" at nominal time `t` [s] (whole seconds).
+std::string momentPngPath(const std::string& which, double t);
+inline constexpr const char* kMomentIndex = "moments/moments.json";
+std::string momentsJson(const MomentIndex& m);
+//! Parses moments.json; throws UserError naming `where` when malformed.
+MomentIndex parseMomentsJson(const std::string& text, const std::string& where);
 
 //! CSV headers of trajectory.csv and plan.csv (with their '\n').
 inline constexpr const char* kTrajectoryHeader = "t,x,y,yaw,goal_index,est_x,est_y,est_yaw,loc_error\n";

@@ -71,6 +71,7 @@ class RunLoop {
     std::vector<records::GoalRecord> records;
     // Costmaps that are current at t = 0: the static map is in, sensors have not spoken yet.
     updateCostmaps(true);
+    observeMoment();
     if (rc_.mode == Mode::kStatic) {
       records.push_back(runStatic());
     } else {
@@ -91,6 +92,7 @@ class RunLoop {
                            stats,
                            &records};
     artefacts.dropped_no_map_transform = fan_out_.droppedNoTransform();
+    artefacts.moments = &moments_;
     if (const auto* external = dynamic_cast<const perception::ExternalSegmenter*>(&pipeline_.segmenter())) {
       artefacts.external =
           RunArtefacts::ExternalTiming{external->childName(), external->replyForm(), external->childClasses(),
@@ -232,6 +234,11 @@ class RunLoop {
     }
   }
 
+  //! The costmap moments the report compares variants at (records::MomentIndex).
+  void observeMoment() {
+    moments_.observe(sim_.now(), sim_.robot().slowdown() < 1.0, parts_.local, parts_.global);
+  }
+
   //! Costmaps and the followed path every RunRequest::snapshot_period, for debugging a run.
   void snapshot() {
     if (req_.snapshot_period <= 0.0 || sim_.now() < next_snapshot_) return;
@@ -281,6 +288,7 @@ class RunLoop {
       state = navigator_->step(sim_.now());
       sample(tally, goal_index);
       snapshot();
+      observeMoment();
       const auto& ev = navigator_->events();
       for (; events_seen < ev.size(); ++events_seen) {
         const auto& e = ev[events_seen];
@@ -329,6 +337,7 @@ class RunLoop {
       for (int i = 0; i < control_steps_; ++i) simStep(tally, 0);
       updateCostmaps(false, &tally);
       sample(tally, 0);
+      observeMoment();
     }
     updateCostmaps(true, &tally);
     // From where the robot believes it stands (the truth with perfect localisation).
@@ -375,6 +384,7 @@ class RunLoop {
   int control_steps_ = 5;
   double lost_threshold_ = 0.0;  // [m]
   msgs::Time next_local_, next_global_, goal_start_, next_snapshot_;
+  CostmapMoments moments_;
   RunLog log_;
 };
 

@@ -137,6 +137,52 @@ void writeCostmapImage(const costmap::Costmap2D& map, const std::string& frame, 
   writeFileAtomic(records::geometryPathOf(png_path), records::geometryJson(g));
 }
 
+namespace {
+
+records::GridGeometry geometryOf(const costmap::Costmap2D& map, const std::string& frame) {
+  records::GridGeometry g;
+  g.origin_x = map.getOriginX();
+  g.origin_y = map.getOriginY();
+  g.resolution = map.getResolution();
+  g.width = map.getSizeInCellsX();
+  g.height = map.getSizeInCellsY();
+  g.frame_id = frame;
+  return g;
+}
+
+}  // namespace
+
+void CostmapMoments::observe(msgs::Time now, bool on_vegetation, const costmap::CostmapStack& local,
+                             const costmap::CostmapStack& global) {
+  if (on_vegetation && !first_vegetation_) first_vegetation_ = now.seconds();
+  const double due = static_cast<double>(next_) * records::kMomentPeriod;
+  if (now.seconds() + 1e-9 < due) return;
+  // One moment per call at most: a control period is far shorter than kMomentPeriod.
+  auto image = [](const costmap::CostmapStack& s) {
+    const auto& map = s.getCostmap();
+    return Image{costmap::encodeCostmapPng(map),
+                 records::geometryJson(geometryOf(map, s.getGlobalFrameID()))};
+  };
+  moments_.push_back({due, image(local), image(global)});
+  next_ = static_cast<long>(std::floor(now.seconds() / records::kMomentPeriod + 1e-9)) + 1;
+}
+
+void CostmapMoments::write(const std::string& dir) const {
+  const fs::path d(dir);
+  records::MomentIndex index;
+  index.first_vegetation = first_vegetation_;
+  for (const auto& m : moments_) {
+    for (const auto& [which, img] :
+         {std::make_pair("local", &m.local), std::make_pair("global", &m.global)}) {
+      const std::string png = (d / records::momentPngPath(which, m.t)).string();
+      writeFileAtomic(png, img->png);
+      writeFileAtomic(records::geometryPathOf(png), img->geometry);
+    }
+    index.times.push_back(m.t);
+  }
+  writeFileAtomic((d / records::kMomentIndex).string(), records::momentsJson(index));
+}
+
 void writeRunArtefacts(const std::string& dir, const RunArtefacts& a) {
   const fs::path d(dir);
   auto at = [&](const char* name) { return (d / name).string(); };
@@ -165,6 +211,7 @@ void writeRunArtefacts(const std::string& dir, const RunArtefacts& a) {
   writeCostmapImage(a.local->getCostmap(), a.local->getGlobalFrameID(), at(run_file::kLocalCostmap));
   writeCostmapImage(a.global->getCostmap(), a.global->getGlobalFrameID(), at(run_file::kGlobalCostmap));
   writeFileAtomic(at(run_file::kPerception), perceptionJson(a));
+  if (a.moments) a.moments->write(dir);
   std::string lines;
   for (const auto& r : *a.records) lines += records::toJsonLine(r) + "\n";
   writeFileAtomic(at(run_file::kRecords), lines);  // last: marks the run as finished

@@ -55,6 +55,31 @@ class RunLog {
 //! A costmap as an RGBA PNG (costmap::encodeCostmapPng) with its geometry .json beside it.
 void writeCostmapImage(const costmap::Costmap2D& map, const std::string& frame, const std::string& png_path);
 
+//! The run's costmap moments (records::MomentIndex): both costmaps, encoded, at the first control
+//! step at or after each multiple of records::kMomentPeriod, and the first vegetation contact.
+//! Reads the costmaps and the clock only, so a run's numbers are the same with or without it.
+class CostmapMoments {
+ public:
+  //! After every control step (and once at t = 0): `on_vegetation` when the robot touches
+  //! vegetation that slows it.
+  void observe(msgs::Time now, bool on_vegetation, const costmap::CostmapStack& local,
+               const costmap::CostmapStack& global);
+  //! moments/*.png (+ .json) and moments/moments.json into the run folder `dir`.
+  void write(const std::string& dir) const;
+
+ private:
+  struct Image {
+    std::string png, geometry;
+  };
+  struct Moment {
+    double t = 0.0;  // [s] nominal
+    Image local, global;
+  };
+  std::vector<Moment> moments_;
+  std::optional<double> first_vegetation_;
+  long next_ = 0;  // index k of the next moment, at k · kMomentPeriod
+};
+
 //! What a finished run leaves besides scenario.yaml, written into `dir` in this order:
 //! nav2_params.yaml, events.jsonl, trajectory.csv, plan.csv, topdown.png (+ topdown_path.png),
 //! topdown.json, the final costmaps, perception.json, and records.jsonl last.
@@ -79,6 +104,7 @@ struct RunArtefacts {
   const std::vector<records::GoalRecord>* records = nullptr;
   //! Clouds and scans the map-frame costmap did not get: no map → odom at their stamp.
   std::uint64_t dropped_no_map_transform = 0;
+  const CostmapMoments* moments = nullptr;  //!< written before records.jsonl when set
 };
 void writeRunArtefacts(const std::string& dir, const RunArtefacts& a);
 

@@ -17,6 +17,7 @@
 
 #include "common/error.hpp"
 #include "records/results.hpp"
+#include "records/run_folder.hpp"
 #include "tests/support/helpers.hpp"
 
 namespace ob::runner {
@@ -230,6 +231,24 @@ TEST(Engine, RunFolderHoldsTheResultContract) {
   EXPECT_NE(params.find("orchard_bench::TraversabilityLayer"), std::string::npos);
   const std::string trajectory = test::slurp((fs::path(req.out_dir) / "trajectory.csv").string());
   EXPECT_EQ(trajectory.rfind("t,x,y,yaw,goal_index,est_x,est_y,est_yaw,loc_error\n", 0), 0U);
+  // The costmap moments: both costmaps at 0, 5, 10, ... s up to the run's end, and its index.
+  const fs::path index = fs::path(req.out_dir) / records::kMomentIndex;
+  ASSERT_TRUE(fs::exists(index));
+  const auto m = records::parseMomentsJson(test::slurp(index.string()), index.string());
+  ASSERT_GE(m.times.size(), 2U);
+  for (std::size_t i = 0; i < m.times.size(); ++i) {
+    EXPECT_EQ(m.times[i], records::kMomentPeriod * static_cast<double>(i));
+    for (const char* which : {"local", "global"}) {
+      const fs::path png = fs::path(req.out_dir) / records::momentPngPath(which, m.times[i]);
+      EXPECT_TRUE(fs::exists(png)) << png;
+      EXPECT_TRUE(fs::exists(records::geometryPathOf(png.string()))) << png;
+    }
+  }
+  double end = 0.0;
+  for (const auto& r : records::readRunsJsonl((fs::path(req.out_dir) / "records.jsonl").string()))
+    end += r.sim_time;
+  EXPECT_LE(m.times.back(), end + 1.0);
+  EXPECT_GT(m.times.back() + records::kMomentPeriod, end - 1.0) << "a moment every 5 s up to the end";
 }
 
 // --- Through the CLI ----------------------------------------------------------------------------
