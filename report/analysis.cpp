@@ -199,6 +199,9 @@ PairedComparison comparePaired(const std::vector<const GoalRecord*>& first,
     if (it != b.end()) pairs.emplace_back(ra, it->second);
   }
   c.unpaired = static_cast<int>(first.size() + second.size() - 2 * pairs.size());
+  std::set<std::uint64_t> seeds;
+  for (const auto& [ra, rb] : pairs) seeds.insert(ra->seed);
+  c.seeds = static_cast<int>(seeds.size());
 
   auto& o = c.outcome;
   o.pairs = static_cast<int>(pairs.size());
@@ -237,6 +240,7 @@ PairedComparison comparePaired(const std::vector<const GoalRecord*>& first,
     }
     m.pairs = static_cast<int>(d.size());
     m.nonzero = static_cast<int>(std::count_if(d.begin(), d.end(), [](double v) { return v != 0.0; }));
+    m.positive = static_cast<int>(std::count_if(d.begin(), d.end(), [](double v) { return v > 0.0; }));
     if (m.pairs > 0) {
       m.first_median = median(x);
       m.second_median = median(y);

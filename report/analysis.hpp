@@ -110,7 +110,8 @@ struct OutcomePairs {
 struct MetricPairs {
   std::string metric;
   int pairs = 0;
-  int nonzero = 0;  //!< pairs whose difference is not 0 (what Wilcoxon ranks)
+  int nonzero = 0;   //!< pairs whose difference is not 0 (what Wilcoxon ranks)
+  int positive = 0;  //!< of them, differences > 0
   std::optional<double> first_median, second_median;
   std::optional<double> median_diff;  //!< median of (second - first)
   std::optional<Interval> diff_ci;    //!< percentile bootstrap 95% CI of that median, fixed seed
@@ -127,6 +128,7 @@ struct PairedComparison {
   OutcomePairs outcome;
   std::vector<MetricPairs> metrics;  //!< one per pairedMetrics() entry
   int unpaired = 0;                  //!< goals of either arm without a partner, errors included
+  int seeds = 0;                     //!< distinct seeds among the pairs
 
   const MetricPairs& metric(const std::string& name) const;
 };

@@ -1,5 +1,8 @@
 #include "report/document.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,9 +70,10 @@ const char kCss[] = R"(body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif
 line-height:1.45;color:#1a1a1a;max-width:1180px;margin:24px auto;padding:0 16px;background:#fff}
 h1{font-size:24px;margin:0 0 12px}h2{font-size:19px;margin:28px 0 8px;border-bottom:1px solid #ccc;
 padding-bottom:3px}h3{font-size:16px;margin:20px 0 6px}p{margin:6px 0}
-table{border-collapse:collapse;margin:8px 0 10px;font-size:13px}
-th,td{border:1px solid #d0d0d0;padding:3px 7px;vertical-align:top}
-th{background:#f0f0f0;text-align:left;font-weight:600}td.r,th.r{text-align:right;white-space:nowrap}
+table{border-collapse:collapse;margin:8px 0 10px;font-size:13px;max-width:100%}
+th,td{border:1px solid #d0d0d0;padding:3px 6px;vertical-align:top;overflow-wrap:anywhere}
+th{background:#f0f0f0;text-align:left;font-weight:600;overflow-wrap:normal}td.r,th.r{text-align:right}td.r{white-space:nowrap}
+td.r code,td code{word-break:break-all}nav.toc{font-size:13px}nav.toc ul{margin:2px 0 2px 18px}
 tr:nth-child(even) td{background:#fafafa}table.kv td:first-child{font-weight:600;background:#f5f5f5}
 code{font-family:"DejaVu Sans Mono",monospace;font-size:12px;background:#f3f3f3;padding:0 3px}
 p.note{font-size:12px;color:#555}figure{margin:12px 0 18px}
@@ -93,6 +97,35 @@ void Document::figure(const Figure& figure) {
   figures_.push_back(figure);
   blocks_.push_back({Kind::kFigure, 0, "", {}, {}, figures_.size() - 1});
 }
+void Document::contents(int max_level) { blocks_.push_back({Kind::kContents, max_level, "", {}, {}, 0}); }
+
+std::vector<std::string> Document::anchors() const {
+  std::vector<std::string> out(blocks_.size());
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    if (blocks_[i].kind != Kind::kHeading) continue;
+    const std::string base = anchor(blocks_[i].text);
+    const int n = seen[base]++;
+    out[i] = n == 0 ? base : base + "-" + std::to_string(n);
+  }
+  return out;
+}
+
+std::string anchor(const std::string& heading) {
+  std::string out;
+  for (const char ch : heading) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) && c < 128) {
+      out += static_cast<char>(std::tolower(c));
+    } else if (c == '-' || c == '_') {
+      out += ch;
+    } else if (c == ' ') {
+      out += '-';
+    }
+  }
+  return out;
+}
+
 void Document::keyValues(const std::vector<std::pair<std::string, std::string>>& items) {
   Block b{Kind::kKeyValues, 0, "", {}, {}, 0};
   for (const auto& [k, v] : items) b.table.rows.push_back({k, v});
@@ -101,10 +134,26 @@ void Document::keyValues(const std::vector<std::pair<std::string, std::string>>&
 
 std::string Document::markdown() const {
   std::ostringstream md;
-  for (const auto& b : blocks_) {
+  const std::vector<std::string> ids = anchors();
+  const bool contents =
+      std::any_of(blocks_.begin(), blocks_.end(), [](const Block& b) { return b.kind == Kind::kContents; });
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    const Block& b = blocks_[bi];
     switch (b.kind) {
       case Kind::kHeading:
+        // Where a table of contents links to it, an explicit anchor as well: renderers that make
+        // their own ids may differ from GitHub's.
+        if (contents && b.level >= 2) md << "<a id=\"" << ids[bi] << "\"></a>\n\n";
         md << std::string(static_cast<std::size_t>(b.level), '#') << " " << b.text << "\n\n";
+        break;
+      case Kind::kContents:
+        for (std::size_t i = 0; i < blocks_.size(); ++i) {
+          const Block& h = blocks_[i];
+          if (h.kind != Kind::kHeading || h.level < 2 || h.level > b.level) continue;
+          md << std::string(static_cast<std::size_t>(2 * (h.level - 2)), ' ') << "- [" << h.text << "](#"
+             << ids[i] << ")\n";
+        }
+        md << "\n";
         break;
       case Kind::kParagraph:
         md << b.text << "\n\n";
@@ -138,11 +187,44 @@ std::string Document::html(const std::string& title) const {
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>" << htmlEscape(title) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n";
-  for (const auto& b : blocks_) {
+  const std::vector<std::string> ids = anchors();
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    const Block& b = blocks_[bi];
     switch (b.kind) {
       case Kind::kHeading:
-        h << "<h" << b.level << ">" << inlineHtml(b.text) << "</h" << b.level << ">\n";
+        h << "<h" << b.level << " id=\"" << ids[bi] << "\">" << inlineHtml(b.text) << "</h" << b.level
+          << ">\n";
         break;
+      case Kind::kContents: {
+        h << "<nav class=\"toc\">\n";
+        int depth = 1;  // open <ul> levels; level 2 headings at depth 1
+        h << "<ul>\n";
+        bool open_item = false;
+        for (std::size_t i = 0; i < blocks_.size(); ++i) {
+          const Block& x = blocks_[i];
+          if (x.kind != Kind::kHeading || x.level < 2 || x.level > b.level) continue;
+          const int want = x.level - 1;
+          while (depth < want) {
+            h << "\n<ul>\n";
+            ++depth;
+            open_item = false;
+          }
+          while (depth > want) {
+            h << "</li>\n</ul>\n";
+            --depth;
+          }
+          if (open_item) h << "</li>\n";
+          h << "<li><a href=\"#" << ids[i] << "\">" << inlineHtml(x.text) << "</a>";
+          open_item = true;
+        }
+        while (depth > 1) {
+          h << "</li>\n</ul>\n";
+          --depth;
+        }
+        if (open_item) h << "</li>\n";
+        h << "</ul>\n</nav>\n";
+        break;
+      }
       case Kind::kParagraph:
         h << "<p>" << inlineHtml(b.text) << "</p>\n";
         break;

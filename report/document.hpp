@@ -20,6 +20,7 @@ struct Figure {
   std::string alt;      //!< short description (img alt text)
   std::string caption;  //!< shown under the figure
   std::vector<unsigned char> png;
+  std::string svg;  //!< the same figure as an SVG document; "" when there is none
 };
 
 //! A report as a sequence of blocks, rendered to Markdown (figures referenced by file) and to a
@@ -36,13 +37,17 @@ class Document {
   void figure(const Figure& figure);
   //! key: value lines shown as a two-column table without a header (the report header).
   void keyValues(const std::vector<std::pair<std::string, std::string>>& items);
+  //! A table of contents here: a nested list of links to every heading of levels 2 ..
+  //! `max_level` of the whole document (those before it too). Every heading has an anchor: its
+  //! anchor() id, made unique with -1, -2, ... as GitHub does.
+  void contents(int max_level = 3);
 
   std::string markdown() const;
   std::string html(const std::string& title) const;
   const std::vector<Figure>& figures() const { return figures_; }
 
  private:
-  enum class Kind { kHeading, kParagraph, kNote, kBullets, kTable, kFigure, kKeyValues };
+  enum class Kind { kHeading, kParagraph, kNote, kBullets, kTable, kFigure, kKeyValues, kContents };
   struct Block {
     Kind kind;
     int level = 0;
@@ -51,9 +56,15 @@ class Document {
     Table table;
     std::size_t figure = 0;  //!< index into figures_
   };
+  //! Anchor ids of the blocks (empty for blocks that are not headings), unique in the document.
+  std::vector<std::string> anchors() const;
   std::vector<Block> blocks_;
   std::vector<Figure> figures_;
 };
+
+//! GitHub's anchor of a heading: lower case, inline marks and punctuation dropped (ASCII letters,
+//! digits, '-' and '_' kept), spaces as '-'. "Scenario `rock_in_grass`" -> "scenario-rock_in_grass".
+std::string anchor(const std::string& heading);
 
 //! RFC 4648 base64 (with padding).
 std::string base64Encode(const std::vector<unsigned char>& data);

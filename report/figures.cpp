@@ -14,6 +14,7 @@ namespace {
 
 using plot::Align;
 using plot::Axis;
+using plot::Canvas;
 using plot::Font;
 using plot::Frame;
 using plot::LegendEntry;
@@ -28,9 +29,9 @@ cv::Scalar lighter(Rgb c, double keep = 0.4) {
   return {mix(c.b), mix(c.g), mix(c.r)};
 }
 
-cv::Mat blank(int w, int h) { return cv::Mat(h, w, CV_8UC3, plot::kWhite); }
+Canvas blank(int w, int h) { return Canvas(w, h, plot::kWhite); }
 
-void title(cv::Mat& img, const std::string& t) { plot::text(img, t, {kMargin, 24}, plot::kTitle); }
+void title(Canvas& img, const std::string& t) { plot::text(img, t, {kMargin, 24}, plot::kTitle); }
 
 int widestLabel(const std::vector<std::string>& labels, Font f = {}) {
   int w = 0;
@@ -68,7 +69,7 @@ struct RowLayout {
   }
 };
 
-void drawGroupLabels(cv::Mat& img, const Frame& f, const RowLayout& rows,
+void drawGroupLabels(Canvas& img, const Frame& f, const RowLayout& rows,
                      const std::vector<std::string>& labels, const std::vector<std::size_t>& counts) {
   for (std::size_t g = 0; g < labels.size(); ++g) {
     const int top = f.area.y + rows.group_top[g];
@@ -76,14 +77,14 @@ void drawGroupLabels(cv::Mat& img, const Frame& f, const RowLayout& rows,
     plot::text(img, labels[g], {f.area.x - 10, top + h / 2 + 5}, Font{}, plot::kInk, Align::kRight);
     if (g > 0) {
       const int sep = top - RowLayout::kGroupPad / 2;
-      cv::line(img, {f.area.x, sep}, {f.area.x + f.area.width, sep}, {200, 200, 200}, 1);
+      img.line({f.area.x, sep}, {f.area.x + f.area.width, sep}, {200, 200, 200}, 1);
     }
   }
 }
 
 //! Canvas and frame of a horizontal chart with a numeric x axis and group labels on the left.
 struct HorizontalChart {
-  cv::Mat img;
+  Canvas img{1, 1, plot::kWhite};
   Frame frame;
   RowLayout rows;
   HorizontalChart(const std::string& t, const std::vector<std::string>& labels,
@@ -154,34 +155,34 @@ Frame worldFrame(const GeoImage& g, const cv::Mat& original, cv::Rect area) {
   return f;
 }
 
-void drawWorldPaths(cv::Mat& img, const Frame& f, const std::vector<WorldPath>& paths, bool outline) {
-  cv::Mat clip = img(f.area);  // paths never spill over the axes
-  const cv::Point2d offset(f.area.x, f.area.y);
+void drawWorldPaths(Canvas& img, const Frame& f, const std::vector<WorldPath>& paths, bool outline) {
+  img.pushClip(f.area);  // paths never spill over the axes
   for (const auto& p : paths) {
     for (const auto& segment : p.segments) {
       std::vector<cv::Point2d> pts;
-      for (const auto& [x, y] : segment) pts.push_back(cv::Point2d(f.px(x), f.py(y)) - offset);
+      for (const auto& [x, y] : segment) pts.push_back(cv::Point2d(f.px(x), f.py(y)));
       if (pts.size() < 2) continue;
       std::vector<cv::Point> ipts;
       for (const auto& q : pts) ipts.emplace_back(cvRound(q.x), cvRound(q.y));
       if (p.dashed) {
-        if (outline) plot::dashedPolyline(clip, pts, plot::kWhite, 5);
-        plot::dashedPolyline(clip, pts, plot::bgr(p.colour), 2);
+        if (outline) plot::dashedPolyline(img, pts, plot::kWhite, 5);
+        plot::dashedPolyline(img, pts, plot::bgr(p.colour), 2);
       } else {
-        if (outline) cv::polylines(clip, ipts, false, plot::kWhite, 6, cv::LINE_AA);
-        cv::polylines(clip, ipts, false, plot::bgr(p.colour), 3, cv::LINE_AA);
+        if (outline) img.polyline(ipts, plot::kWhite, 6);
+        img.polyline(ipts, plot::bgr(p.colour), 3);
       }
     }
   }
+  img.popClip();
 }
 
-void drawMarkers(cv::Mat& img, const Frame& f, const std::vector<WorldMarker>& markers) {
+void drawMarkers(Canvas& img, const Frame& f, const std::vector<WorldMarker>& markers) {
   for (const auto& m : markers) {
     const cv::Point c = f.at(m.x, m.y);
     if (!f.area.contains(c)) continue;
     const int r = m.label.size() > 1 ? 10 : 8;
-    cv::circle(img, c, r, plot::kWhite, cv::FILLED, cv::LINE_AA);
-    cv::circle(img, c, r, plot::kInk, 1, cv::LINE_AA);
+    img.circle(c, r, plot::kWhite, cv::FILLED);
+    img.circle(c, r, plot::kInk, 1);
     plot::text(img, m.label, {c.x, c.y + 5}, plot::kSmall, plot::kInk, Align::kCentre);
   }
 }
@@ -197,8 +198,8 @@ std::vector<LegendEntry> pathLegend(const std::vector<WorldPath>& paths) {
 
 }  // namespace
 
-std::vector<unsigned char> rateChart(const std::string& t, const std::string& x_label,
-                                     const std::vector<RateGroup>& groups) {
+FigureImage rateChart(const std::string& t, const std::string& x_label,
+                      const std::vector<RateGroup>& groups) {
   std::vector<std::string> labels;
   std::vector<std::size_t> counts;
   for (const auto& g : groups) {
@@ -222,23 +223,23 @@ std::vector<unsigned char> rateChart(const std::string& t, const std::string& x_
       const double rate = 100.0 * b.k / b.n;
       const int x0 = f.area.x, x1 = static_cast<int>(std::lround(f.px(rate)));
       if (x1 > x0)
-        cv::rectangle(img, cv::Point(x0, yc - 6), cv::Point(x1, yc + 6), plot::bgr(b.colour), cv::FILLED);
-      cv::line(img, {x0, yc - 7}, {x0, yc + 7}, plot::bgr(b.colour), 2);  // a 0% bar is still seen
+        img.rect(cv::Rect(cv::Point(x0, yc - 6), cv::Point(x1 + 1, yc + 7)), plot::bgr(b.colour), cv::FILLED);
+      img.line({x0, yc - 7}, {x0, yc + 7}, plot::bgr(b.colour), 2);  // a 0% bar is still seen
       const int lo = static_cast<int>(std::lround(f.px(100.0 * b.ci.lo)));
       const int hi = static_cast<int>(std::lround(f.px(100.0 * b.ci.hi)));
-      cv::line(img, {lo, yc}, {hi, yc}, plot::kInk, 1, cv::LINE_AA);
-      cv::line(img, {lo, yc - 4}, {lo, yc + 4}, plot::kInk, 1);
-      cv::line(img, {hi, yc - 4}, {hi, yc + 4}, plot::kInk, 1);
+      img.line({lo, yc}, {hi, yc}, plot::kInk, 1, true);
+      img.line({lo, yc - 4}, {lo, yc + 4}, plot::kInk, 1);
+      img.line({hi, yc - 4}, {hi, yc + 4}, plot::kInk, 1);
       char buf[48];
       std::snprintf(buf, sizeof buf, "%.0f%% (%d/%d)", rate, b.k, b.n);
       plot::text(img, buf, {f.area.x + f.area.width + 8, yc + 5}, plot::kSmall);
     }
   }
-  return plot::encodePng(img);
+  return plot::encode(img);
 }
 
-std::vector<unsigned char> boxChart(const std::string& t, const std::string& x_label,
-                                    const std::vector<BoxGroup>& groups, std::optional<double> reference) {
+FigureImage boxChart(const std::string& t, const std::string& x_label, const std::vector<BoxGroup>& groups,
+                     std::optional<double> reference) {
   std::vector<std::string> labels;
   std::vector<std::size_t> counts;
   double lo = reference.value_or(INFINITY), hi = reference.value_or(-INFINITY);
@@ -286,28 +287,26 @@ std::vector<unsigned char> boxChart(const std::string& t, const std::string& x_l
         if (x <= q3 + 1.5 * iqr) whi = std::max(whi, x);
       }
       const auto X = [&](double x) { return static_cast<int>(std::lround(f.px(x))); };
-      cv::line(img, {X(wlo), yc}, {X(q1), yc}, plot::kInk, 1);
-      cv::line(img, {X(q3), yc}, {X(whi), yc}, plot::kInk, 1);
-      cv::line(img, {X(wlo), yc - 4}, {X(wlo), yc + 4}, plot::kInk, 1);
-      cv::line(img, {X(whi), yc - 4}, {X(whi), yc + 4}, plot::kInk, 1);
-      cv::rectangle(img, cv::Point(X(q1), yc - 7), cv::Point(std::max(X(q3), X(q1) + 1), yc + 7),
-                    lighter(s.colour), cv::FILLED);
-      cv::rectangle(img, cv::Point(X(q1), yc - 7), cv::Point(std::max(X(q3), X(q1) + 1), yc + 7),
-                    plot::bgr(s.colour), 1);
-      cv::line(img, {X(med), yc - 8}, {X(med), yc + 8}, plot::kInk, 2);
+      img.line({X(wlo), yc}, {X(q1), yc}, plot::kInk, 1);
+      img.line({X(q3), yc}, {X(whi), yc}, plot::kInk, 1);
+      img.line({X(wlo), yc - 4}, {X(wlo), yc + 4}, plot::kInk, 1);
+      img.line({X(whi), yc - 4}, {X(whi), yc + 4}, plot::kInk, 1);
+      const cv::Rect box(cv::Point(X(q1), yc - 7), cv::Point(std::max(X(q3), X(q1) + 1) + 1, yc + 8));
+      img.rect(box, lighter(s.colour), cv::FILLED);
+      img.rect(box, plot::bgr(s.colour), 1);
+      img.line({X(med), yc - 8}, {X(med), yc + 8}, plot::kInk, 2);
       // Every value as a dot, spread over the row in a fixed pattern so that equal values stay visible.
       for (std::size_t k = 0; k < s.values.size(); ++k) {
         const int dy = static_cast<int>(k % 5) * 3 - 6;
-        cv::circle(img, {X(s.values[k]), yc + dy}, 2, plot::bgr(s.colour), cv::FILLED, cv::LINE_AA);
+        img.circle({X(s.values[k]), yc + dy}, 2, plot::bgr(s.colour), cv::FILLED);
       }
     }
   }
-  return plot::encodePng(img);
+  return plot::encode(img);
 }
 
-std::vector<unsigned char> topDownFigure(const std::string& t, const GeoImage& map,
-                                         const std::vector<WorldPath>& paths,
-                                         const std::vector<WorldMarker>& markers) {
+FigureImage topDownFigure(const std::string& t, const GeoImage& map, const std::vector<WorldPath>& paths,
+                          const std::vector<WorldMarker>& markers) {
   const cv::Mat original = loadGeoImage(map, false);
   const int left = 74, right = 20, bottom = 58;
   const int max_w = kWidth - left - right, max_h = 640;
@@ -318,19 +317,55 @@ std::vector<unsigned char> topDownFigure(const std::string& t, const GeoImage& m
   if (!markers.empty()) legend.push_back({"start S, goals 1..n", plot::kInk, LegendEntry::Style::kDot});
   const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
   const int top = kTitleHeight + legend_h + 12;
-  cv::Mat img = blank(kWidth, top + shown.rows + bottom);
+  Canvas img = blank(kWidth, top + shown.rows + bottom);
   title(img, t);
   plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
   const cv::Rect area(left + (max_w - shown.cols) / 2, top, shown.cols, shown.rows);
-  shown.copyTo(img(area));
+  img.image(area, shown);
   Frame f = worldFrame(map, original, area);
   drawWorldPaths(img, f, paths, true);
   drawMarkers(img, f, markers);
   f.draw(img, "x [m]", "y [m]");
-  return plot::encodePng(img);
+  return plot::encode(img);
 }
 
-std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector<CostmapPanel>& panels) {
+Rgb costmapColour(unsigned char cost) {
+  if (cost == 0) return {255, 255, 255};
+  if (cost == 253) return {0, 255, 255};       // inscribed: cyan
+  if (cost == 254) return {255, 0, 255};       // lethal: purple
+  if (cost == 255) return {0x70, 0x89, 0x86};  // unknown
+  const int v = 1 + (97 * (cost - 1)) / 251;   // occupancy 1..98
+  const auto r = static_cast<unsigned char>((255 * v) / 100);
+  return {r, 0, static_cast<unsigned char>(255 - r)};
+}
+
+namespace {
+
+constexpr int kColourBarHeight = 48;  // [px] bar, ticks and their labels
+
+//! The costs 1..252 as a horizontal colour bar from `left`, `width` px wide, ticks under it.
+void drawCostColourBar(Canvas& img, cv::Point left, int width) {
+  const int h = 14;
+  plot::text(img, "cost", {left.x, left.y + h - 2}, plot::kSmall);
+  const int x0 = left.x + 40;
+  for (int u = 0; u < width; ++u) {
+    const int cost = 1 + static_cast<int>(std::lround(251.0 * u / std::max(1, width - 1)));
+    const Rgb c = costmapColour(static_cast<unsigned char>(cost));
+    img.line({x0 + u, left.y}, {x0 + u, left.y + h - 1}, plot::bgr(c), 1);
+  }
+  img.rect(cv::Rect(x0, left.y, width, h), plot::kInk, 1);
+  for (const int tick : {1, 50, 100, 150, 200, 252}) {
+    const int x = x0 + static_cast<int>(std::lround((tick - 1) / 251.0 * (width - 1)));
+    img.line({x, left.y + h}, {x, left.y + h + 4}, plot::kInk, 1);
+    plot::text(img, std::to_string(tick), {x, left.y + h + 18}, plot::kSmall, plot::kInk, Align::kCentre);
+  }
+  plot::text(img, "inflated costs 1-252 (Nav2's scale into RViz's costmap palette)",
+             {x0 + width + 14, left.y + h - 2}, plot::kSmall);
+}
+
+}  // namespace
+
+FigureImage costmapFigure(const std::string& t, const std::vector<CostmapPanel>& panels) {
   if (panels.empty()) throw std::invalid_argument("costmapFigure: no panel");
   std::vector<cv::Mat> maps;
   for (const auto& p : panels) maps.push_back(loadGeoImage(p.costmap, true));
@@ -357,7 +392,6 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
   }
   std::vector<LegendEntry> key = {
       {"free (0)", kRvizBackground, LegendEntry::Style::kBox},
-      {"inflated (1-252, blue to red)", {128, 0, 128}, LegendEntry::Style::kBox},
       {"inscribed (253)", {255, 255, 0}, LegendEntry::Style::kBox},
       {"lethal (254)", {255, 0, 255}, LegendEntry::Style::kBox},
       {"unknown (255)", {0x86, 0x89, 0x70}, LegendEntry::Style::kBox},
@@ -372,13 +406,13 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
     tallest = std::max(tallest, shown.back().rows);
   }
   const int row_h = tallest + 56 + 30;  // panel, axis labels, the next row's panel title
-  cv::Mat img = blank(kWidth, top + rows * row_h - 30 + key_h + 8);
+  Canvas img = blank(kWidth, top + rows * row_h - 30 + key_h + 8 + kColourBarHeight);
   title(img, t);
   for (int i = 0; i < n; ++i) {
     const int x0 = kMargin + (i % cols) * (left + panel_w + gap) + left;
     const int y0 = top + (i / cols) * row_h;
     const cv::Rect area(x0 + (panel_w - shown[i].cols) / 2, y0, shown[i].cols, shown[i].rows);
-    shown[i].copyTo(img(area));
+    img.image(area, shown[i]);
     plot::text(img, panels[i].title, {area.x, y0 - 8}, Font{0.5, 1});
     Frame f = worldFrame(panels[i].costmap, maps[i], area);
     drawWorldPaths(img, f, panels[i].paths, false);
@@ -386,17 +420,18 @@ std::vector<unsigned char> costmapFigure(const std::string& t, const std::vector
     f.draw(img, "x [m]", "y [m]");
   }
   plot::drawLegend(img, {kMargin, top + rows * row_h - 30}, kWidth - 2 * kMargin, key);
-  return plot::encodePng(img);
+  drawCostColourBar(img, {kMargin, top + rows * row_h - 30 + key_h + 8}, 420);
+  return plot::encode(img);
 }
 
-std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<SweepPoint>& points) {
+FigureImage sweepFigure(const std::string& t, const std::vector<SweepPoint>& points) {
   std::vector<LegendEntry> legend;
   for (const auto& p : points) legend.push_back({p.label, plot::bgr(p.colour), LegendEntry::Style::kDot});
   const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
   const int top = kTitleHeight + legend_h + 30;
   const int left = 86, gap_x = 96, plot_w = (kWidth - left - gap_x - kMargin - 10) / 2, plot_h = 240;
   const int gap_y = 92;
-  cv::Mat img = blank(kWidth, top + 2 * plot_h + gap_y + 56);
+  Canvas img = blank(kWidth, top + 2 * plot_h + gap_y + 56);
   title(img, t);
   plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
 
@@ -443,12 +478,12 @@ std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<S
         const cv::Point c = f.at(xv, *yv);
         if (row == 0) {
           const cv::Point a = f.at(xv, 100.0 * p.success_ci.lo), b = f.at(xv, 100.0 * p.success_ci.hi);
-          cv::line(img, a, b, plot::bgr(p.colour), 1, cv::LINE_AA);
-          cv::line(img, {a.x - 4, a.y}, {a.x + 4, a.y}, plot::bgr(p.colour), 1);
-          cv::line(img, {b.x - 4, b.y}, {b.x + 4, b.y}, plot::bgr(p.colour), 1);
+          img.line(a, b, plot::bgr(p.colour), 1, true);
+          img.line({a.x - 4, a.y}, {a.x + 4, a.y}, plot::bgr(p.colour), 1);
+          img.line({b.x - 4, b.y}, {b.x + 4, b.y}, plot::bgr(p.colour), 1);
         }
-        cv::circle(img, c, 6, plot::bgr(p.colour), cv::FILLED, cv::LINE_AA);
-        cv::circle(img, c, 6, plot::kInk, 1, cv::LINE_AA);
+        img.circle(c, 6, plot::bgr(p.colour), cv::FILLED);
+        img.circle(c, 6, plot::kInk, 1);
         // Label beside the point, kept inside the frame (away from the top edge and the right edge).
         const int w = plot::textSize(p.label, plot::kSmall).width;
         const bool left = c.x + 9 + w > f.area.x + f.area.width;
@@ -458,18 +493,18 @@ std::vector<unsigned char> sweepFigure(const std::string& t, const std::vector<S
       }
     }
   }
-  return plot::encodePng(img);
+  return plot::encode(img);
 }
 
-std::vector<unsigned char> lineChart(const std::string& t, const std::string& x_label,
-                                     const std::string& y_label, const std::vector<LineSeries>& series,
-                                     std::optional<double> reference, const std::string& reference_label) {
+FigureImage lineChart(const std::string& t, const std::string& x_label, const std::string& y_label,
+                      const std::vector<LineSeries>& series, std::optional<double> reference,
+                      const std::string& reference_label) {
   std::vector<LegendEntry> legend;
   for (const auto& s : series) legend.push_back({s.label, plot::bgr(s.colour), LegendEntry::Style::kLine});
   if (reference) legend.push_back({reference_label, plot::kInk, LegendEntry::Style::kDashed});
   const int legend_h = plot::legendHeight(legend, kWidth - 2 * kMargin);
   const int top = kTitleHeight + legend_h + 16, left = 86, plot_h = 300;
-  cv::Mat img = blank(kWidth, top + plot_h + 60);
+  Canvas img = blank(kWidth, top + plot_h + 60);
   title(img, t);
   plot::drawLegend(img, {kMargin, kTitleHeight}, kWidth - 2 * kMargin, legend);
   double x_lo = INFINITY, x_hi = -INFINITY, y_hi = reference.value_or(0.0);
@@ -497,9 +532,9 @@ std::vector<unsigned char> lineChart(const std::string& t, const std::string& x_
     for (const auto& [x, y] : s.points) {
       if (std::isfinite(x) && std::isfinite(y)) pts.push_back(f.at(x, y));
     }
-    if (pts.size() >= 2) cv::polylines(img, pts, false, plot::bgr(s.colour), 2, cv::LINE_AA);
+    if (pts.size() >= 2) img.polyline(pts, plot::bgr(s.colour), 2);
   }
-  return plot::encodePng(img);
+  return plot::encode(img);
 }
 
 }  // namespace ob::report

@@ -7,7 +7,8 @@
 
 #include "report/stats.hpp"
 
-// The report's figures, drawn with OpenCV (figures.cpp, plot.cpp) and returned as PNG bytes.
+// The report's figures, drawn with OpenCV (figures.cpp, plot.cpp) and returned as PNG bytes and
+// as SVG.
 // Nothing here includes OpenCV: inputs are plain values, so only two translation units pay for
 // its headers.
 namespace ob::report {
@@ -15,6 +16,12 @@ namespace ob::report {
 //! 8-bit sRGB.
 struct Rgb {
   unsigned char r = 0, g = 0, b = 0;
+};
+
+//! A drawn figure: the PNG and the same drawing as an SVG document.
+struct FigureImage {
+  std::vector<unsigned char> png;
+  std::string svg;
 };
 
 //! Colour of the i-th arm (variant) of the report; the same arm has the same colour in every
@@ -33,8 +40,8 @@ struct RateGroup {
   std::vector<RateBar> bars;
 };
 //! Horizontal bar chart, one row group per scenario, bars k/n [%] with CI whiskers.
-std::vector<unsigned char> rateChart(const std::string& title, const std::string& x_label,
-                                     const std::vector<RateGroup>& groups);
+FigureImage rateChart(const std::string& title, const std::string& x_label,
+                      const std::vector<RateGroup>& groups);
 
 //! The values of one arm for a box plot.
 struct BoxSeries {
@@ -49,8 +56,8 @@ struct BoxGroup {
 //! Horizontal Tukey box plots (box = IQR, line = median, whiskers to the furthest value within
 //! 1.5 IQR) with every value drawn as a dot, one row group per scenario. `reference` draws a
 //! dashed vertical line (1.0 for ratios).
-std::vector<unsigned char> boxChart(const std::string& title, const std::string& x_label,
-                                    const std::vector<BoxGroup>& groups, std::optional<double> reference);
+FigureImage boxChart(const std::string& title, const std::string& x_label,
+                     const std::vector<BoxGroup>& groups, std::optional<double> reference);
 
 //! A georeferenced image: pixel (0, 0) is the top-left corner, `origin` the world position of the
 //! lower-left corner of the image, world y up (map_server's convention).
@@ -75,9 +82,14 @@ struct WorldMarker {
 //! The world seen from above with driven paths (solid) and first plans (dashed) of the arms,
 //! start and goal markers, world axes [m] and a legend. Throws std::runtime_error when the image
 //! cannot be read.
-std::vector<unsigned char> topDownFigure(const std::string& title, const GeoImage& map,
-                                         const std::vector<WorldPath>& paths,
-                                         const std::vector<WorldMarker>& markers);
+FigureImage topDownFigure(const std::string& title, const GeoImage& map, const std::vector<WorldPath>& paths,
+                          const std::vector<WorldMarker>& markers);
+
+//! Colour of a costmap cost in the run folders' costmap PNGs: Nav2's cost translation (1..252 ->
+//! 1 + 97 (c - 1) / 251, 253 -> 99, 254 -> 100, 255 -> -1) into RViz's costmap palette, as
+//! costmap::encodeCostmapPng writes it (report/ cannot link the costmap library; a test holds the
+//! two equal). 0 is white (transparent in the PNG).
+Rgb costmapColour(unsigned char cost);
 
 //! One costmap of a side-by-side comparison (the paper's Fig. 8).
 struct CostmapPanel {
@@ -88,7 +100,7 @@ struct CostmapPanel {
 };
 //! Costmaps side by side at the same scale, each on RViz's dark background with its paths, world
 //! axes [m] and a key of the RViz costmap palette. Throws std::runtime_error on an unreadable PNG.
-std::vector<unsigned char> costmapFigure(const std::string& title, const std::vector<CostmapPanel>& panels);
+FigureImage costmapFigure(const std::string& title, const std::vector<CostmapPanel>& panels);
 
 //! One setting of a segmenter sweep: its measured segmentation and navigation.
 struct SweepPoint {
@@ -100,7 +112,7 @@ struct SweepPoint {
   std::optional<double> path_ratio;  //!< median over succeeded goals
 };
 //! 2 x 2 scatter: success rate and median path ratio against measured recall and precision.
-std::vector<unsigned char> sweepFigure(const std::string& title, const std::vector<SweepPoint>& points);
+FigureImage sweepFigure(const std::string& title, const std::vector<SweepPoint>& points);
 
 //! One line of a line chart: (x, y) in drawing order; non-finite points are left out.
 struct LineSeries {
@@ -110,9 +122,8 @@ struct LineSeries {
 };
 //! Lines over a shared x axis (e.g. localisation error over sim time), with an optional dashed
 //! horizontal reference (e.g. the inflation radius) labelled `reference_label`.
-std::vector<unsigned char> lineChart(const std::string& title, const std::string& x_label,
-                                     const std::string& y_label, const std::vector<LineSeries>& series,
-                                     std::optional<double> reference = std::nullopt,
-                                     const std::string& reference_label = "");
+FigureImage lineChart(const std::string& title, const std::string& x_label, const std::string& y_label,
+                      const std::vector<LineSeries>& series, std::optional<double> reference = std::nullopt,
+                      const std::string& reference_label = "");
 
 }  // namespace ob::report

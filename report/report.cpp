@@ -35,6 +35,44 @@ const PaperRow kPaperRows[] = {
 const Rgb kPlanGreen{25, 255, 0};       // RViz's default Path colour
 const Rgb kDrivenWhite{255, 255, 255};  // reads on the dark costmap background
 
+// Where a path / straight-line ratio is shown: why it can be below 1.
+const std::string kRatioBelowOne =
+    "A path ratio can be below 1: a goal counts as reached once the robot is within the goal "
+    "checker's xy_goal_tolerance of it (0.25 m by default), so the driven path may end short of the "
+    "goal while the straight line runs to the goal itself.";
+
+std::string plural(int n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+//! "about `--seeds K`" for `needed` informative pairs at the rate `have` of `seeds` seeds gave,
+//! or why there is no estimate.
+std::string seedsFor(int needed, int have, int seeds) {
+  if (have <= 0 || seeds <= 0)
+    return "no estimate of the seeds it takes (none in " + plural(seeds, "seed") + ")";
+  const double per_seed = static_cast<double>(have) / seeds;
+  const long k = static_cast<long>(std::ceil(needed / per_seed - 1e-9));
+  return "about `--seeds " + std::to_string(k) + "` (an estimate: " + fmt(per_seed, 2) +
+         " per seed as observed, assumed to hold for new seeds)";
+}
+
+//! What the exact test needs where it had too few informative pairs: `have` of them, `major` of
+//! those going the more frequent way, over `seeds` seeds.
+std::string neededText(int have, int major, int seeds, double alpha, const std::string& what) {
+  const int minimum = pairsNeededForExactTest(1.0, alpha).value_or(kMinInformativePairs);
+  std::string out = plural(have, what) + " in " + plural(seeds, "seed") + " (split " + std::to_string(major) +
+                    " : " + std::to_string(have - major) + "); p < " + fmt(alpha, 2) + " needs at least " +
+                    std::to_string(minimum) +
+                    ", and then only if all go one way: " + seedsFor(minimum, have, seeds);
+  if (major < have) {
+    const auto at_split = pairsNeededForExactTest(static_cast<double>(major) / have, alpha);
+    out += at_split ? "; at the observed split it needs " + std::to_string(*at_split) + ", " +
+                          seedsFor(*at_split, have, seeds)
+                    : "; at the observed split no number of pairs would reach it";
+  }
+  return out;
+}
+
 //! Writes the sections of one report (header, method, overview, per-scenario tables and figures)
 //! into a Document, from the analysed suite and the run folders' artefacts.
 struct ReportWriter {
@@ -56,6 +94,16 @@ struct ReportWriter {
     }
   }
 
+  //! A figure as drawn: its file (a .png path), alt text, caption and the drawing.
+  struct Drawn {
+    std::string file, alt, caption;
+    FigureImage image;
+  };
+  void addFigure(Drawn d) {
+    doc.figure({std::move(d.file), std::move(d.alt), std::move(d.caption), std::move(d.image.png),
+                std::move(d.image.svg)});
+  }
+
   void leftOut(const std::string& figure, const std::string& why) {
     doc.note("Figure left out (" + figure + "): " + why + ".");
     if (warnings) warnings->push_back(figure + ": " + why);
@@ -68,6 +116,7 @@ struct ReportWriter {
   void header();
   void method();
   void overview();
+  void statistics();
   void scenario(const ScenarioAnalysis& sa);
   void variantTables(const ScenarioAnalysis& sa);
   void pairedTable(const ScenarioAnalysis& sa);
@@ -126,6 +175,8 @@ void ReportWriter::header() {
   if (rs.partial_tail)
     doc.note(
         "runs.jsonl ends in a cut line (the suite is still running or was killed); that line is ignored.");
+  doc.paragraph("**Contents**");
+  doc.contents(3);
 
   Table t;
   t.header = {"scenario",    "mode", "localisation", "file", "hash", "seeds", "variants (baseline first)",
@@ -180,7 +231,8 @@ void ReportWriter::method() {
       "binomial test on the discordant pairs).",
       "Path ratio: driven length / straight-line distance from start to goal (static mode: planned length); "
       "path / optimum: the same over the A* optimum on the ground-truth map. Both, and the time to goal, are "
-      "taken over goals the arm reached; their paired tests over goals both arms reached.",
+      "taken over goals the arm reached; their paired tests over goals both arms reached. " +
+          kRatioBelowOne,
       "Paired metrics: Wilcoxon signed-rank test on the non-zero differences (exact null distribution for n "
       "≤ 50 "
       "without ties, otherwise the normal approximation with tie and continuity correction), and a "
@@ -232,7 +284,9 @@ void ReportWriter::overview() {
   doc.table(t);
   doc.note(
       "Goals reached and path ratios read baseline → variant; Δ is the median of the paired differences "
-      "(variant − baseline) over goals both reached.");
+      "(variant − baseline) over goals both reached. " +
+      kRatioBelowOne);
+  statistics();
 
   std::vector<RateGroup> rates;
   std::vector<BoxGroup> boxes;
@@ -246,15 +300,77 @@ void ReportWriter::overview() {
     rates.push_back(std::move(g));
     boxes.push_back(std::move(b));
   }
-  doc.figure({"report_figures/abort_rate.png", "Aborted-goal rate per scenario and variant",
-              "Aborted goals per scenario and variant, with Wilson 95% intervals; k/n at the right.",
-              rateChart("Aborted goals", "aborted goals [%]", rates)});
-  doc.figure(
+  addFigure({"report_figures/abort_rate.png", "Aborted-goal rate per scenario and variant",
+             "Aborted goals per scenario and variant, with Wilson 95% intervals; k/n at the right.",
+             rateChart("Aborted goals", "aborted goals [%]", rates)});
+  addFigure(
       {"report_figures/path_ratio.png", "Path ratio per scenario and variant",
        "Driven path length / straight-line distance of the goals each variant reached (static mode: the "
        "planned path). Box: quartiles; bar: median; whiskers: furthest value within 1.5 IQR; dots: every "
-       "goal; dashed: 1.0 (the straight line).",
+       "goal; dashed: 1.0 (the straight line); below it: goals reached within the goal tolerance, short "
+       "of the goal.",
        boxChart("Path length / straight line (goals reached)", "path / straight line", boxes, 1.0)});
+}
+
+void ReportWriter::statistics() {
+  std::vector<std::string> significant, too_small;
+  for (const auto& sa : an.scenarios) {
+    for (const auto& c : sa.comparisons) {
+      const std::string who = "`" + sa.name + "`, " + c.second + " vs " + c.first + ", ";
+      const auto& oc = c.outcome;
+      const int discordant = oc.only_first + oc.only_second;
+      if (oc.p && *oc.p < o.alpha && oc.pairs > 0) {
+        // Paired difference of the reached rates, (c - b) / n, with a Wald 95% interval.
+        const double n = oc.pairs, d = (oc.only_second - oc.only_first) / n;
+        const double se = std::sqrt(std::max(0.0, discordant - (oc.only_second - oc.only_first) *
+                                                                   (oc.only_second - oc.only_first) / n)) /
+                          n;
+        significant.push_back(who + "goals reached: Δ " + fmtSigned(100.0 * d, 1) + " points " +
+                              fmtInterval({100.0 * (d - kZ95 * se), 100.0 * (d + kZ95 * se)}, 1) +
+                              " (Wald 95% CI of the paired difference), " + pClause(*oc.p) +
+                              " (McNemar exact; " + std::to_string(oc.only_second) + " only " + c.second +
+                              ", " + std::to_string(oc.only_first) + " only " + c.first + ")");
+      } else if (!oc.p && discordant > 0) {
+        too_small.push_back(who + "goals reached: " +
+                            neededText(discordant, std::max(oc.only_first, oc.only_second), c.seeds, o.alpha,
+                                       "discordant pair"));
+      }
+      const auto& defs = pairedMetrics();
+      for (std::size_t i = 0; i < defs.size() && i < c.metrics.size(); ++i) {
+        const auto& m = c.metrics[i];
+        const int dec = std::string(defs[i].unit) == "s" ? 1 : 3;
+        const std::string label = std::string(defs[i].label) + ": ";
+        if (m.p && *m.p < o.alpha) {
+          significant.push_back(
+              who + label + "Δ median " + fmtSigned(m.median_diff, dec) +
+              (m.diff_ci ? " " + fmtInterval(*m.diff_ci, dec) + " (bootstrap 95% CI)" : "") + ", " +
+              pClause(*m.p) + " (Wilcoxon " + (m.exact ? "exact" : "normal approx.") +
+              ", n = " + std::to_string(m.nonzero) + ")");
+        } else if (!m.p && m.nonzero > 0) {
+          too_small.push_back(who + label +
+                              neededText(m.nonzero, std::max(m.positive, m.nonzero - m.positive), c.seeds,
+                                         o.alpha, "non-zero difference"));
+        }
+      }
+    }
+  }
+  if (significant.empty() && too_small.empty()) return;
+  doc.heading(3, "What the tests say");
+  if (!significant.empty()) {
+    doc.paragraph("**Below α = " + fmt(o.alpha, 3) +
+                  "** — the effect (variant − baseline) with its interval, then p:");
+    doc.bullets(significant);
+  }
+  if (!too_small.empty()) {
+    doc.paragraph(
+        "**n too small** — how many informative pairs the two-sided exact test needs, and how many seeds "
+        "would give them:");
+    doc.bullets(too_small);
+    doc.note(
+        "The seed counts are estimates: the informative pairs per seed of this folder, assumed to hold for "
+        "new seeds. The split-based count is that of McNemar's exact test (for a metric: the sign test of "
+        "the differences' signs, a guide for Wilcoxon, which also weighs their sizes).");
+  }
 }
 
 void ReportWriter::variantTables(const ScenarioAnalysis& sa) {
@@ -300,7 +416,8 @@ void ReportWriter::variantTables(const ScenarioAnalysis& sa) {
   doc.table(a);
   doc.table(b);
   doc.note(
-      "Path ratios and time to goal: median [first, third quartile] over the goals the variant reached.");
+      "Path ratios and time to goal: median [first, third quartile] over the goals the variant reached. " +
+      kRatioBelowOne);
   for (const auto& v : sa.variants) {
     if (v.errors > 0)
       doc.note(v.variant + ": " + std::to_string(v.errors) + " records are errors (runs that did not run): " +
@@ -399,6 +516,49 @@ std::vector<WorldPoints> segmentsOf(const std::map<int, WorldPoints>& by_goal) {
   return out;
 }
 
+//! The one moment at which the costmap panels of every variant of `seed` are shown (the rule of
+//! records::MomentIndex): the last common moment before the first variant touched vegetation, or,
+//! when none did, the last moment every run reached. nullopt when a run folder has no moments/
+//! (written before they existed): then each panel shows its run's final costmaps.
+struct PanelMoment {
+  double t = 0.0;   //!< [s] sim time
+  std::string why;  //!< for the caption
+};
+std::optional<PanelMoment> panelMoment(const ResultSet& rs, const ScenarioAnalysis& sa, std::uint64_t seed) {
+  std::optional<std::set<double>> common;
+  std::optional<double> first_vegetation;
+  std::string first_variant;
+  for (const auto& v : sa.variants) {
+    const fs::path index = fs::path(rs.runDir(sa.name, seed, v.variant)) / records::kMomentIndex;
+    if (!fs::exists(index)) return std::nullopt;
+    const auto m = records::parseMomentsJson(readFile(index.string()), index.string());
+    std::set<double> times(m.times.begin(), m.times.end());
+    if (!common) {
+      common = times;
+    } else {
+      std::set<double> both;
+      for (double t : *common) {
+        if (times.count(t)) both.insert(t);
+      }
+      common = both;
+    }
+    if (m.first_vegetation && (!first_vegetation || *m.first_vegetation < *first_vegetation)) {
+      first_vegetation = m.first_vegetation;
+      first_variant = v.variant;
+    }
+  }
+  if (!common || common->empty()) return std::nullopt;
+  if (first_vegetation) {
+    auto it = common->upper_bound(*first_vegetation);
+    if (it != common->begin()) --it;
+    return PanelMoment{*it, "the last common moment before the first variant (" + first_variant +
+                                ") touched the grass at t = " + fmt(*first_vegetation, 1) + " s"};
+  }
+  return PanelMoment{*common->rbegin(),
+                     "the last moment every variant's run reached (no variant touched "
+                     "vegetation)"};
+}
+
 void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
   const auto seeds = commonSeeds(rs, sa);
   const std::string stem = "report_figures/" + fileSafe(sa.name);
@@ -407,12 +567,18 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
   // folder (the world is the same for all variants of a seed) and each variant's costmap.
   std::optional<std::uint64_t> seed;
   for (auto s : seeds) {
+    if (o.maps_seed && s != *o.maps_seed) continue;
     bool ok = fs::exists(fs::path(rs.runDir(sa.name, s, sa.baseline)) / "topdown.png");
     for (const auto& v : sa.variants) ok = ok && fs::is_directory(rs.runDir(sa.name, s, v.variant));
     if (ok) {
       seed = s;
       break;
     }
+  }
+  if (!seed && o.maps_seed) {
+    leftOut(sa.name + " maps", "seed " + std::to_string(*o.maps_seed) +
+                                   " (--maps-seed) has no records or no run folders of every variant here");
+    return;
   }
   if (!seed) {
     leftOut(sa.name + " maps", seeds.empty()
@@ -432,6 +598,10 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
         (fs::path(rs.runDir(sa.name, *seed, sa.baseline)) / records::run_file::kTopDown).string());
     std::vector<WorldPath> paths;
     std::vector<CostmapPanel> local, global;
+    const std::optional<PanelMoment> moment = panelMoment(rs, sa, *seed);
+    const std::string moment_file[2] = {
+        moment ? records::momentPngPath("local", moment->t) : records::run_file::kLocalCostmap,
+        moment ? records::momentPngPath("global", moment->t) : records::run_file::kGlobalCostmap};
     char letter = 'a';
     for (const auto& v : sa.variants) {
       const fs::path dir = rs.runDir(sa.name, *seed, v.variant);
@@ -442,8 +612,8 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
       if (!plans.empty())
         paths.push_back({v.variant + ": first plan", colours[v.variant], segmentsOf(plans), true});
       const std::string title = std::string("(") + letter++ + ") " + v.variant;
-      for (auto [file, panels] : {std::make_pair(records::run_file::kLocalCostmap, &local),
-                                  std::make_pair(records::run_file::kGlobalCostmap, &global)}) {
+      for (auto [file, panels] :
+           {std::make_pair(moment_file[0], &local), std::make_pair(moment_file[1], &global)}) {
         if (const auto cm = readGeoImage((dir / file).string())) {
           CostmapPanel panel{title, *cm, {}, markers};
           // The plan is drawn over the driven path, which often runs right beneath it.
@@ -456,29 +626,32 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
       }
     }
     if (map) {
-      doc.figure({stem + "_topdown.png", sa.name + ": top-down map with the paths of every variant",
-                  sa.name + ", seed " + std::to_string(*seed) + ": the world from above with " +
-                      (is_static ? "the first global plan (dashed) of each variant"
-                                 : "each variant's driven path "
-                                   "(solid) and first global "
-                                   "plan (dashed)") +
-                      "; S start, numbers goals.",
-                  topDownFigure(sa.name + " (seed " + std::to_string(*seed) + ")", *map, paths, markers)});
+      addFigure({stem + "_topdown.png", sa.name + ": top-down map with the paths of every variant",
+                 sa.name + ", seed " + std::to_string(*seed) + ": the world from above with " +
+                     (is_static ? "the first global plan (dashed) of each variant"
+                                : "each variant's driven path "
+                                  "(solid) and first global "
+                                  "plan (dashed)") +
+                     "; S start, numbers goals.",
+                 topDownFigure(sa.name + " (seed " + std::to_string(*seed) + ")", *map, paths, markers)});
     } else {
       leftOut(sa.name + " top-down map", "topdown.json missing beside topdown.png");
     }
-    const std::string when = is_static ? "after the robot stood at its start pose" : "at the end of the run";
+    const std::string when = moment ? "at sim time t = " + fmt(moment->t, 0) + " s, " + moment->why +
+                                          " (the same moment in every panel)"
+                             : is_static ? "after the robot stood at its start pose"
+                                         : "at the end of its run (these run folders have no moments/)";
     if (local.size() == sa.variants.size()) {
-      doc.figure({stem + "_costmap_local.png", sa.name + ": local costmaps side by side",
-                  sa.name + ", seed " + std::to_string(*seed) + ": the local costmap of each variant " +
-                      when + ", in RViz's palette, side by side as in the paper's Fig. 8.",
-                  costmapFigure(sa.name + ": local costmaps (seed " + std::to_string(*seed) + ")", local)});
+      addFigure({stem + "_costmap_local.png", sa.name + ": local costmaps side by side",
+                 sa.name + ", seed " + std::to_string(*seed) + ": the local costmap of each variant " + when +
+                     ", in RViz's palette, side by side as in the paper's Fig. 8.",
+                 costmapFigure(sa.name + ": local costmaps (seed " + std::to_string(*seed) + ")", local)});
     } else {
       leftOut(sa.name + " local costmaps",
-              "costmap_local.png or its .json missing for a variant of seed " + std::to_string(*seed));
+              moment_file[0] + " or its .json missing for a variant of seed " + std::to_string(*seed));
     }
     if (global.size() == sa.variants.size()) {
-      doc.figure(
+      addFigure(
           {stem + "_costmap_global.png", sa.name + ": global costmaps side by side",
            sa.name + ", seed " + std::to_string(*seed) + ": the global costmap of each variant " + when + ".",
            costmapFigure(sa.name + ": global costmaps (seed " + std::to_string(*seed) + ")", global)});
@@ -543,13 +716,13 @@ void ReportWriter::sweep(const ScenarioAnalysis& sa) {
   }
   doc.table(t);
   if (points.size() >= 2) {
-    doc.figure({"report_figures/" + fileSafe(sa.name) + "_sweep.png",
-                sa.name + ": navigation against measured segmentation",
-                sa.name +
-                    ": goals reached (Wilson 95% interval) and median path ratio of each segmenter setting "
-                    "against the recall and precision it measured on the traversable class (pixels, all "
-                    "frames of all seeds).",
-                sweepFigure(sa.name + ": segmenter sweep", points)});
+    addFigure({"report_figures/" + fileSafe(sa.name) + "_sweep.png",
+               sa.name + ": navigation against measured segmentation",
+               sa.name +
+                   ": goals reached (Wilson 95% interval) and median path ratio of each segmenter setting "
+                   "against the recall and precision it measured on the traversable class (pixels, all "
+                   "frames of all seeds).",
+               sweepFigure(sa.name + ": segmenter sweep", points)});
   }
 }
 
@@ -619,8 +792,12 @@ void ReportWriter::localisation(const ScenarioAnalysis& sa) {
       "the "
       "mean over goals of each goal's mean. Lost: translation error above the global costmap's "
       "inflation_radius, the margin beyond which the costmap no longer keeps the robot off what it saw.");
-  // Error over time, one seed, every variant.
-  const auto seeds = commonSeeds(rs, sa);
+  // Error over time, one seed (--maps-seed, else the first), every variant.
+  auto seeds = commonSeeds(rs, sa);
+  if (o.maps_seed) {
+    if (std::find(seeds.begin(), seeds.end(), *o.maps_seed) == seeds.end()) return;
+    seeds = {*o.maps_seed};
+  }
   if (seeds.empty()) return;
   std::vector<LineSeries> series;
   for (const auto& v : sa.variants) {
@@ -634,13 +811,13 @@ void ReportWriter::localisation(const ScenarioAnalysis& sa) {
     return;
   }
   const std::string seed = std::to_string(seeds.front());
-  doc.figure({"report_figures/" + fileSafe(sa.name) + "_localisation.png",
-              sa.name + ": localisation error over time, seed " + seed,
-              sa.name + ", seed " + seed +
-                  ": distance between the robot's estimate and its true position over the run, per variant; "
-                  "dashed: the inflation radius.",
-              lineChart(sa.name + ": localisation error (seed " + seed + ")", "sim time [s]",
-                        "position error [m]", series, threshold, "inflation_radius")});
+  addFigure({"report_figures/" + fileSafe(sa.name) + "_localisation.png",
+             sa.name + ": localisation error over time, seed " + seed,
+             sa.name + ", seed " + seed +
+                 ": distance between the robot's estimate and its true position over the run, per variant; "
+                 "dashed: the inflation radius.",
+             lineChart(sa.name + ": localisation error (seed " + seed + ")", "sim time [s]",
+                       "position error [m]", series, threshold, "inflation_radius")});
 }
 
 //! The segmenter of the variant's runs (their perception.json): the first finished run's name
@@ -783,7 +960,7 @@ Document buildReport(const ResultSet& results, const SuiteAnalysis& analysis, co
 }
 
 ReportOutput writeDocument(const Document& doc, const std::string& out_dir, const std::string& stem,
-                           const std::string& title) {
+                           const std::string& title, bool svg) {
   ReportOutput out;
   const fs::path dir(out_dir);
   std::set<fs::path> figure_dirs, written;
@@ -793,11 +970,19 @@ ReportOutput writeDocument(const Document& doc, const std::string& out_dir, cons
     out.figure_paths.push_back(p.string());
     figure_dirs.insert(p.parent_path());
     written.insert(p.lexically_normal());
+    if (svg && !f.svg.empty()) {
+      const fs::path q = fs::path(p).replace_extension(".svg");
+      writeFileAtomic(q.string(), f.svg);
+      out.svg_paths.push_back(q.string());
+      written.insert(q.lexically_normal());
+    }
   }
-  // PNGs of an earlier report that this one no longer has would be mistaken for current figures.
+  // Figures of an earlier report that this one no longer has would be mistaken for current ones.
   for (const auto& d : figure_dirs) {
     for (const auto& e : fs::directory_iterator(d)) {
-      if (e.path().extension() == ".png" && !written.count(e.path().lexically_normal())) fs::remove(e.path());
+      const auto ext = e.path().extension();
+      if ((ext == ".png" || ext == ".svg") && !written.count(e.path().lexically_normal()))
+        fs::remove(e.path());
     }
   }
   out.markdown_path = (dir / (stem + ".md")).string();
@@ -820,10 +1005,17 @@ ReportOutput writeReport(const std::string& results_dir, const ReportOptions& op
       throw UserError("--baseline: no scenario of " + results_dir + " has a variant \"" + options.baseline +
                       "\"");
   }
+  if (options.maps_seed) {
+    const bool found = std::any_of(rs.records.begin(), rs.records.end(),
+                                   [&](const GoalRecord& r) { return r.seed == *options.maps_seed; });
+    if (!found)
+      throw UserError("--maps-seed: expected a seed with records in " + results_dir + ", got " +
+                      std::to_string(*options.maps_seed));
+  }
   std::vector<std::string> warnings;
   const Document doc = buildReport(rs, an, options, &warnings);
   ReportOutput out = writeDocument(doc, options.out_dir.empty() ? results_dir : options.out_dir, "report",
-                                   "orchard-bench report: " + rs.manifest.suite);
+                                   "orchard-bench report: " + rs.manifest.suite, options.svg);
   out.warnings = std::move(warnings);
   return out;
 }

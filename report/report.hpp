@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,11 @@ struct ReportOptions {
   double alpha = 0.05;    //!< significance level of the flags (two-sided tests, no multiplicity correction)
   int resamples = 10000;  //!< bootstrap resamples
   std::string command_line;  //!< the report command, recorded in the header
+  //! Seed of the maps, costmaps and localisation figures; unset: the first seed with every
+  //! variant's artefacts. writeReport throws UserError when no scenario has it.
+  std::optional<std::uint64_t> maps_seed;
+  //! Also write every figure as SVG (report_figures/*.svg beside the PNGs).
+  bool svg = false;
 };
 
 //! What writeReport wrote, and what it could not draw (a missing artefact, an unreadable PNG).
@@ -22,6 +29,7 @@ struct ReportOutput {
   std::string markdown_path;
   std::string html_path;
   std::vector<std::string> figure_paths;
+  std::vector<std::string> svg_paths;  //!< with ReportOptions::svg: the figures as SVG
   std::vector<std::string> warnings;
 };
 
@@ -35,9 +43,10 @@ Document buildReport(const ResultSet& results, const SuiteAnalysis& analysis, co
 //! folder.
 ReportOutput writeReport(const std::string& results_dir, const ReportOptions& options);
 
-//! Writes `doc` as OUT/<stem>.md and OUT/<stem>.html plus its figures (paths relative to OUT);
-//! removes PNGs in the figures' folders that `doc` no longer references.
+//! Writes `doc` as OUT/<stem>.md and OUT/<stem>.html plus its figures (paths relative to OUT),
+//! with `svg` also each figure's SVG beside its PNG; removes PNGs and SVGs in the figures' folders
+//! that `doc` no longer references.
 ReportOutput writeDocument(const Document& doc, const std::string& out_dir, const std::string& stem,
-                           const std::string& title);
+                           const std::string& title, bool svg = false);
 
 }  // namespace ob::report

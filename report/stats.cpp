@@ -54,6 +54,15 @@ double mcnemarExactP(int b, int c) {
   return std::min(1.0, 2.0 * cdf);
 }
 
+std::optional<int> pairsNeededForExactTest(double major, double alpha, int max_n) {
+  major = std::clamp(std::isfinite(major) ? major : 0.5, 0.5, 1.0);
+  for (int n = 1; n <= max_n; ++n) {
+    const int k = static_cast<int>(std::lround(major * n));
+    if (mcnemarExactP(n - k, k) < alpha) return n;
+  }
+  return std::nullopt;
+}
+
 WilcoxonResult wilcoxonSignedRank(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size()) throw std::invalid_argument("wilcoxonSignedRank: samples differ in length");
   std::vector<double> d;

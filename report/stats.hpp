@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace ob::report {
@@ -22,6 +23,12 @@ Interval wilsonInterval(int k, int n, double z = kZ95);
 //! succeeded, `c` where only the second did. Two-sided p = min(1, 2·P[X ≤ min(b,c)]),
 //! X ~ Binomial(b + c, 1/2). No discordant pairs gives p = 1.
 double mcnemarExactP(int b, int c);
+
+//! Fewest informative pairs n (at most `max_n`) with which McNemar's exact test (a two-sided
+//! binomial test at 1/2) reaches p < `alpha` when a fraction `major` of them (in [0.5, 1]) goes the
+//! more frequent way: the smallest n with mcnemarExactP(n - k, k) < alpha, k = round(major · n).
+//! 6 for major = 1 and alpha = 0.05; nullopt when no n ≤ max_n does (major near 0.5).
+std::optional<int> pairsNeededForExactTest(double major, double alpha = 0.05, int max_n = 2000);
 
 //! Result of Wilcoxon's signed-rank test on paired samples.
 struct WilcoxonResult {

@@ -120,6 +120,56 @@ TEST(ReportInChromium, EveryImageDecodesAndTheConsoleIsSilent) {
   for (const auto& l : c.console) ADD_FAILURE() << "console: " << l;
 }
 
+// The page in a 1400 px window: no table wider than the text column (the Table I table was), no
+// horizontal scroll bar, and every table-of-contents link has its target.
+constexpr const char* kLayoutProbe = R"(<script>
+window.addEventListener('load', function () {
+  var body = document.body.getBoundingClientRect();
+  var tables = Array.prototype.slice.call(document.querySelectorAll('table'));
+  var wide = tables.filter(function (t) {
+    var r = t.getBoundingClientRect();
+    return r.right > body.right + 1 || t.scrollWidth > t.clientWidth + 1;
+  });
+  var links = Array.prototype.slice.call(document.querySelectorAll('nav.toc a'));
+  var dangling = links.filter(function (a) { return !document.getElementById(a.getAttribute('href').slice(1)); });
+  var pre = document.createElement('pre');
+  pre.id = 'ob-layout';
+  pre.textContent = 'tables=' + tables.length + ' wide=' + wide.length + ' page=' +
+      document.documentElement.scrollWidth + ' window=' + window.innerWidth + ' toc=' + links.length +
+      ' dangling=' + dangling.length + ' first_wide=' +
+      (wide.length ? wide[0].querySelector('th,td').textContent : '') + '|';
+  document.body.appendChild(pre);
+});
+</script>)";
+
+TEST(ReportInChromium, TablesFitA1400PxWindow) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  const std::string dir = test::exampleFolder("chromium_layout");
+  const auto out = writeReport(dir, {});
+  std::string html = test::slurp(out.html_path);
+  html.insert(html.rfind("</body>"), kLayoutProbe);
+  const std::string probe = dir + "/layout.html";
+  std::ofstream(probe) << html;
+  const auto r = test::runCommand(
+      std::string("timeout 120 ") + kChromium +
+      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
+      " --disable-component-update --disable-sync --hide-scrollbars --window-size=1400,1000 "
+      "--user-data-dir=" +
+      dir + "/profile --virtual-time-budget=2000 --dump-dom file://" + probe);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m,
+                                std::regex("tables=(\\d+) wide=(\\d+) page=(\\d+) window=(\\d+) toc=(\\d+) "
+                                           "dangling=(\\d+) first_wide=([^|]*)\\|")))
+      << "the probe did not run: exit " << r.exit_code << "\n"
+      << r.err.substr(0, 2000);
+  EXPECT_GE(std::stoi(m[1]), 10);
+  EXPECT_EQ(std::stoi(m[2]), 0) << "first table too wide: " << m[7];
+  EXPECT_EQ(m[4], "1400");
+  EXPECT_LE(std::stoi(m[3]), 1400) << "the page scrolls sideways";
+  EXPECT_GE(std::stoi(m[5]), 10);
+  EXPECT_EQ(std::stoi(m[6]), 0) << "table-of-contents links without a target";
+}
+
 TEST(ReportInChromium, ABrokenBase64ImageIsCaught) {
   if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
   const std::string dir = test::exampleFolder("chromium_broken");

@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.hpp"
+#include "report/figures.hpp"
 #include "runner/scenario.hpp"
 #include "tests/runner/support/synthetic_results.hpp"
 #include "tests/support/helpers.hpp"
@@ -261,6 +263,148 @@ TEST(Report, CommandLine) {
   r = test::runCommand(std::string(OB_CLI) + " report " + dir + "/absent");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "orchard-bench: error: " + dir + "/absent: no such result folder\n");
+}
+
+// Issue 16: where a test had too few informative pairs, the report says how many it needs and
+// what --seeds would give them (an estimate); for a significant one, the effect and its interval
+// come before the p.
+TEST(Report, SaysWhatMoreSeedsWouldGiveAndPutsTheEffectFirst) {
+  using test::goal;
+  std::vector<records::GoalRecord> recs;
+  // 3 seeds, each a pair only layer_on reached: 3 discordant pairs, 3 : 0.
+  for (std::uint64_t s = 0; s < 3; ++s) {
+    recs.push_back(goal("few", s, "layer_off", false, false));
+    recs.push_back(goal("few", s, "layer_on", true, true));
+  }
+  // 5 seeds, 4 : 1 discordant: at that split McNemar needs 12 (stats_test), 1 per seed.
+  for (std::uint64_t s = 0; s < 5; ++s) {
+    recs.push_back(goal("split", s, "layer_off", false, s == 0));
+    recs.push_back(goal("split", s, "layer_on", true, s != 0));
+  }
+  // Hollander & Wolfe (KnownStatisticsAppearInTheTables): Wilcoxon exact p = 0.039.
+  const double x[] = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+  const double y[] = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+  for (std::uint64_t s = 0; s < 9; ++s) {
+    recs.push_back(goal("wilcoxon", s, "layer_off", false, true, 10.0 * x[s]));
+    recs.push_back(goal("wilcoxon", s, "layer_on", true, true, 10.0 * y[s]));
+  }
+  const std::string dir = test::freshDir("report_seeds_needed");
+  test::FolderOptions fo;
+  fo.artefacts = false;
+  test::writeResultFolder(dir, recs, fo);
+  const std::string md = slurp(writeReport(dir, {}).markdown_path);
+  EXPECT_NE(md.find("### What the tests say"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `few`, layer_on vs layer_off, goals reached: 3 discordant pairs in 3 seeds (split 3 : "
+                    "0); p < 0.05 needs at least 6, and then only if all go one way: about `--seeds 6` (an "
+                    "estimate: 1.00 per seed"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("- `split`, layer_on vs layer_off, goals reached: 5 discordant pairs in 5 seeds (split 4 : "
+              "1)"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("at the observed split it needs 12, about `--seeds 12`"), std::string::npos) << md;
+  // The effect and its interval, then p.
+  const auto at = md.find("- `wilcoxon`, layer_on vs layer_off, path / straight line: Δ median -0.490 [");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string line = md.substr(at, md.find('\n', at) - at);
+  EXPECT_LT(line.find("(bootstrap 95% CI)"), line.find("p = 0.039")) << line;
+  EXPECT_NE(line.find("(Wilcoxon exact, n = 9)"), std::string::npos) << line;
+}
+
+// A table of contents with anchors in both renderings; every link has its target.
+TEST(Report, HasATableOfContentsWithAnchors) {
+  const std::string dir = test::exampleFolder("report_toc", 3);
+  const auto out = writeReport(dir, {});
+  const std::string md = slurp(out.markdown_path), html = slurp(out.html_path);
+  EXPECT_NE(md.find("- [Overview](#overview)"), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find("<a id=\"scenario-grass_crossing\"></a>\n\n## Scenario grass_crossing"),
+            std::string::npos);
+  EXPECT_NE(md.find("  - [Per variant](#per-variant)"), std::string::npos);
+  EXPECT_NE(md.find("  - [Per variant](#per-variant-1)"), std::string::npos);  // the second scenario's
+  EXPECT_NE(html.find("<nav class=\"toc\">"), std::string::npos);
+  int links = 0;
+  for (std::size_t p = html.find("<a href=\"#"); p != std::string::npos;
+       p = html.find("<a href=\"#", p + 1)) {
+    const std::size_t b = p + 10;
+    const std::string id = html.substr(b, html.find('"', b) - b);
+    EXPECT_NE(html.find(" id=\"" + id + "\""), std::string::npos) << "no target for #" << id;
+    ++links;
+  }
+  EXPECT_GE(links, 10);
+}
+
+TEST(Report, AnchorsAreGithubStyle) {
+  EXPECT_EQ(anchor("Scenario `rock_in_grass`"), "scenario-rock_in_grass");
+  EXPECT_EQ(anchor("Segmentation against the paper's Table I"), "segmentation-against-the-papers-table-i");
+  EXPECT_EQ(anchor("Paired on (seed, goal) against the baseline"),
+            "paired-on-seed-goal-against-the-baseline");
+}
+
+// The costmap panels show every variant at one moment: the synthetic layer_on arm touches the
+// grass at 7 s, so the panels are the 5 s moments of both arms (records::MomentIndex).
+TEST(Report, CostmapPanelsShowOneCommonMoment) {
+  const std::string dir = test::exampleFolder("report_moment", 3);
+  const std::string md = slurp(writeReport(dir, {}).markdown_path);
+  const auto at = md.find(
+      "grass_crossing, seed 0: the local costmap of each variant at sim time t = 5 s, the "
+      "last common moment before the first variant (layer_on) touched the grass at t = 7.0 s");
+  EXPECT_NE(at, std::string::npos) << md;
+  // Where the ratio is defined, why it can be below 1.
+  EXPECT_NE(md.find("within the goal checker's xy_goal_tolerance"), std::string::npos);
+}
+
+TEST(Report, MapsOfTheSeedAskedFor) {
+  const std::string dir = test::exampleFolder("report_maps_seed", 3);
+  ReportOptions o;
+  o.maps_seed = 2;
+  const std::string md = slurp(writeReport(dir, o).markdown_path);
+  EXPECT_NE(md.find("grass_crossing, seed 2: the world from above"), std::string::npos) << md;
+  EXPECT_EQ(md.find("grass_crossing, seed 0: the world from above"), std::string::npos);
+  o.maps_seed = 99;
+  EXPECT_THROW(writeReport(dir, o), UserError);
+  const auto r = test::runCommand(std::string(OB_CLI) + " report " + dir + " --maps-seed 99");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--maps-seed: expected a seed with records in " + dir + ", got 99"), std::string::npos)
+      << r.err;
+}
+
+// The colour bar's colours are those of the costmap PNGs (RViz's palette over Nav2's scale).
+TEST(Report, ColourBarUsesTheCostmapPalette) {
+  for (int c = 1; c <= 255; ++c) {
+    const Rgb got = costmapColour(static_cast<unsigned char>(c));
+    const auto want = test::rvizCostmapColour(static_cast<unsigned char>(c));
+    EXPECT_EQ((std::array<int, 3>{got.r, got.g, got.b}), (std::array<int, 3>{want[0], want[1], want[2]}))
+        << "cost " << c;
+  }
+}
+
+// --svg: every figure also as SVG beside its PNG, the same drawing (same size, its text as text),
+// well-formed XML; without it, no SVG is written and stale ones are removed.
+TEST(Report, SvgFiguresBesideThePngs) {
+  const std::string dir = test::exampleFolder("report_svg", 3);
+  ReportOptions o;
+  o.svg = true;
+  const auto out = writeReport(dir, o);
+  ASSERT_EQ(out.svg_paths.size(), out.figure_paths.size());
+  for (std::size_t i = 0; i < out.svg_paths.size(); ++i) {
+    EXPECT_EQ(fs::path(out.svg_paths[i]).replace_extension(".png").string(), out.figure_paths[i]);
+    const std::string svg = slurp(out.svg_paths[i]);
+    const cv::Mat png = cv::imread(out.figure_paths[i], cv::IMREAD_COLOR);
+    const std::string size =
+        "width=\"" + std::to_string(png.cols) + "\" height=\"" + std::to_string(png.rows) + "\"";
+    EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" " + size), std::string::npos)
+        << out.svg_paths[i];
+    EXPECT_NE(svg.find("<text "), std::string::npos) << out.svg_paths[i];
+    const auto r = test::runCommand(
+        "python3 -c \"import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])\" " + out.svg_paths[i]);
+    EXPECT_EQ(r.exit_code, 0) << out.svg_paths[i] << ": " << r.err;
+  }
+  EXPECT_NE(slurp(dir + "/report_figures/path_ratio.svg").find(">path / straight line</text>"),
+            std::string::npos);
+  writeReport(dir, {});
+  EXPECT_FALSE(fs::exists(dir + "/report_figures/path_ratio.svg")) << "a stale SVG is removed";
 }
 
 }  // namespace

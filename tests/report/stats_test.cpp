@@ -133,3 +133,20 @@ TEST(Bootstrap, ConstantSampleAndEmpty) {
 
 }  // namespace
 }  // namespace ob::report
+
+namespace ob::report {
+namespace {
+
+// The fewest informative pairs with which McNemar's exact test reaches p < 0.05 at a given split.
+TEST(PairsNeeded, SmallestNAtTheSplit) {
+  EXPECT_EQ(pairsNeededForExactTest(1.0), 6);  // 2 / 2^6 = 0.031; 2 / 2^5 = 0.0625
+  // 4 : 1 -> k = round(0.8 n): n = 12, k = 10: 2 (1 + 12 + 66) / 4096 = 0.0386; n = 11: 0.065.
+  EXPECT_EQ(pairsNeededForExactTest(0.8), 12);
+  EXPECT_LT(mcnemarExactP(2, 10), 0.05);
+  EXPECT_GE(mcnemarExactP(2, 9), 0.05);
+  EXPECT_EQ(pairsNeededForExactTest(0.5), std::nullopt);  // an even split never gets there
+  EXPECT_EQ(pairsNeededForExactTest(1.0, 0.01), 8);       // 2 / 2^8 = 0.0078; 2 / 2^7 = 0.0156
+}
+
+}  // namespace
+}  // namespace ob::report

@@ -15,6 +15,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "common/random.hpp"
 #include "msgs/geometry.hpp"
@@ -443,6 +444,25 @@ void writeRunFolder(const std::string& dir, const std::vector<GoalRecord>& recor
   const cv::Mat global = paletteImage(costWindow(w, records.back(), 0.0, 0.0, w.width, w.height, 0.1));
   writePng(at(records::run_file::kGlobalCostmap), global);
   writeGeometry(at(records::run_file::kGlobalCostmap), global, 0.0, 0.0, 0.1, msgs::frames::kMap);
+  // The costmap moments (records::MomentIndex) up to the run's end: the model's costmaps do not
+  // change over time, so each moment shows the final ones; with the layer the robot drives into
+  // the grass, 7 s after its start.
+  double total = 0.0;
+  for (const auto& r : records) total += r.sim_time;
+  records::MomentIndex m;
+  for (double t = 0.0; t <= total + 1e-9; t += records::kMomentPeriod) {
+    m.times.push_back(t);
+    for (const auto& [which, img, x, y, r, frame] :
+         {std::make_tuple("local", &local, ox, oy, res, msgs::frames::kOdom),
+          std::make_tuple("global", &global, 0.0, 0.0, 0.1, msgs::frames::kMap)}) {
+      const std::string png = (d / records::momentPngPath(which, t)).string();
+      fs::create_directories(fs::path(png).parent_path());
+      writePng(png, *img);
+      writeGeometry(png, *img, x, y, r, frame);
+    }
+  }
+  if (records.front().layer && records.front().mode != records::RunMode::kStatic) m.first_vegetation = 7.0;
+  writeFile((d / records::kMomentIndex).string(), records::momentsJson(m));
 }
 
 void writeResultFolder(const std::string& dir, const std::vector<GoalRecord>& records,
