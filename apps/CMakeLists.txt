@@ -7,7 +7,7 @@ ob_add_library(ob_cli
     cli/command_registry.cpp cli/commands.cpp cli/cmd_suite.cpp cli/cmd_run.cpp cli/cmd_costmap.cpp
     cli/cmd_render.cpp cli/cmd_dataset.cpp cli/cmd_report.cpp cli/cmd_compare.cpp cli/cmd_check.cpp
     cli/cmd_plan.cpp cli/cmd_plan_bench.cpp cli/plan_support.cpp
-    cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp
+    cli/cmd_segment.cpp cli/cmd_train_segmenter.cpp cli/segmentation_report.cpp cli/progress.cpp
   PUBLIC_LIBS ob_runner ob_report ob_records ob_planner ob_costmap ob_perception ob_sim ob_msgs ob_common
               spdlog::spdlog
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -24,8 +24,13 @@ void setUpLogging(const std::string& level) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"orchard-bench: measures a Nav2 traversability costmap layer in simulated orchards"};
+  // Named: otherwise CLI11 takes argv[0], and every usage line shows the absolute build path.
+  CLI::App app{"orchard-bench: measures a Nav2 traversability costmap layer in simulated orchards",
+               "orchard-bench"};
   app.require_subcommand(0, 1);
+  // Options of the program (--log-level) are accepted after the subcommand too: subcommands
+  // created from here on pass what they do not know to the program.
+  app.fallthrough();
   const std::string version = "orchard-bench " + ob::versionString() + " (" + ob::gitRevision() + ")";
   app.set_version_flag("--version", version);
   std::string log_level = "info";

@@ -154,6 +154,7 @@ DatasetSummary writeYoloDataset(sim::Simulator& sim, const std::string& out_dir,
         f.camera_pose.position.z, f.camera_pose.orientation.x, f.camera_pose.orientation.y,
         f.camera_pose.orientation.z, f.camera_pose.orientation.w);
     poses += line;
+    if (opt.on_frame) opt.on_frame();
   }
   writeFileAtomic(dir.file("poses.jsonl"), poses);
   std::string yaml = "# Ultralytics YOLO-seg dataset written by orchard-bench (classes as in the paper)\n";

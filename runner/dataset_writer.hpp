@@ -26,6 +26,7 @@
 // simulator renders, perception annotates, and sim/ may not use perception/.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,8 @@ struct DatasetOptions {
   //! [px] polygon simplification tolerance (Douglas–Peucker). 1 px lost up to 12 % of the IoU
   //! of a small vegetation patch against masks/; 0.5 keeps every rendered frame >= 0.97.
   double epsilon = 0.5;
-  double min_clearance = 0.3;  // [m] camera poses keep the robot this far from SOLID objects
+  double min_clearance = 0.3;      // [m] camera poses keep the robot this far from SOLID objects
+  std::function<void()> on_frame;  // called after each frame is written (progress); no part of the data
 };
 
 struct DatasetSummary {

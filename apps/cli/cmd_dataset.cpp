@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/progress.hpp"
 #include "common/error.hpp"
 #include "runner/dataset_writer.hpp"
 #include "sim/scenario_sections.hpp"
@@ -21,6 +22,7 @@ struct DatasetArgs {
   std::optional<unsigned long long> seed;
   runner::DatasetOptions options;
   int threads = 0;
+  bool quiet = false;
 };
 
 int runDataset(const DatasetArgs& a) {
@@ -34,7 +36,11 @@ int runDataset(const DatasetArgs& a) {
     throw UserError(a.scenario + ": sensors.camera.enabled: expected true for a dataset");
   const std::uint64_t seed = a.seed.value_or(sc.seed);
   sim::Simulator sim(sc.world, sc.sensors, seed, {a.threads});
-  const runner::DatasetSummary s = runner::writeYoloDataset(sim, a.out, a.options, seed);
+  Progress progress("dataset", "images", a.options.frames, a.quiet);
+  runner::DatasetOptions options = a.options;
+  options.on_frame = [&progress] { progress.advance(); };
+  const runner::DatasetSummary s = runner::writeYoloDataset(sim, a.out, options, seed);
+  progress.finish();
   std::printf("dataset: %d train, %d val, %d test images, %zu polygon rows in %s\n", s.train, s.val, s.test,
               s.rows, a.out.c_str());
   return 0;
@@ -57,6 +63,7 @@ void addDatasetCommand(CommandRegistry& registry) {
       ->check(finiteNumber());
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
 }
 
 }  // namespace ob::cli

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -14,6 +15,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/plan_support.hpp"
+#include "apps/cli/progress.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
@@ -34,6 +36,7 @@ struct PlanBenchOptions {
   long max_iterations = 0;
   const CLI::Option* max_iterations_flag = nullptr;  // given on the command line when count() > 0
   std::string out;
+  bool quiet = false;
 };
 
 std::string cpuInfo() {
@@ -77,9 +80,12 @@ int runPlanBench(const PlanBenchOptions& o) {
   config.pairs = o.pairs;
   config.trials = o.trials;
   config.seed = o.seed;
-  config.experiment_name = "plan-bench " + o.map;
+  config.experiment_name = "plan-bench_" + std::filesystem::path(o.map).stem().string();
+  Progress progress("plan-bench", "runs", static_cast<long>(planners.size()) * o.pairs * o.trials, o.quiet);
+  config.on_run = [&progress] { progress.advance(); };
   const planner::PlannerBenchmarkResult result =
       planner::runPlannerBenchmark(costmap.stack.getCostmap(), planners, config);
+  progress.finish();
 
   planner::BenchmarkLogInfo info;
   info.version = versionString() + " (" + gitRevision() + ")";
@@ -150,6 +156,7 @@ void addPlanBenchCommand(CommandRegistry& registry) {
                       "iteration budget of every request, >= 1 (default: each planner's)");
   sub->add_option("--node", o->node, "costmap node in the params file (default global_costmap)");
   sub->add_option("--out", o->out, "output folder")->required();
+  sub->add_flag("--quiet,-q", o->quiet, "No progress output");
 }
 
 }  // namespace ob::cli

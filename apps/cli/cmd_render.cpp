@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/progress.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/image_png.hpp"
@@ -44,6 +45,7 @@ struct RenderArgs {
   double speed = 0.5;     // [m/s]
   double yaw_rate = 0.0;  // [rad/s]
   int threads = 0;
+  bool quiet = false;
 };
 
 int runRender(const RenderArgs& a) {
@@ -62,7 +64,8 @@ int runRender(const RenderArgs& a) {
   cmd.linear.x = a.speed;
   cmd.angular.z = a.yaw_rate;
   sim.setCommand(cmd);
-  for (int i = 0; i < a.frames; ++i) {
+  Progress progress("render", "frames", a.frames, a.quiet);
+  for (int i = 0; i < a.frames; ++i, progress.advance()) {
     if (i > 0) sim.step(sim.stepDuration() * static_cast<double>(steps));
     const msgs::Pose2D pose = sim.robot().pose();
     const msgs::Time stamp = sim.now();
@@ -82,6 +85,7 @@ int runRender(const RenderArgs& a) {
     const std::vector<sim::Vec2> fp = sim.robot().footprint();
     msgs::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
   }
+  progress.finish();
   dir.commit();
   std::printf("render: %d frame(s) of %s (seed %llu) in %s\n", a.frames, a.scenario.c_str(),
               static_cast<unsigned long long>(seed), a.out.c_str());
@@ -105,6 +109,7 @@ void addRenderCommand(CommandRegistry& registry) {
       ->check(finiteNumber());
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
 }
 
 }  // namespace ob::cli

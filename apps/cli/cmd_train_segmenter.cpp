@@ -1,10 +1,12 @@
 // orchard-bench train-segmenter: trains the `forest` segmenter on a YOLO-seg dataset (as
 // `orchard-bench dataset` writes it) and reports precision, recall and IoU on the held-out split.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/progress.hpp"
 #include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -27,22 +29,29 @@ struct TrainOptions {
   std::string metrics_json;
   bool no_depth = false;
   ForestTrainingParams forest;
+  bool quiet = false;
 };
 
-std::vector<LabelledFrame> loadSplit(const DatasetInfo& info, const std::string& split) {
+std::vector<LabelledFrame> loadSplit(const DatasetInfo& info, const std::string& split, bool quiet) {
   std::vector<LabelledFrame> frames;
-  for (const auto& stem : datasetStems(info, split)) frames.push_back(loadDatasetFrame(info, split, stem));
+  const std::vector<std::string> stems = datasetStems(info, split);
+  Progress progress("train-segmenter: loading " + split, "images", static_cast<long>(stems.size()),
+                    quiet || stems.empty());
+  for (const auto& stem : stems) {
+    frames.push_back(loadDatasetFrame(info, split, stem));
+    progress.advance();
+  }
   return frames;
 }
 
 int runTrain(const TrainOptions& o) {
   const DatasetInfo info = readDatasetInfo(o.data);
-  const std::vector<LabelledFrame> train = loadSplit(info, o.train_split);
+  const std::vector<LabelledFrame> train = loadSplit(info, o.train_split, o.quiet);
   if (train.empty())
     throw UserError(o.data + ": expected training images in images/" + o.train_split + "/, found none");
   std::string val_split = o.val_split;
   if (val_split.empty()) val_split = datasetStems(info, "val").empty() ? "test" : "val";
-  const std::vector<LabelledFrame> held_out = loadSplit(info, val_split);
+  const std::vector<LabelledFrame> held_out = loadSplit(info, val_split, o.quiet);
   if (held_out.empty())
     throw UserError(o.data + ": expected held-out images in images/" + val_split +
                     "/ (a val or test split), found none");
@@ -55,6 +64,8 @@ int runTrain(const TrainOptions& o) {
   std::cout << "train-segmenter: " << train.size() << " training and " << held_out.size() << " held-out ("
             << val_split << ") images, " << (params.use_depth ? "with" : "without") << " depth features\n";
 
+  std::cout.flush();  // the line above first: progress goes to stderr
+  if (!o.quiet) std::fprintf(stderr, "train-segmenter: training %d trees...\n", params.trees);
   ForestModel model = ForestModel::train(train, params);
   model.save(o.out);
 
@@ -63,7 +74,8 @@ int runTrain(const TrainOptions& o) {
   ConfusionMatrix cm;
   DetectionCounts instances;
   const std::vector<std::string> stems = datasetStems(info, val_split);
-  for (std::size_t k = 0; k < held_out.size(); ++k) {
+  Progress progress("train-segmenter: evaluating", "images", static_cast<long>(held_out.size()), o.quiet);
+  for (std::size_t k = 0; k < held_out.size(); ++k, progress.advance()) {
     const LabelledFrame& frame = held_out[k];
     SegmenterInput input;
     input.rgb = &frame.rgb;
@@ -74,6 +86,7 @@ int runTrain(const TrainOptions& o) {
                      loadDatasetInstances(info, val_split, stems[k], frame.rgb.width, frame.rgb.height),
                      kInstanceMatchIou, kAnnotationMinAreaPx);
   }
+  progress.finish();
   std::cout << "held-out (" << val_split << "):\n"
             << instanceMetricsTable(instances) << metricsTable(cm) << "model: " << o.out << "\n";
   if (!o.metrics_json.empty()) {
@@ -122,6 +135,7 @@ void addTrainSegmenterCommand(CommandRegistry& registry) {
       ->capture_default_str()
       ->check(CLI::Range(10, 10000000));
   app->add_option("--seed", o->forest.seed, "seed of the training-cell selection")->capture_default_str();
+  app->add_flag("--quiet,-q", o->quiet, "No progress output");
 }
 
 }  // namespace ob::cli

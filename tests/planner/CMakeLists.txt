@@ -59,6 +59,22 @@ echo "seed from params: ok"
     REGEX "smac_2d +5/ *5.*wrote .*plan_bench.log"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,NavFn,lazyprmstar --pairs 5
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bench)
+  # Progress as `suite` shows it: off a terminal, a line at each tenth of the runs on stderr;
+  # -q silences it; --log-level is accepted after the subcommand too.
+  ob_add_cli_test(cli.plan_bench.progress_lines RC 0
+    REGEX "plan-bench: 10/10 runs \\(100%\\)"
+    COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased,NavFn --pairs 5 --log-level warn
+            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bench_progress)
+  add_test(NAME cli.plan_bench.quiet
+           COMMAND sh -c "$1 plan-bench --map assets/maps/planner/two_rows.yaml --params assets/maps/planner/planner_params.yaml --planners GridBased --pairs 3 -q --out $2 2>&1 | grep -c 'plan-bench:' ; true"
+                   sh ${_ob} ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bench_quiet
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.plan_bench.quiet PROPERTIES PASS_REGULAR_EXPRESSION "^0")
+  # Usage lines name the program, not the absolute path of the build's binary.
+  add_test(NAME cli.help_usage_without_build_path COMMAND ${_ob} plan-bench --help)
+  set_tests_properties(cli.help_usage_without_build_path PROPERTIES
+    PASS_REGULAR_EXPRESSION "Usage: orchard-bench plan-bench \\[OPTIONS\\]"
+    FAIL_REGULAR_EXPRESSION "/apps/orchard-bench")
   ob_add_cli_test(cli.plan_bench.zero_pairs RC 2 ABSENT ${_bad}
     REGEX "error: --pairs: expected >= 1, got 0"
     COMMAND ${_ob} plan-bench ${_plan_args} --planners GridBased --pairs 0 --out ${_bad})
