@@ -41,36 +41,30 @@ const std::string kRatioBelowOne =
     "checker's xy_goal_tolerance of it (0.25 m by default), so the driven path may end short of the "
     "goal while the straight line runs to the goal itself.";
 
-std::string plural(int n, const std::string& what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
-
-//! "about `--seeds K`" for `needed` informative pairs at the rate `have` of `seeds` seeds gave,
-//! or why there is no estimate.
+//! `--seeds K` that gives `needed` informative pairs at the rate the folder's `seeds` seeds gave
+//! `have` ("—" when none was seen: no rate to go by).
 std::string seedsFor(int needed, int have, int seeds) {
-  if (have <= 0 || seeds <= 0)
-    return "no estimate of the seeds it takes (none in " + plural(seeds, "seed") + ")";
+  if (have <= 0 || seeds <= 0) return kMissing;
   const double per_seed = static_cast<double>(have) / seeds;
-  const long k = static_cast<long>(std::ceil(needed / per_seed - 1e-9));
-  return "about `--seeds " + std::to_string(k) + "` (an estimate: " + fmt(per_seed, 2) +
-         " per seed as observed, assumed to hold for new seeds)";
+  return "`--seeds " + std::to_string(static_cast<long>(std::ceil(needed / per_seed - 1e-9))) + "`";
 }
 
-//! What the exact test needs where it had too few informative pairs: `have` of them, `major` of
-//! those going the more frequent way, over `seeds` seeds.
-std::string neededText(int have, int major, int seeds, double alpha, const std::string& what) {
+//! A row of the n-too-small table: the test had `have` informative pairs, `major` of them going
+//! the more frequent way, over `seeds` seeds.
+std::vector<std::string> neededRow(const std::string& scenario, const std::string& comparison,
+                                   const std::string& test, int have, int major, int seeds, double alpha) {
   const int minimum = pairsNeededForExactTest(1.0, alpha).value_or(kMinInformativePairs);
-  std::string out = plural(have, what) + " in " + plural(seeds, "seed") + " (split " + std::to_string(major) +
-                    " : " + std::to_string(have - major) + "); p < " + fmt(alpha, 2) + " needs at least " +
-                    std::to_string(minimum) +
-                    ", and then only if all go one way: " + seedsFor(minimum, have, seeds);
-  if (major < have) {
-    const auto at_split = pairsNeededForExactTest(static_cast<double>(major) / have, alpha);
-    out += at_split ? "; at the observed split it needs " + std::to_string(*at_split) + ", " +
-                          seedsFor(*at_split, have, seeds)
-                    : "; at the observed split no number of pairs would reach it";
-  }
-  return out;
+  const auto at_split = major < have ? pairsNeededForExactTest(static_cast<double>(major) / have, alpha)
+                                     : std::optional<int>(minimum);
+  return {scenario,
+          comparison,
+          test,
+          std::to_string(have) + " in " + std::to_string(seeds),
+          std::to_string(major) + " : " + std::to_string(have - major),
+          std::to_string(minimum),
+          seedsFor(minimum, have, seeds),
+          at_split ? std::to_string(*at_split) : std::string("never"),
+          at_split ? seedsFor(*at_split, have, seeds) : std::string(kMissing)};
 }
 
 //! Writes the sections of one report (header, method, overview, per-scenario tables and figures)
@@ -313,10 +307,16 @@ void ReportWriter::overview() {
 }
 
 void ReportWriter::statistics() {
-  std::vector<std::string> significant, too_small;
+  std::vector<std::string> significant;
+  Table small;
+  small.header = {"scenario",      "variant vs baseline", "test",           "informative pairs in seeds",
+                  "split",         "needs (all one way)", "seeds for that", "needs at this split",
+                  "seeds for that"};
+  small.right = {false, false, false, true, true, true, true, true, true};
   for (const auto& sa : an.scenarios) {
     for (const auto& c : sa.comparisons) {
-      const std::string who = "`" + sa.name + "`, " + c.second + " vs " + c.first + ", ";
+      const std::string vs = c.second + " vs " + c.first;
+      const std::string who = "`" + sa.name + "`, " + vs + ", ";
       const auto& oc = c.outcome;
       const int discordant = oc.only_first + oc.only_second;
       if (oc.p && *oc.p < o.alpha && oc.pairs > 0) {
@@ -331,45 +331,45 @@ void ReportWriter::statistics() {
                               " (McNemar exact; " + std::to_string(oc.only_second) + " only " + c.second +
                               ", " + std::to_string(oc.only_first) + " only " + c.first + ")");
       } else if (!oc.p && discordant > 0) {
-        too_small.push_back(who + "goals reached: " +
-                            neededText(discordant, std::max(oc.only_first, oc.only_second), c.seeds, o.alpha,
-                                       "discordant pair"));
+        small.rows.push_back(neededRow(sa.name, vs, "goals reached (discordant pairs)", discordant,
+                                       std::max(oc.only_first, oc.only_second), c.seeds, o.alpha));
       }
       const auto& defs = pairedMetrics();
       for (std::size_t i = 0; i < defs.size() && i < c.metrics.size(); ++i) {
         const auto& m = c.metrics[i];
         const int dec = std::string(defs[i].unit) == "s" ? 1 : 3;
-        const std::string label = std::string(defs[i].label) + ": ";
         if (m.p && *m.p < o.alpha) {
           significant.push_back(
-              who + label + "Δ median " + fmtSigned(m.median_diff, dec) +
+              who + defs[i].label + ": Δ median " + fmtSigned(m.median_diff, dec) +
               (m.diff_ci ? " " + fmtInterval(*m.diff_ci, dec) + " (bootstrap 95% CI)" : "") + ", " +
               pClause(*m.p) + " (Wilcoxon " + (m.exact ? "exact" : "normal approx.") +
               ", n = " + std::to_string(m.nonzero) + ")");
         } else if (!m.p && m.nonzero > 0) {
-          too_small.push_back(who + label +
-                              neededText(m.nonzero, std::max(m.positive, m.nonzero - m.positive), c.seeds,
-                                         o.alpha, "non-zero difference"));
+          small.rows.push_back(neededRow(sa.name, vs, std::string(defs[i].label) + " (non-zero differences)",
+                                         m.nonzero, std::max(m.positive, m.nonzero - m.positive), c.seeds,
+                                         o.alpha));
         }
       }
     }
   }
-  if (significant.empty() && too_small.empty()) return;
+  if (significant.empty() && small.rows.empty()) return;
   doc.heading(3, "What the tests say");
   if (!significant.empty()) {
     doc.paragraph("**Below α = " + fmt(o.alpha, 3) +
                   "** — the effect (variant − baseline) with its interval, then p:");
     doc.bullets(significant);
   }
-  if (!too_small.empty()) {
-    doc.paragraph(
-        "**n too small** — how many informative pairs the two-sided exact test needs, and how many seeds "
-        "would give them:");
-    doc.bullets(too_small);
+  if (!small.rows.empty()) {
+    doc.paragraph("**n too small** — how many informative pairs the two-sided exact test needs for p < " +
+                  fmt(o.alpha, 2) + ", and the `--seeds` that would give them (estimates):");
+    doc.table(small);
     doc.note(
-        "The seed counts are estimates: the informative pairs per seed of this folder, assumed to hold for "
-        "new seeds. The split-based count is that of McNemar's exact test (for a metric: the sign test of "
-        "the differences' signs, a guide for Wilcoxon, which also weighs their sizes).");
+        "Split: informative pairs going the more frequent way : the other. \"Needs (all one way)\": the "
+        "fewest with which any exact two-sided test can reach p < α, and then only if every pair goes one "
+        "way; \"needs at this split\": McNemar's exact test with the observed split kept (for a metric, the "
+        "sign test of the differences' signs: a guide for Wilcoxon, which also weighs their sizes; \"never\" "
+        "for an even split). The seeds are an estimate: the informative pairs per seed of this folder, "
+        "assumed to hold for new seeds.");
   }
 }
 
@@ -551,6 +551,12 @@ std::optional<PanelMoment> panelMoment(const ResultSet& rs, const ScenarioAnalys
   if (first_vegetation) {
     auto it = common->upper_bound(*first_vegetation);
     if (it != common->begin()) --it;
+    // t = 0 shows costmaps no sensor has spoken to yet: then the first moment after the contact.
+    if (*it == 0.0 && std::next(it) != common->end()) {
+      ++it;
+      return PanelMoment{*it, "the first common moment after the first variant (" + first_variant +
+                                  ") touched the grass at t = " + fmt(*first_vegetation, 1) + " s"};
+    }
     return PanelMoment{*it, "the last common moment before the first variant (" + first_variant +
                                 ") touched the grass at t = " + fmt(*first_vegetation, 1) + " s"};
   }
@@ -598,7 +604,8 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
         (fs::path(rs.runDir(sa.name, *seed, sa.baseline)) / records::run_file::kTopDown).string());
     std::vector<WorldPath> paths;
     std::vector<CostmapPanel> local, global;
-    const std::optional<PanelMoment> moment = panelMoment(rs, sa, *seed);
+    // Static runs all stand for the same duration: their final costmaps are one common moment.
+    const std::optional<PanelMoment> moment = is_static ? std::nullopt : panelMoment(rs, sa, *seed);
     const std::string moment_file[2] = {
         moment ? records::momentPngPath("local", moment->t) : records::run_file::kLocalCostmap,
         moment ? records::momentPngPath("global", moment->t) : records::run_file::kGlobalCostmap};
@@ -637,10 +644,12 @@ void ReportWriter::mapFigures(const ScenarioAnalysis& sa) {
     } else {
       leftOut(sa.name + " top-down map", "topdown.json missing beside topdown.png");
     }
-    const std::string when = moment ? "at sim time t = " + fmt(moment->t, 0) + " s, " + moment->why +
-                                          " (the same moment in every panel)"
-                             : is_static ? "after the robot stood at its start pose"
-                                         : "at the end of its run (these run folders have no moments/)";
+    const std::string when =
+        moment ? "at sim time t = " + fmt(moment->t, 0) + " s, " + moment->why +
+                     " (the same moment in every panel)"
+        : is_static
+            ? "after the robot stood at its start pose for the scenario's duration (the same in every panel)"
+            : "at the end of its run (these run folders have no moments/)";
     if (local.size() == sa.variants.size()) {
       addFigure({stem + "_costmap_local.png", sa.name + ": local costmaps side by side",
                  sa.name + ", seed " + std::to_string(*seed) + ": the local costmap of each variant " + when +

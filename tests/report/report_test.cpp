@@ -294,17 +294,16 @@ TEST(Report, SaysWhatMoreSeedsWouldGiveAndPutsTheEffectFirst) {
   test::writeResultFolder(dir, recs, fo);
   const std::string md = slurp(writeReport(dir, {}).markdown_path);
   EXPECT_NE(md.find("### What the tests say"), std::string::npos) << md;
-  EXPECT_NE(md.find("- `few`, layer_on vs layer_off, goals reached: 3 discordant pairs in 3 seeds (split 3 : "
-                    "0); p < 0.05 needs at least 6, and then only if all go one way: about `--seeds 6` (an "
-                    "estimate: 1.00 per seed"),
+  EXPECT_NE(md.find("| few | layer_on vs layer_off | goals reached (discordant pairs) | 3 in 3 | 3 : 0 | 6 | "
+                    "`--seeds 6` | 6 | `--seeds 6` |"),
             std::string::npos)
       << md;
+  // 4 : 1 in 5 seeds: 6 if all went one way, 12 at the observed split (stats_test), 1 per seed.
   EXPECT_NE(
-      md.find("- `split`, layer_on vs layer_off, goals reached: 5 discordant pairs in 5 seeds (split 4 : "
-              "1)"),
+      md.find("| split | layer_on vs layer_off | goals reached (discordant pairs) | 5 in 5 | 4 : 1 | 6 | "
+              "`--seeds 6` | 12 | `--seeds 12` |"),
       std::string::npos)
       << md;
-  EXPECT_NE(md.find("at the observed split it needs 12, about `--seeds 12`"), std::string::npos) << md;
   // The effect and its interval, then p.
   const auto at = md.find("- `wilcoxon`, layer_on vs layer_off, path / straight line: Δ median -0.490 [");
   ASSERT_NE(at, std::string::npos) << md;
@@ -351,6 +350,11 @@ TEST(Report, CostmapPanelsShowOneCommonMoment) {
       "grass_crossing, seed 0: the local costmap of each variant at sim time t = 5 s, the "
       "last common moment before the first variant (layer_on) touched the grass at t = 7.0 s");
   EXPECT_NE(at, std::string::npos) << md;
+  // Static runs all stand for the scenario's duration: their final costmaps are the common moment.
+  EXPECT_NE(
+      md.find("static_fig8, seed 0: the local costmap of each variant after the robot stood at its start "
+              "pose for the scenario's duration"),
+      std::string::npos);
   // Where the ratio is defined, why it can be below 1.
   EXPECT_NE(md.find("within the goal checker's xy_goal_tolerance"), std::string::npos);
 }
