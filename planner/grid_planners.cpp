@@ -2,9 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <sstream>
 
 #include "common/error.hpp"
 
@@ -260,6 +263,60 @@ PlanResult NavfnPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pos
   result.length = pathLength(result.path);
   result.planning_time = secondsSince(t0);
   return result;
+}
+
+// --- Benchmark log ----------------------------------------------------------------------------
+
+namespace {
+
+std::string settingText(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+std::string settingText(bool v) { return v ? "1" : "0"; }  // as OMPL's ParamSet prints a bool
+
+std::optional<double> navfnTimeLimit(const PlanBudget& budget, double configured) {
+  const double t = budget.max_planning_time.value_or(configured);
+  return t > 0.0 ? std::optional<double>(t) : std::nullopt;  // <= 0: no limit (NavFn's)
+}
+
+}  // namespace
+
+PlannerSettings SmacPlanner2D::settings() const {
+  const auto& c = config_;
+  return {{"tolerance", settingText(c.tolerance)},
+          {"cost_travel_multiplier", settingText(c.cost_travel_multiplier)},
+          {"allow_unknown", settingText(c.allow_unknown)},
+          {"max_iterations", std::to_string(c.max_iterations)},
+          {"max_on_approach_iterations", std::to_string(c.max_on_approach_iterations)},
+          {"max_planning_time", settingText(c.max_planning_time)},
+          {"use_final_approach_orientation", settingText(c.use_final_approach_orientation)},
+          {"smoother.max_iterations", std::to_string(c.smoother.max_iterations)},
+          {"smoother.w_data", settingText(c.smoother.w_data)},
+          {"smoother.w_smooth", settingText(c.smoother.w_smooth)},
+          {"smoother.tolerance", settingText(c.smoother.tolerance)},
+          {"smoother.do_refinement", settingText(c.smoother.do_refinement)}};
+}
+
+std::optional<double> SmacPlanner2D::timeLimit(const PlanBudget& budget) const {
+  // Smac's semantics (plan() above): a limit <= 0 is not "none" but fails every plan at once.
+  return std::max(0.0, budget.max_planning_time.value_or(config_.max_planning_time));
+}
+
+PlannerSettings NavfnPlanner::settings() const {
+  const auto& c = config_;
+  return {{"tolerance", settingText(c.tolerance)},
+          {"use_astar", settingText(c.use_astar)},
+          {"allow_unknown", settingText(c.allow_unknown)},
+          {"use_final_approach_orientation", settingText(c.use_final_approach_orientation)},
+          {"max_iterations", std::to_string(c.max_iterations)},
+          {"max_planning_time", settingText(c.max_planning_time)}};
+}
+
+std::optional<double> NavfnPlanner::timeLimit(const PlanBudget& budget) const {
+  return navfnTimeLimit(budget, config_.max_planning_time);
 }
 
 }  // namespace ob::planner
