@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/process_clock.hpp"
 #include "navigation/navigator.hpp"
 #include "pipeline/costmap/inflation_layer.hpp"
 #include "pipeline/costmap/traversability_layer.hpp"
@@ -69,6 +70,10 @@ class RunLoop {
 
   std::vector<records::GoalRecord> execute() {
     std::vector<records::GoalRecord> records;
+    // Start-up as the suite pays it once per run: shared libraries, world, grass mesh, GL
+    // context and shaders, costmaps (issue 16 measures it; never in the results).
+    spdlog::info("start-up: {:.3f} s wall, {:.3f} s CPU from process start to the first sim step",
+                 secondsSinceProcessStart(), processCpuSeconds());
     // Costmaps that are current at t = 0: the static map is in, sensors have not spoken yet.
     updateCostmaps(true);
     if (rc_.mode == Mode::kStatic) {
@@ -265,6 +270,7 @@ class RunLoop {
 
   records::GoalRecord runGoal(int goal_index) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = processCpuSeconds();
     const msgs::Pose2D start = sim_.robot().pose();
     const msgs::Pose2D goal = rc_.goals[static_cast<std::size_t>(goal_index)];
     records::GoalRecord r = baseRecord(goal_index, start, goal);
@@ -310,6 +316,11 @@ class RunLoop {
                  goal_index + 1, rc_.goals.size(), records::toString(r.outcome),
                  r.abort_reason.empty() ? "" : " ", r.abort_reason, r.sim_time, r.driven_length,
                  r.straight_line);
+    // The closed loop's speed on one core, whatever else the machine runs (rtf is wall-based).
+    const double cpu = processCpuSeconds() - cpu0;
+    spdlog::info("{} goal {}/{}: {:.2f} s sim in {:.3f} s CPU ({:.1f}x real time per CPU second)",
+                 req_.run_id, goal_index + 1, rc_.goals.size(), r.sim_time, cpu,
+                 cpu > 0 ? r.sim_time / cpu : 0.0);
     return r;
   }
 
