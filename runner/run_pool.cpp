@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -46,13 +47,36 @@ class StopOnSignals {
   struct sigaction old_term_ {};
 };
 
+//! The environment of every run: the suite's own, plus what makes a run process cheaper where
+//! the suite's environment does not say otherwise (none of it can change a number):
+//! - glibc's malloc keeps what a run frees instead of giving it back and faulting it in again
+//!   at the next camera frame (each frame allocates a few MB of images: with glibc's defaults
+//!   the heap shrinks and grows every frame, a quarter of a run's CPU went to page faults), and
+//!   backs its heap with transparent huge pages where the kernel offers them on request
+//!   (THP `madvise`);
+//! - one OpenCV thread: the suite's parallelism is --jobs, and a worker thread per run only
+//!   wakes up to share the same cores.
+std::vector<std::string> runEnvironment() {
+  std::vector<std::string> env;
+  for (char** e = environ; e != nullptr && *e != nullptr; ++e) env.emplace_back(*e);
+  const auto setDefault = [&env](const std::string& name, const std::string& value) {
+    if (::getenv(name.c_str()) == nullptr) env.push_back(name + "=" + value);
+  };
+  setDefault(
+      "GLIBC_TUNABLES",
+      "glibc.malloc.hugetlb=1:glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold=33554432");
+  setDefault("OPENCV_FOR_THREADS_NUM", "1");
+  return env;
+}
+
 struct Child {
   pid_t pid = -1;
   const RunSpec* spec = nullptr;
   std::chrono::steady_clock::time_point started;
 };
 
-pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir) {
+pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& run_dir,
+                std::vector<std::string>& env) {
   fs::remove_all(run_dir);  // a folder left by a killed run is never trusted
   fs::create_directories(run_dir);
   const std::string log = (fs::path(run_dir) / records::run_file::kLog).string();
@@ -69,10 +93,12 @@ pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& r
       ::dup2(fd, STDOUT_FILENO);
       ::dup2(fd, STDERR_FILENO);
     }
-    std::vector<char*> argv;
+    std::vector<char*> argv, envp;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    ::execv(o.self_exe.c_str(), argv.data());
+    for (auto& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    ::execve(o.self_exe.c_str(), argv.data(), envp.data());
     ::_exit(127);
   }
   return pid;
@@ -87,13 +113,14 @@ bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
   std::vector<Child> running;
   std::size_t next = 0;
   const int jobs = std::max(1, o.jobs);
+  std::vector<std::string> env = runEnvironment();
   while ((next < pending.size() && !g_stop) || !running.empty()) {
     while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const RunSpec& spec = pending[next++];
       Child c;
       c.spec = &spec;
       c.started = std::chrono::steady_clock::now();
-      c.pid = launchRun(o, spec, (runs / spec.id()).string());
+      c.pid = launchRun(o, spec, (runs / spec.id()).string(), env);
       running.push_back(c);
     }
     if (g_stop) {
