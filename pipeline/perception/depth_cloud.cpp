@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
+#include <vector>
 
 #include "common/error.hpp"
 #include "pipeline/perception/rigid_transform.hpp"
@@ -184,9 +184,26 @@ msgs::PointCloud voxelDownsample(const msgs::PointCloud& cloud, double leaf) {
     double x = 0, y = 0, z = 0;
     std::uint32_t n = 0;
   };
-  std::vector<Sum> sums;
-  std::unordered_map<std::uint64_t, std::uint32_t> index;  // voxel key -> position in sums
-  index.reserve(cloud.points.size() / 4 + 16);
+  // Voxels in the order their first point came (that order is the output's), found through an
+  // open-addressing table of (key, position in sums): a frame's 20 000 points cost no
+  // allocation per voxel, as an std::unordered_map's nodes did. Per thread, reused.
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t at;
+  };
+  constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // keys use 63 bits
+  thread_local std::vector<Sum> sums;
+  thread_local std::vector<Slot> table;
+  sums.clear();
+  std::size_t bits = 10;
+  while ((std::size_t{1} << bits) < cloud.points.size() / 2 && bits < 30) ++bits;
+  table.assign(std::size_t{1} << bits, Slot{kEmpty, 0});
+  std::size_t mask = table.size() - 1;
+  const auto slotOf = [&](std::uint64_t key) {
+    std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
+    while (table[i].key != kEmpty && table[i].key != key) i = (i + 1) & mask;
+    return i;
+  };
   const double inv = 1.0 / leaf;
   for (const auto& p : cloud.points) {
     if (!finite(p)) continue;
@@ -197,9 +214,21 @@ msgs::PointCloud voxelDownsample(const msgs::PointCloud& cloud, double leaf) {
     const std::uint64_t key = (static_cast<std::uint64_t>(ix) & 0x1FFFFF) |
                               ((static_cast<std::uint64_t>(iy) & 0x1FFFFF) << 21) |
                               ((static_cast<std::uint64_t>(iz) & 0x1FFFFF) << 42);
-    auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(sums.size()));
-    if (inserted) sums.emplace_back();
-    Sum& s = sums[it->second];
+    std::size_t i = slotOf(key);
+    if (table[i].key == kEmpty) {
+      if (2 * (sums.size() + 1) > table.size()) {  // at most half full: short probes
+        ++bits;
+        std::vector<Slot> old(table.size() * 2, Slot{kEmpty, 0});
+        old.swap(table);
+        mask = table.size() - 1;
+        for (const Slot& s : old)
+          if (s.key != kEmpty) table[slotOf(s.key)] = s;
+        i = slotOf(key);
+      }
+      table[i] = {key, static_cast<std::uint32_t>(sums.size())};
+      sums.emplace_back();
+    }
+    Sum& s = sums[table[i].at];
     s.x += p.x;
     s.y += p.y;
     s.z += p.z;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <unordered_map>
 
 #include "common/error.hpp"
 #include "pipeline/perception/rigid_transform.hpp"
@@ -184,6 +186,68 @@ TEST(CloudOps, CropRangeAndVoxelDownsample) {
   msgs::PointCloud pair;
   pair.points = {{-0.05F, 0, 0}, {0.05F, 0, 0}};
   EXPECT_EQ(voxelDownsample(pair, 0.1).points.size(), 2U);
+}
+
+//! The voxel filter as it was written first (an std::unordered_map from voxel key to sum), the
+//! reference the open-addressing one must equal bit for bit: same voxels, same order (of each
+//! voxel's first point), same float centroids.
+msgs::PointCloud referenceVoxelDownsample(const msgs::PointCloud& cloud, double leaf) {
+  struct Sum {
+    double x = 0, y = 0, z = 0;
+    std::uint32_t n = 0;
+  };
+  std::vector<Sum> sums;
+  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  const double inv = 1.0 / leaf;
+  for (const auto& p : cloud.points) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+    const auto ix = static_cast<std::int64_t>(std::floor(p.x * inv)) + (1 << 20);
+    const auto iy = static_cast<std::int64_t>(std::floor(p.y * inv)) + (1 << 20);
+    const auto iz = static_cast<std::int64_t>(std::floor(p.z * inv)) + (1 << 20);
+    const std::uint64_t key = (static_cast<std::uint64_t>(ix) & 0x1FFFFF) |
+                              ((static_cast<std::uint64_t>(iy) & 0x1FFFFF) << 21) |
+                              ((static_cast<std::uint64_t>(iz) & 0x1FFFFF) << 42);
+    auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(sums.size()));
+    if (inserted) sums.emplace_back();
+    Sum& s = sums[it->second];
+    s.x += p.x;
+    s.y += p.y;
+    s.z += p.z;
+    ++s.n;
+  }
+  msgs::PointCloud out;
+  for (const auto& s : sums)
+    out.points.push_back(
+        {static_cast<float>(s.x / s.n), static_cast<float>(s.y / s.n), static_cast<float>(s.z / s.n)});
+  return out;
+}
+
+TEST(CloudOps, VoxelDownsampleEqualsTheMapBasedFilterBitForBit) {
+  std::mt19937_64 rng(7);
+  // From a few points (one voxel each) to clouds whose voxels outgrow the first table many
+  // times over; spreads from dense (many points a voxel) to sparse, with NaNs and negatives.
+  for (const std::size_t n : {1UL, 5UL, 300UL, 5000UL, 40000UL}) {
+    for (const double spread : {0.3, 4.0, 60.0}) {
+      std::uniform_real_distribution<float> u(static_cast<float>(-spread), static_cast<float>(spread));
+      msgs::PointCloud cloud;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i % 97 == 3) {
+          cloud.points.push_back({NAN, 0.0F, 1.0F});
+        } else {
+          cloud.points.push_back({u(rng), u(rng), 0.1F * u(rng)});
+        }
+      }
+      const msgs::PointCloud got = voxelDownsample(cloud, 0.05);
+      const msgs::PointCloud want = referenceVoxelDownsample(cloud, 0.05);
+      ASSERT_EQ(got.points.size(), want.points.size()) << n << " points, spread " << spread;
+      for (std::size_t i = 0; i < want.points.size(); ++i) {
+        ASSERT_EQ(got.points[i].x, want.points[i].x) << "voxel " << i << " of " << n << " points";
+        ASSERT_EQ(got.points[i].y, want.points[i].y) << "voxel " << i << " of " << n << " points";
+        ASSERT_EQ(got.points[i].z, want.points[i].z) << "voxel " << i << " of " << n << " points";
+      }
+      EXPECT_EQ(got.width, want.points.size());
+    }
+  }
 }
 
 TEST(CloudOps, TransformPlacesCameraGroundPointsOnTheOdomGround) {
