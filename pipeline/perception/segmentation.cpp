@@ -113,6 +113,22 @@ msgs::Image segClassesOfLabels(const msgs::Image& labels) {
 }
 
 msgs::Image regionSegClasses(const msgs::Image& labels, int closing_px) {
+  // A run closes every segmented frame twice: the oracle segmenter degrades this truth, and the
+  // runner scores it against the same truth (annotateFrame). The last labels and result are
+  // kept (per thread), and the same label pixels with the same radius give a copy of the result.
+  struct Last {
+    msgs::Image labels;
+    int closing_px = -1;
+    msgs::Image classes;
+  };
+  thread_local Last last;
+  if (closing_px > 0 && last.closing_px == closing_px && last.labels.width == labels.width &&
+      last.labels.height == labels.height && last.labels.step == labels.step &&
+      last.labels.encoding == labels.encoding && last.labels.data == labels.data) {
+    msgs::Image out = last.classes;
+    out.header = labels.header;
+    return out;
+  }
   msgs::Image out = segClassesOfLabels(labels);
   if (closing_px <= 0) return out;
   cv::Mat classes = toCvMat(out);
@@ -123,6 +139,9 @@ msgs::Image regionSegClasses(const msgs::Image& labels, int closing_px) {
   cv::Mat closed;
   cv::morphologyEx(classes == traversable, closed, cv::MORPH_CLOSE, disk);
   classes.setTo(traversable, closed & (classes == background));
+  last.labels = labels;
+  last.closing_px = closing_px;
+  last.classes = out;
   return out;
 }
 

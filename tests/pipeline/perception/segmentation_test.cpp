@@ -131,6 +131,34 @@ TEST(RegionSegClasses, ZeroIsThePixelExactTruthAndKeepsTheHeader) {
   EXPECT_EQ(labels.data, test::labelArt(rows).data) << "the input is not modified";
 }
 
+TEST(RegionSegClasses, TheLastResultIsReusedOnlyForTheSameLabelsAndRadius) {
+  // regionSegClasses keeps its last input and result: a repeated call must give what a first
+  // call gives, and any other labels (one pixel changed in the same buffer, another size, another
+  // radius) must be closed afresh.
+  const std::vector<std::string> a = {"ggg...gg", "ggg...gg", "g.g.t.gg"};
+  std::vector<std::string> b = a;
+  b[2][4] = 'g';  // the trunk pixel becomes grass
+  const std::string closed_a = regionArt(a, 2), closed_a1 = regionArt(a, 1), closed_b = regionArt(b, 2);
+  ASSERT_NE(closed_a, closed_a1) << "the fixture must tell the radii apart";
+  ASSERT_NE(closed_a, closed_b) << "the fixture must tell the labels apart";
+  msgs::Image labels = test::labelArt(a);
+  labels.header.stamp = msgs::Time::fromSeconds(1.0);
+  EXPECT_EQ(test::classArt(regionSegClasses(labels, 2)), closed_a);
+  labels.header.stamp = msgs::Time::fromSeconds(2.0);
+  const msgs::Image again = regionSegClasses(labels, 2);
+  EXPECT_EQ(test::classArt(again), closed_a);
+  EXPECT_EQ(again.header.stamp, labels.header.stamp) << "the header is the new input's";
+  EXPECT_EQ(test::classArt(regionSegClasses(labels, 1)), closed_a1);
+  labels.data = test::labelArt(b).data;  // same size, one pixel changed
+  EXPECT_EQ(test::classArt(regionSegClasses(labels, 2)), closed_b);
+  EXPECT_EQ(regionArt(stripes("g..g.g", 2), 2), regionArt(stripes("g..g.g", 2), 2));
+  EXPECT_EQ(test::classArt(regionSegClasses(test::labelArt(a), 2)), closed_a);
+  // The cached result is a copy: changing a returned image does not change the next one.
+  msgs::Image mine = regionSegClasses(test::labelArt(a), 2);
+  std::fill(mine.data.begin(), mine.data.end(), 0);
+  EXPECT_EQ(test::classArt(regionSegClasses(test::labelArt(a), 2)), closed_a);
+}
+
 TEST(RegionSegClasses, AHoleInGrassFillsButATrunkInGrassStaysAnObstacle) {
   const std::vector<std::string> labels = {
       "gggggggggg",  //
