@@ -1,6 +1,7 @@
 #include "sim/camera_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -39,30 +40,48 @@ void applyDepthModel(const CameraConfig& c, double fx, int width, int height, co
   const double fb = fx * c.baseline;  // [px·m]
   const std::uint64_t noise_key = deriveSeed(seed, "depth.noise"),
                       speckle_key = deriveSeed(seed, "depth.speckle");
-  for (std::size_t i = 0; i < n; ++i) {
-    const double z = truth[i];
-    if (z <= 0) continue;
-    double zm = z;
-    if (c.disparity_noise > 0) {
-      // Irwin–Hall: the sum of four 16-bit uniforms, centred and scaled to unit variance, is a
-      // Gaussian to within 1 % of its density out to ±3σ (bounded at ±3.46σ), at a fraction of
-      // Box–Muller's cost for 256 000 pixels a frame.
-      const std::uint64_t h = splitMix64(noise_key + i * 0x9E3779B97F4A7C15ULL);
-      const double sum = static_cast<double>(h & 0xFFFF) + static_cast<double>((h >> 16) & 0xFFFF) +
-                         static_cast<double>((h >> 32) & 0xFFFF) + static_cast<double>(h >> 48);
-      const double g = (sum / 65536.0 - 2.0) * std::sqrt(3.0);
-      const double d = fb / z + c.disparity_noise * g;
-      zm = d > 0 ? fb / d : 0.0;
+  // Each pixel's hash depends on its index alone: a block of them at a time, in a loop of
+  // nothing but splitMix64 that the compiler vectorises, then the pixels in their order.
+  constexpr std::size_t kBlock = 256;
+  std::array<std::uint64_t, kBlock> hashes{};
+  const auto hashBlock = [&hashes](std::uint64_t key, std::size_t i0, std::size_t m) {
+    for (std::size_t j = 0; j < m; ++j) hashes[j] = splitMix64(key + (i0 + j) * 0x9E3779B97F4A7C15ULL);
+  };
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const std::size_t m = std::min(kBlock, n - i0);
+    if (c.disparity_noise > 0) hashBlock(noise_key, i0, m);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = i0 + j;
+      const double z = truth[i];
+      if (z <= 0) continue;
+      double zm = z;
+      if (c.disparity_noise > 0) {
+        // Irwin–Hall: the sum of four 16-bit uniforms, centred and scaled to unit variance, is a
+        // Gaussian to within 1 % of its density out to ±3σ (bounded at ±3.46σ), at a fraction of
+        // Box–Muller's cost for 256 000 pixels a frame.
+        const std::uint64_t h = hashes[j];
+        // The four are summed as integers and converted once: every partial sum is an integer
+        // below 2^18, exact in a double, so this is the sum of the four doubles to the bit.
+        const double sum =
+            static_cast<double>((h & 0xFFFF) + ((h >> 16) & 0xFFFF) + ((h >> 32) & 0xFFFF) + (h >> 48));
+        const double g = (sum / 65536.0 - 2.0) * std::sqrt(3.0);
+        const double d = fb / z + c.disparity_noise * g;
+        zm = d > 0 ? fb / d : 0.0;
+      }
+      if (zm >= c.depth_min && zm <= c.depth_max) out[i] = static_cast<float>(zm);
     }
-    if (zm >= c.depth_min && zm <= c.depth_max) out[i] = static_cast<float>(zm);
   }
   if (c.speckle_probability <= 0) return;
   const auto threshold = static_cast<std::uint64_t>(c.speckle_probability * 18446744073709551615.0);
-  for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      const std::uint64_t h = splitMix64(speckle_key + i * 0x9E3779B97F4A7C15ULL);
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const std::size_t m = std::min(kBlock, n - i0);
+    hashBlock(speckle_key, i0, m);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::uint64_t h = hashes[j];
       if (h >= threshold) continue;
+      const std::size_t i = i0 + j;
+      const int v = static_cast<int>(i / static_cast<std::size_t>(width)),
+                u = static_cast<int>(i % static_cast<std::size_t>(width));
       const int r = static_cast<int>(splitMix64(h) % static_cast<std::uint64_t>(c.speckle_radius + 1));
       for (int dv = -r; dv <= r; ++dv) {
         for (int du = -r; du <= r; ++du) {
@@ -81,15 +100,30 @@ void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t s
   // a + b − 1 for a, b uniform on [0, 1) has a standard deviation of 1/√6. Fixed point: a and b
   // are 10-bit, the scale has 16 fractional bits.
   const auto scale = static_cast<std::int64_t>(std::lround(std * std::sqrt(6.0) / 1024.0 * 65536.0));
+  // The offset depends on a + b alone (0 … 2046): a table of the 2047 offsets, each in the
+  // fixed-point arithmetic above (round to nearest: half an LSB before the arithmetic shift),
+  // clamped to ±255, beyond which every pixel clamps the same.
+  std::array<std::int16_t, 2047> offset{};
+  for (std::int64_t ab = 0; ab < 2047; ++ab)
+    offset[static_cast<std::size_t>(ab)] =
+        static_cast<std::int16_t>(std::clamp<std::int64_t>(((ab - 1023) * scale + 32768) >> 16, -255, 255));
   const std::size_t n = rgb.size() / 3;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t h = splitMix64(key + i * 0x9E3779B97F4A7C15ULL);
-    for (int c = 0; c < 3; ++c) {
-      const auto a = static_cast<std::int64_t>(h & 1023U), b = static_cast<std::int64_t>((h >> 10) & 1023U);
-      h >>= 20;
-      // Round to nearest: add half an LSB before the arithmetic shift.
-      const std::int64_t v = rgb[3 * i + c] + (((a + b - 1023) * scale + 32768) >> 16);
-      rgb[3 * i + c] = static_cast<std::uint8_t>(std::clamp<std::int64_t>(v, 0, 255));
+  std::uint8_t* px = rgb.data();
+  // The pixels' hashes a block at a time: a loop of nothing but splitMix64, which the compiler
+  // vectorises; the table look-ups that follow cannot be.
+  constexpr std::size_t kBlock = 256;
+  std::array<std::uint64_t, kBlock> hashes{};
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const std::size_t m = std::min(kBlock, n - i0);
+    for (std::size_t j = 0; j < m; ++j) hashes[j] = splitMix64(key + (i0 + j) * 0x9E3779B97F4A7C15ULL);
+    for (std::size_t j = 0; j < m; ++j, px += 3) {
+      std::uint64_t h = hashes[j];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t ab = (h & 1023U) + ((h >> 10) & 1023U);
+        h >>= 20;
+        const int v = px[c] + offset[ab];
+        px[c] = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
+      }
     }
   }
 }
