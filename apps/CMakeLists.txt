@@ -1,6 +1,6 @@
 # ob_cli: the orchard-bench subcommands (apps/cli), one file each; orchard-bench: the binary
 # (main.cpp). apps/ is the only place that joins the runner and the report.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 ob_add_library(ob_cli
   SOURCES

@@ -1,11 +1,11 @@
 #include "msgs/image_png.hpp"
 
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "msgs/image_codecs.hpp"
 
 namespace ob::msgs {
 
@@ -39,14 +39,14 @@ std::string encodePng(const Image& im, PngCompression compression) {
   // Fixed settings: same pixels give the same bytes.
   std::vector<int> params;
   if (compression == PngCompression::kLevel3) params = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  if (!cv::imencode(".png", mat, buf, params))
+  if (!codecs::imencode(".png", mat, buf, params))
     throw std::runtime_error("encodePng: OpenCV could not encode the image");
   return std::string(buf.begin(), buf.end());
 }
 
 Image decodePng(const std::string& bytes) {
-  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
-  const cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+  const cv::Mat m = codecs::imdecode(buf, cv::IMREAD_UNCHANGED);
   if (m.empty()) throw std::runtime_error("decodePng: not a PNG");
   Image im;
   if (m.type() == CV_8UC3) {

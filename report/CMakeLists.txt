@@ -1,7 +1,7 @@
 # ob_report: results in, documents out — paired statistics, the report, compare and check, and
 # their figures. Reads result folders (ob_records); links no simulator, costmap, planner,
 # navigation or runner. OpenCV's headers are included only by the two figure translation units.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 ob_add_library(ob_report
   SOURCES

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "msgs/image_codecs.hpp"
 #include "report/plot_cv.hpp"
 #include "report/stats.hpp"
 
@@ -106,7 +106,7 @@ struct HorizontalChart {
 };
 
 cv::Mat loadGeoImage(const GeoImage& g, bool composite_on_rviz) {
-  cv::Mat img = cv::imread(g.png_path, cv::IMREAD_UNCHANGED);
+  cv::Mat img = msgs::codecs::imread(g.png_path, cv::IMREAD_UNCHANGED);
   if (img.empty()) throw std::runtime_error(g.png_path + ": cannot read the image");
   if (img.depth() != CV_8U) img.convertTo(img, CV_8U, 1.0 / 256.0);
   if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);

@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "msgs/image_codecs.hpp"
 #include "report/plot_cv.hpp"
 
 namespace ob::report {
@@ -203,7 +203,7 @@ int drawLegend(cv::Mat& img, cv::Point top_left, int width, const std::vector<Le
 
 std::vector<unsigned char> encodePng(const cv::Mat& img) {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+  if (!msgs::codecs::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, 6}))
     throw std::runtime_error("cannot encode a figure as PNG");
   return png;
 }

@@ -6,7 +6,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string>
@@ -16,6 +15,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
+#include "msgs/image_codecs.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "planner/planner_factory.hpp"
 
@@ -41,7 +41,7 @@ struct PlanOptions {
 std::string pathPng(const costmap::Costmap2D& costmap, const planner::Path& path, const msgs::Pose2D& start,
                     const msgs::Pose2D& goal) {
   const std::string png = costmap::encodeCostmapPng(costmap);
-  const cv::Mat raw = cv::imdecode(
+  const cv::Mat raw = msgs::codecs::imdecode(
       cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data())), cv::IMREAD_COLOR);
   if (raw.empty()) throw std::runtime_error("plan: could not decode the costmap PNG");
   const int scale = std::max(1, 800 / std::max(1, raw.cols));
@@ -63,7 +63,7 @@ std::string pathPng(const costmap::Costmap2D& costmap, const planner::Path& path
   cv::circle(image, pixel(start.x, start.y), r, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
   cv::circle(image, pixel(goal.x, goal.y), r, cv::Scalar(255, 0, 0), cv::FILLED, cv::LINE_AA);
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("plan: PNG encoding failed");
+  if (!msgs::codecs::imencode(".png", image, bytes)) throw std::runtime_error("plan: PNG encoding failed");
   return std::string(bytes.begin(), bytes.end());
 }
 

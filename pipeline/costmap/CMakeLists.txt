@@ -1,7 +1,7 @@
 # ob_costmap (Nav2 semantics): Costmap2D, the layered costmap and its layers, the map_server
 # loader/saver and the costmap exports. OpenCV (image codecs only) stays PRIVATE, in map_io.cpp
 # and costmap_export.cpp.
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core)
 
 ob_add_library(ob_costmap
   SOURCES

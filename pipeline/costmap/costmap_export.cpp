@@ -2,11 +2,11 @@
 
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "msgs/image_codecs.hpp"
 
 namespace ob::costmap {
 
@@ -82,7 +82,7 @@ std::string encodeCostmapPng(const Costmap2D& costmap) {
     }
   }
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes))
+  if (!msgs::codecs::imencode(".png", image, bytes))
     throw std::runtime_error("encodeCostmapPng: OpenCV cannot encode png");
   return std::string(bytes.begin(), bytes.end());
 }

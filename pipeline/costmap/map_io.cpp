@@ -8,12 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
+#include "msgs/image_codecs.hpp"
 #include "pipeline/costmap/params_util.hpp"
 
 namespace ob::costmap {
@@ -81,7 +81,7 @@ OccupancyGrid loadMapFromFile(const MapLoadParameters& lp, const std::string& ya
   if (!std::filesystem::is_regular_file(lp.image_file_name, ec)) {
     throw ob::UserError(where + ": no such image file '" + lp.image_file_name + "'");
   }
-  const cv::Mat img = cv::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
+  const cv::Mat img = msgs::codecs::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
   if (img.empty()) throw ob::UserError(where + ": cannot decode image '" + lp.image_file_name + "'");
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
     throw ob::UserError(where + ": expected an 8- or 16-bit image, '" + lp.image_file_name + "' is not");
@@ -211,7 +211,7 @@ EncodedMap encodeMap(const OccupancyGrid& map, MapSaveParameters sp) {
     }
   }
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode("." + sp.image_format, image, bytes)) {
+  if (!msgs::codecs::imencode("." + sp.image_format, image, bytes)) {
     throw std::runtime_error("encodeMap: OpenCV cannot encode " + sp.image_format);
   }
 

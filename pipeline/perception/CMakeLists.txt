@@ -3,7 +3,7 @@
 # the PerceptionPipeline that feeds a costmap through CostmapSink. OpenCV (with dnn and ml) stays
 # PRIVATE: no public header includes it (adapters are named *_cv.hpp and only .cpp files include
 # them).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml dnn)
 
 ob_add_library(ob_perception
   SOURCES

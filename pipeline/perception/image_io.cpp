@@ -1,10 +1,10 @@
 #include "pipeline/perception/image_io.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "msgs/image_codecs.hpp"
 #include "pipeline/perception/image_cv.hpp"
 
 namespace ob::perception {
@@ -14,7 +14,7 @@ msgs::Image readImage(const std::string& path, ImageKind kind) {
   const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
   cv::Mat mat;
   try {
-    mat = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+    mat = msgs::codecs::imdecode(raw, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception&) {
     mat.release();
   }
