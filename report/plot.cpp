@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "msgs/image_codecs.hpp"
 #include "report/document.hpp"
 #include "report/plot_cv.hpp"
 
@@ -156,7 +156,7 @@ void Canvas::verticalText(const std::string& s, cv::Point centre, Font f, const 
 void Canvas::image(const cv::Rect& at, const cv::Mat& bgr) {
   bgr.copyTo(img_(at));
   std::vector<unsigned char> png;
-  cv::imencode(".png", bgr, png);
+  msgs::codecs::imencode(".png", bgr, png);
   char buf[128];
   std::snprintf(buf, sizeof buf,
                 "<image x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" href=\"data:image/png;base64,", at.x,
@@ -185,7 +185,7 @@ void Canvas::popClip() {
 
 std::vector<unsigned char> Canvas::png() const {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", img_, png, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+  if (!msgs::codecs::imencode(".png", img_, png, {cv::IMWRITE_PNG_COMPRESSION, 6}))
     throw std::runtime_error("cannot encode a figure as PNG");
   return png;
 }
