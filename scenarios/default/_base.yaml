@@ -2,7 +2,7 @@
 # Each scenario of the folder includes this file and overrides what differs (maps merge key by
 # key, lists and scalars are replaced).
 mode: closed_loop
-seeds: 3                          # seeds 0, 1, 2; `suite --seeds K` overrides
+seeds: 10                         # seeds 0..9 (enough pairs for the exact tests to conclude); `suite --seeds K` overrides
 costmap: ../params/orchard_nav2_params.yaml   # Nav2 params: both costmaps, planner, controller, perception
 
 sensors:
