@@ -4,6 +4,13 @@
 # PRIVATE: no public header includes it (adapters are named *_cv.hpp and only .cpp files include
 # them).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
+# liblzf (Debian liblzf-dev): PCD DATA binary_compressed, the LZF that PCL's own filters write.
+find_path(OB_LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf)  # Debian: /usr/include/liblzf/lzf.h
+find_library(OB_LZF_LIBRARY lzf)
+if(NOT OB_LZF_INCLUDE_DIR OR NOT OB_LZF_LIBRARY)
+  message(FATAL_ERROR "liblzf not found (lzf.h: ${OB_LZF_INCLUDE_DIR}, liblzf: ${OB_LZF_LIBRARY}); "
+                      "install Debian's liblzf-dev (scripts/setup does)")
+endif()
 
 ob_add_library(ob_perception
   SOURCES
@@ -34,5 +41,5 @@ ob_add_library(ob_perception
     yolo_decode.cpp
     yolo_segmenter.cpp
   PUBLIC_LIBS ob_msgs ob_common
-  PRIVATE_LIBS ${OpenCV_LIBS} spdlog::spdlog nlohmann_json::nlohmann_json)
-target_include_directories(ob_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE_LIBS ${OpenCV_LIBS} ${OB_LZF_LIBRARY} spdlog::spdlog nlohmann_json::nlohmann_json)
+target_include_directories(ob_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OB_LZF_INCLUDE_DIR})

@@ -12,7 +12,9 @@ if(OB_BUILD_TESTS)
   ob_add_gtest(perception_test
     SOURCES approximate_time_test.cpp depth_cloud_test.cpp exact_time_test.cpp instance_metrics_test.cpp pcd_io_test.cpp
             pose_buffer_test.cpp
-    LIBS ob_perception)
+    LIBS ob_perception ${OB_LZF_LIBRARY})
+  # pcd_io_test unpacks our binary_compressed data with liblzf itself.
+  target_include_directories(perception_test SYSTEM PRIVATE ${OB_LZF_INCLUDE_DIR})
   # The segmenters train and run models: their own binary, so the fast tests stay fast.
   ob_add_gtest(perception_segmenter_test
     SOURCES annotation_test.cpp forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
