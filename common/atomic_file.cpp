@@ -38,6 +38,13 @@ void createOutputFolder(const std::string& path) {
   if (ec) throw UserError(path + ": cannot create the output folder: " + ec.message());
 }
 
+void expectNewOutputFolder(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return;
+  if (!std::filesystem::is_directory(path, ec) || !std::filesystem::is_empty(path, ec))
+    throw UserError(path + ": already exists and is not an empty folder (expected a new output folder)");
+}
+
 void writeFileAtomic(const std::string& path, std::string_view content) {
   namespace fs = std::filesystem;
   const fs::path target(path);

@@ -11,6 +11,11 @@ namespace ob {
 //! user named, whose filesystem_error would otherwise reach the CLI as an internal error.
 void createOutputFolder(const std::string& path);
 
+//! The check of every command that writes into a folder the user names (--out, --pcd): the
+//! folder must not exist or be empty, else UserError `PATH: already exists and is not an empty
+//! folder (expected a new output folder)`, one line (the CLI exits 2).
+void expectNewOutputFolder(const std::string& path);
+
 //! Writes `content` to `path` atomically: a temporary file in the same folder, flushed and
 //! renamed over `path`. A killed process leaves either the old file or the new one, never half a
 //! file. Creates missing parent folders. A folder or file that cannot be created there (a file in

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/labels.hpp"
 
@@ -81,11 +82,8 @@ std::string toJson(const msgs::Pose& p) {
 
 StagedDirectory::StagedDirectory(const std::string& path) : path_(path) {
   namespace fs = std::filesystem;
+  expectNewOutputFolder(path);
   std::error_code ec;
-  if (fs::exists(path, ec)) {
-    if (!fs::is_directory(path, ec) || !fs::is_empty(path, ec))
-      throw UserError(path + ": already exists and is not an empty folder (expected a new output folder)");
-  }
   fs::path p = fs::absolute(path).lexically_normal();
   if (!p.has_filename()) p = p.parent_path();
   staging_ =

@@ -1,9 +1,11 @@
 // orchard-bench costmap: builds one costmap from a map_server map and a Nav2 params file (and,
-// optionally, one laser scan) and writes it as a map_server map (YAML + image, in map_saver's
+// optionally, one laser scan and one PCD cloud) and writes it as a map_server map (YAML + image, in
+// map_saver's
 // --mode) and a colour PNG.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -13,12 +15,14 @@
 #include <string>
 
 #include "apps/cli/commands.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_params.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "pipeline/costmap/costmap_stack.hpp"
 #include "pipeline/costmap/map_io.hpp"
 #include "pipeline/costmap/scan_file.hpp"
+#include "pipeline/perception/pcd_io.hpp"
 
 namespace ob::cli {
 namespace {
@@ -27,6 +31,8 @@ struct CostmapOptions {
   std::string map;
   std::string params;
   std::string scan;
+  std::string cloud;
+  std::string cloud_topic = "obstacle_cloud";
   std::string node = "global_costmap";
   std::string pose;
   std::string out;
@@ -48,6 +54,7 @@ msgs::Pose2D parsePose(const std::string& text) {
 
 int runCostmap(const CostmapOptions& o) {
   using namespace ob::costmap;
+  expectNewOutputFolder(o.out);  // before any work, as render, dataset and segment do
   const std::optional<msgs::Pose2D> pose = o.pose.empty() ? std::nullopt : std::optional(parsePose(o.pose));
   const ob::YamlParams params = ob::YamlParams::loadFile(o.params);
   CostmapStackOptions stack_options;
@@ -72,6 +79,35 @@ int runCostmap(const CostmapOptions& o) {
     stack.addLaserScan(scan.topic, scan.scan, scan.laser_in_global);
   }
   if (pose) robot = *pose;
+  if (!o.cloud.empty()) {
+    // The points are in the global frame and VIEWPOINT is the sensor pose there, as render and
+    // segment write them (docs/perception.md): its position is the origin the layers raytrace
+    // from. PCL's filters write an identity VIEWPOINT whatever they read, and a v0.6 file has
+    // none: then the sensor is taken to be at the robot pose, on the ground.
+    const perception::PcdCloud pcd = perception::readPcdCloud(o.cloud);
+    const msgs::Pose& v = pcd.viewpoint;
+    const bool identity = v.position.x == 0 && v.position.y == 0 && v.position.z == 0 &&
+                          v.orientation.w == 1 && v.orientation.x == 0 && v.orientation.y == 0 &&
+                          v.orientation.z == 0;
+    msgs::Point origin = v.position;
+    if (!pcd.has_viewpoint || identity) {
+      origin = {robot.x, robot.y, 0.0};
+      spdlog::warn("{}: {} VIEWPOINT: sensor origin taken at the robot pose ({}, {}, 0)", o.cloud,
+                   pcd.has_viewpoint ? "an identity" : "no", robot.x, robot.y);
+    }
+    msgs::PointCloud cloud = pcd.cloud;
+    cloud.header.frame_id = stack.getGlobalFrameID();
+    cloud.header.stamp = now;
+    const std::size_t read = cloud.size();
+    cloud.keepPoints([&](std::size_t i) {
+      const msgs::Point32& p = cloud.points[i];
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    });
+    stack.addPointCloud(o.cloud_topic, cloud, origin);
+    std::cout << "cloud " << o.cloud << ": " << cloud.size() << " of " << read << " points finite, on topic "
+              << o.cloud_topic << ", sensor origin (" << origin.x << ", " << origin.y << ", " << origin.z
+              << ") in frame " << stack.getGlobalFrameID() << "\n";
+  }
   stack.updateMap(robot, now);
 
   const Costmap2D& costmap = stack.getCostmap();
@@ -116,11 +152,16 @@ void addCostmapCommand(CommandRegistry& registry) {
       ->required();
   sub->add_option("--scan", o->scan,
                   "laser scan file (render's scan_NNNN.json, see docs/costmap.md) fed to the layers");
+  sub->add_option("--cloud", o->cloud,
+                  "PCD cloud (DATA ascii, binary or binary_compressed): points in the global frame, its "
+                  "VIEWPOINT the sensor pose (docs/costmap.md), fed to the layers on --cloud-topic");
+  sub->add_option("--cloud-topic", o->cloud_topic,
+                  "topic the --cloud is delivered on (default: obstacle_cloud)");
   sub->add_option("--node", o->node, "costmap node in the params file (default: global_costmap)");
   sub->add_option("--pose", o->pose,
                   "robot pose X,Y,YAW [m, m, rad] in the global frame (default: the scan's "
                   "robot/laser pose, else the map's centre)");
-  sub->add_option("--out", o->out, "output folder")->required();
+  sub->add_option("--out", o->out, "output folder (new or empty)")->required();
   sub->add_option("--mode", o->mode,
                   "map_saver's mode for costmap.pgm/.yaml: trinary (default; costs 66..166 and "
                   "unknown read back as unknown), scale (costmap_scale.png) or raw (the exact "
