@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include "apps/cli/commands.hpp"
@@ -12,6 +13,8 @@
 #include "common/error.hpp"
 #include "msgs/image_png.hpp"
 #include "pipeline/costmap/scan_file.hpp"
+#include "pipeline/perception/depth_cloud.hpp"
+#include "pipeline/perception/pcd_io.hpp"
 #include "sim/camera_model.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"
@@ -44,6 +47,8 @@ struct RenderArgs {
   double speed = 0.5;     // [m/s]
   double yaw_rate = 0.0;  // [rad/s]
   int threads = 0;
+  std::string pcd;  // folder for the 3-D LiDAR's clouds; empty: none
+  std::string pcd_format = "binary_compressed";
 };
 
 int runRender(const RenderArgs& a) {
@@ -51,9 +56,19 @@ int runRender(const RenderArgs& a) {
   sim::SimScenario sc = sim::loadSimScenario(a.scenario);
   if (!sc.sensors.camera.enabled)
     throw UserError(a.scenario + ": sensors.camera.enabled: expected true for render");
+  const perception::PcdFormat pcd_format = perception::pcdFormatFromString(a.pcd_format, "--pcd-format");
+  if (!a.pcd.empty() && std::filesystem::absolute(a.pcd).lexically_normal() ==
+                            std::filesystem::absolute(a.out).lexically_normal())
+    throw UserError("render: --pcd: expected a folder other than --out, got " + a.pcd);
+  if (!a.pcd.empty() && !sc.sensors.lidar3d.enabled)
+    throw UserError(a.scenario +
+                    ": sensors.lidar3d.enabled: expected true for render --pcd (the clouds are the "
+                    "3-D LiDAR's)");
   const std::uint64_t seed = a.seed.value_or(sc.seed);
   sim::Simulator sim(sc.world, sc.sensors, seed, {a.threads});
   sim::StagedDirectory dir(a.out);
+  std::optional<sim::StagedDirectory> pcd_dir;
+  if (!a.pcd.empty()) pcd_dir.emplace(a.pcd);
 
   // One frame per camera period; the robot drives at the given twist in between.
   const double period = 1.0 / sc.sensors.camera.timing.rate;
@@ -81,8 +96,17 @@ int runRender(const RenderArgs& a) {
     writeFileAtomic(dir.file("scan_" + s + ".json"), scanFile(scan, sim.lidarPoseAt(pose), pose));
     const std::vector<sim::Vec2> fp = sim.robot().footprint();
     msgs::writePng(dir.file("map_" + s + ".png"), sim::renderTopDownMap(sim.scene(), &pose, fp));
+    if (pcd_dir) {
+      // One sweep at the frame's stamp (organised rings x columns, NaN where no return) in the
+      // world frame, VIEWPOINT the lidar3d frame's pose there (docs/perception.md, PCD files).
+      perception::PcdCloud pcd;
+      pcd.viewpoint = sim::toPose(sim.lidar3dPoseAt(pose));
+      pcd.cloud = perception::transformCloud(sim.captureCloud(pose, stamp), pcd.viewpoint, "map");
+      perception::writePcd(pcd_dir->file("cloud_" + s + ".pcd"), pcd, pcd_format);
+    }
   }
   dir.commit();
+  if (pcd_dir) pcd_dir->commit();
   std::printf("render: %d frame(s) of %s (seed %llu) in %s\n", a.frames, a.scenario.c_str(),
               static_cast<unsigned long long>(seed), a.out.c_str());
   spdlog::info("render: {}", sim.camera()->renderer().glInfo());
@@ -103,6 +127,13 @@ void addRenderCommand(CommandRegistry& registry) {
   cmd->add_option("--speed", args->speed, "Robot forward speed between frames [m/s]")->check(finiteNumber());
   cmd->add_option("--yaw-rate", args->yaw_rate, "Robot yaw rate between frames [rad/s]")
       ->check(finiteNumber());
+  cmd->add_option(
+      "--pcd", args->pcd,
+      "Also write the 3-D LiDAR's sweep of each frame as DIR/cloud_NNNN.pcd (new or empty folder; "
+      "the scenario needs sensors.lidar3d)");
+  cmd->add_option("--pcd-format", args->pcd_format,
+                  "DATA of the PCD files: ascii, binary or binary_compressed (default, as PCL's tools)")
+      ->check(CLI::IsMember({"ascii", "binary", "binary_compressed"}));
   cmd->add_option("--threads", args->threads,
                   "llvmpipe threads (LP_NUM_THREADS) when the environment sets none");
 }

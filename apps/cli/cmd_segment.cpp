@@ -7,7 +7,9 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <sstream>
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/segmentation_report.hpp"
@@ -17,9 +19,12 @@
 #include "common/yaml_params.hpp"
 #include "msgs/image_png.hpp"
 #include "pipeline/perception/annotation.hpp"
+#include "pipeline/perception/depth_cloud.hpp"
 #include "pipeline/perception/image_io.hpp"
 #include "pipeline/perception/instance_metrics.hpp"
+#include "pipeline/perception/masked_depth.hpp"
 #include "pipeline/perception/overlay.hpp"
+#include "pipeline/perception/pcd_io.hpp"
 #include "pipeline/perception/segmentation_dataset.hpp"
 #include "pipeline/perception/segmenter_factory.hpp"
 
@@ -39,7 +44,66 @@ struct SegmentOptions {
   std::uint64_t seed = 0;
   std::optional<float> confidence;
   std::optional<float> iou;
+  std::string pcd;  // folder for the per-frame clouds; empty: none
+  std::string pcd_format = "binary_compressed";
+  std::string camera_info;
 };
+
+//! render's camera_info_NNNN.json (sensor_msgs/CameraInfo as JSON: width, height, k, p).
+msgs::CameraInfo readCameraInfoJson(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(
+        path + ": expected sensor_msgs/CameraInfo as JSON (render's camera_info_NNNN.json), got " + e.what());
+  }
+  msgs::CameraInfo info;
+  const auto numbers = [&](const char* key, double* dst, std::size_t n) {
+    if (!j.contains(key) || !j[key].is_array() || j[key].size() != n)
+      throw UserError(path + ": " + key + ": expected " + std::to_string(n) + " numbers");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!j[key][i].is_number())
+        throw UserError(path + ": " + key + ": expected " + std::to_string(n) + " numbers");
+      dst[i] = j[key][i].get<double>();
+    }
+  };
+  for (const char* key : {"width", "height"})
+    if (!j.contains(key) || !j[key].is_number_unsigned())
+      throw UserError(path + ": " + key + ": expected an image size [px]");
+  info.width = j["width"].get<std::uint32_t>();
+  info.height = j["height"].get<std::uint32_t>();
+  numbers("k", info.k, 9);
+  if (j.contains("p")) numbers("p", info.p, 12);
+  if (j.contains("header") && j["header"].contains("frame_id") && j["header"]["frame_id"].is_string())
+    info.header.frame_id = j["header"]["frame_id"].get<std::string>();
+  return info;
+}
+
+//! A dataset's poses.jsonl: the camera (optical frame) pose in the world frame per image stem.
+std::map<std::string, msgs::Pose> readCameraPoses(const fs::path& file) {
+  std::map<std::string, msgs::Pose> poses;
+  std::istringstream in(readFile(file.string()));
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (line.empty()) continue;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      const auto& c = j.at("camera");
+      msgs::Pose p;
+      p.position = {c.at("x").get<double>(), c.at("y").get<double>(), c.at("z").get<double>()};
+      p.orientation = {c.at("qx").get<double>(), c.at("qy").get<double>(), c.at("qz").get<double>(),
+                       c.at("qw").get<double>()};
+      poses[fs::path(j.at("file").get<std::string>()).stem().string()] = p;
+    } catch (const nlohmann::json::exception& e) {
+      throw UserError(file.string() + ":" + std::to_string(line_no) +
+                      ": camera: expected {\"file\", \"camera\": {x, y, z, qx, qy, qz, qw}}, got " +
+                      e.what());
+    }
+  }
+  return poses;
+}
 
 //! Where a dataset keeps the other files of images/<split>: (root, split), or nothing when
 //! `images` is not laid out that way.
@@ -159,9 +223,27 @@ int runSegment(const SegmentOptions& o) {
         "segment: the " + segmenter->name() +
         " model uses depth; expected --depth DIR (16-bit PNGs [mm]) or a dataset's depth/ folder");
 
+  // --pcd: the masked clouds need depth and the intrinsics; the pose is the dataset's, if any.
+  const PcdFormat pcd_format = pcdFormatFromString(o.pcd_format, "--pcd-format");
+  std::optional<msgs::CameraInfo> camera_info;
+  std::map<std::string, msgs::Pose> camera_poses;
+  if (!o.pcd.empty()) {
+    if (depth_dir.empty())
+      throw UserError("segment: --pcd: expected --depth DIR (16-bit PNGs [mm]) or a dataset's depth/ folder");
+    if (o.camera_info.empty())
+      throw UserError(
+          "segment: --pcd: expected --camera-info FILE (render's camera_info_NNNN.json), got none");
+    camera_info = readCameraInfoJson(o.camera_info);
+    if (!dataset_root.empty() && fs::exists(dataset_root / "poses.jsonl"))
+      camera_poses = readCameraPoses(dataset_root / "poses.jsonl");
+    expectNewOutputFolder(o.pcd);
+  }
   // Everything goes to a hidden folder beside --out first and is moved in only when every frame
   // has been segmented: a frame that fails half-way leaves --out as it was (not even created).
   StagedOutput staged(o.out);
+  std::optional<StagedOutput> staged_pcd;
+  if (!o.pcd.empty()) staged_pcd.emplace(o.pcd);
+  std::size_t pcd_points = 0;
   ConfusionMatrix total;
   DetectionCounts instances;
   nlohmann::json frames = nlohmann::json::array();
@@ -203,6 +285,28 @@ int runSegment(const SegmentOptions& o) {
                    msgs::PngCompression::kOpenCvDefault);
     msgs::writePng((staged.dir() / (stem + "_classes.png")).string(), seg.classes,
                    msgs::PngCompression::kOpenCvDefault);
+    if (staged_pcd) {
+      if (!depth)
+        throw UserError((depth_dir / (stem + ".png")).string() + ": expected the depth image for --pcd");
+      // The pipeline's two clouds (perception_pipeline.cpp): the depth AND-masked with the OR of
+      // the traversable instances, and with the OR of the obstacle instances; every valid masked
+      // pixel (no range cap). In the world frame with the camera pose as VIEWPOINT where the
+      // dataset has the pose, else in the camera optical frame with an identity VIEWPOINT.
+      const auto it = camera_poses.find(stem);
+      for (const auto seg_class : {msgs::SegClass::kTraversable, msgs::SegClass::kObstacle}) {
+        PcdCloud pcd;
+        const msgs::Image mask = mergeInstanceMasks(rgb.width, rgb.height, seg.instances, seg_class);
+        pcd.cloud = depthToCloudInRange(maskDepth(*depth, mask), *camera_info, 0.0, 0.0);
+        pcd.label.assign(pcd.cloud.size(), static_cast<std::uint32_t>(seg_class));
+        if (it != camera_poses.end()) {
+          pcd.viewpoint = it->second;
+          pcd.cloud = transformCloud(std::move(pcd.cloud), pcd.viewpoint, "map");
+        }
+        pcd_points += pcd.cloud.size();
+        const char* name = seg_class == msgs::SegClass::kTraversable ? "_traversable.pcd" : "_obstacle.pcd";
+        writePcd((staged_pcd->dir() / (stem + name)).string(), pcd, pcd_format);
+      }
+    }
     nlohmann::json f = {{"image", stem}, {"segment_ms", ms}, {"instances", seg.instances.size()}};
     if (have_truth) {
       ConfusionMatrix cm;
@@ -239,8 +343,12 @@ int runSegment(const SegmentOptions& o) {
     writeFileAtomic((staged.dir() / "metrics.json").string(), report.dump(1) + "\n");
   }
   staged.commit();
+  if (staged_pcd) staged_pcd->commit();
   std::cout << "segment: " << stems.size() << " images with '" << segmenter->name() << "', mean "
             << total_ms / static_cast<double>(stems.size()) << " ms per image; overlays in " << o.out << "\n";
+  if (staged_pcd)
+    std::cout << "segment: " << 2 * stems.size() << " clouds (" << pcd_points << " points, DATA "
+              << toString(pcd_format) << ") in " << o.pcd << "\n";
   if (have_truth) {
     const std::string path = (fs::path(o.out) / "metrics.json").string();
     std::cout << instanceMetricsTable(instances) << metricsTable(total) << "metrics: " << path << "\n";
@@ -272,6 +380,14 @@ void addSegmentCommand(CommandRegistry& registry) {
                   "params file whose perception section sets the back-end's parameters");
   app->add_option("--seed", o->seed, "seed of the oracle's degradations (and the external segmenter's HELLO)")
       ->capture_default_str();
+  app->add_option("--pcd", o->pcd,
+                  "also write per image DIR/<image>_traversable.pcd and <image>_obstacle.pcd, the masked "
+                  "depth clouds (new or empty folder; needs depth and --camera-info)");
+  app->add_option("--pcd-format", o->pcd_format,
+                  "DATA of the PCD files: ascii, binary or binary_compressed (default, as PCL's tools)")
+      ->check(CLI::IsMember({"ascii", "binary", "binary_compressed"}));
+  app->add_option("--camera-info", o->camera_info,
+                  "camera intrinsics for --pcd: render's camera_info_NNNN.json (sensor_msgs/CameraInfo)");
   app->add_option("--confidence", o->confidence, "yolov8-onnx confidence threshold (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
   app->add_option("--iou", o->iou, "yolov8-onnx NMS IoU threshold (default 0.7)")

@@ -104,7 +104,9 @@ elseif(MODE STREQUAL "bad_flags")
       "render|scenarios|--frames|1@scenarios: cannot read file (it is a directory)"
       "render|${world}|--frames|1|--seed|-1@--seed: expected an unsigned integer (digits only), got -1"
       "dataset|${world}|--frames|2|--seed|3.5@--seed: expected an unsigned integer (digits only), got 3.5"
-      "run|scenarios/ci/open_grass.yaml|--seed|-1@--seed: expected an unsigned integer (digits only), got -1")
+      "run|scenarios/ci/open_grass.yaml|--seed|-1@--seed: expected an unsigned integer (digits only), got -1"
+      "render|${world}|--frames|1|--pcd|${OUT}.pcd@${world}: sensors.lidar3d.enabled: expected true for render --pcd"
+      "render|${world}|--frames|1|--pcd-format|zip@--pcd-format: zip not in {ascii,binary,binary_compressed}")
   foreach(c ${cases})
     string(FIND "${c}" "@" at)
     string(SUBSTRING "${c}" 0 ${at} args)
