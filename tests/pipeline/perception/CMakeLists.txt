@@ -144,3 +144,79 @@ if(OB_BUILD_BENCHMARKS)
     OB_SEGMENTER_PEER="$<TARGET_FILE:segmenter_peer>"
     OB_TOOLS_SEGMENTERS="${PROJECT_SOURCE_DIR}/tools/segmenters")
 endif()
+
+# Our PCDs with the real PCL tools (Debian pcl-tools): render -> pcl_voxel_grid ->
+# pcl_passthrough_filter -> our reader -> costmap --cloud, and our binary_compressed read by
+# pcl_convert_pcd_ascii_binary. Skipped (GTEST_SKIP, with the reason) without pcl-tools, unless
+# OB_REQUIRE_PCL_TOOLS is ON (CI: .ci/run exports OB_REQUIRE_PCL_TOOLS=1, scripts/setup passes it).
+option(OB_REQUIRE_PCL_TOOLS "Fail (not skip) the PCL round-trip test when pcl-tools is missing" OFF)
+find_program(OB_PCL_VOXEL_GRID pcl_voxel_grid)
+find_program(OB_PCL_PASSTHROUGH pcl_passthrough_filter)
+find_program(OB_PCL_CONVERT pcl_convert_pcd_ascii_binary)
+if(OB_REQUIRE_PCL_TOOLS)
+  set(_ob_pcl_required 1)
+  foreach(tool OB_PCL_VOXEL_GRID OB_PCL_PASSTHROUGH OB_PCL_CONVERT)
+    if(NOT ${tool})
+      message(FATAL_ERROR "OB_REQUIRE_PCL_TOOLS: expected pcl_voxel_grid, pcl_passthrough_filter and "
+                          "pcl_convert_pcd_ascii_binary on PATH (Debian pcl-tools), got ${tool}=${${tool}}")
+    endif()
+  endforeach()
+else()
+  set(_ob_pcl_required 0)
+endif()
+if(OB_BUILD_TESTS AND TARGET orchard-bench)
+  ob_add_gtest(pcl_tools_test
+    SOURCES pcl_tools_test.cpp
+    LIBS ob_perception ob_costmap)
+  foreach(tool OB_PCL_VOXEL_GRID OB_PCL_PASSTHROUGH OB_PCL_CONVERT)
+    if(${tool})
+      set(_ob_${tool} "${${tool}}")
+    else()
+      set(_ob_${tool} "")
+    endif()
+  endforeach()
+  target_compile_definitions(pcl_tools_test PRIVATE
+    OB_PCL_VOXEL_GRID="${_ob_OB_PCL_VOXEL_GRID}" OB_PCL_PASSTHROUGH="${_ob_OB_PCL_PASSTHROUGH}"
+    OB_PCL_CONVERT="${_ob_OB_PCL_CONVERT}" OB_REQUIRE_PCL_TOOLS=${_ob_pcl_required}
+    OB_CLI="$<TARGET_FILE:orchard-bench>" OB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OB_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/pcl_tools")
+  add_dependencies(pcl_tools_test orchard-bench)
+endif()
+
+# segment --pcd: two masked clouds per image (make_synthetic_dataset's 160 x 100 frames), with
+# the intrinsics as render writes them; without --camera-info it is bad input, nothing written.
+if(OB_BUILD_TESTS)
+  file(WRITE ${cli_dir}/camera_info.json
+       "{\"header\": {\"frame_id\": \"camera_color_optical_frame\"}, \"width\": 160, \"height\": 100,\n"
+       " \"k\": [120, 0, 79.5, 0, 120, 49.5, 0, 0, 1], \"p\": [120, 0, 79.5, 0, 0, 120, 49.5, 0, 0, 0, 1, 0]}\n")
+  add_test(NAME perception_cli.segment_pcd
+           COMMAND sh -c [=[
+set -e; ob=$1; d=$2; rm -rf "$d/segment_pcd" "$d/segment_pcd_out"
+"$ob" segment --backend oracle --images "$d/data/images/val" --out "$d/segment_pcd_out" --pcd "$d/segment_pcd" \
+  --camera-info "$d/camera_info.json"
+ls "$d/segment_pcd" | tr '\n' ' '; echo
+head -c 400 "$d/segment_pcd/$(ls "$d/segment_pcd" | head -1)" | sed -n '1,11p'
+]=] sh ${ob} ${cli_dir})
+  set_tests_properties(perception_cli.segment_pcd PROPERTIES
+    FIXTURES_REQUIRED perception_cli_data LABELS "unit;cli"
+    PASS_REGULAR_EXPRESSION "segment: 8 clouds \\([1-9][0-9]* points, DATA binary_compressed\\).*_obstacle.pcd [^ ]*_traversable.pcd .*FIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH [0-9]+\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n")
+  # In a dataset with poses.jsonl (as `orchard-bench dataset` writes it) the clouds are in the
+  # world frame, the camera pose their VIEWPOINT.
+  add_test(NAME perception_cli.segment_pcd_world_frame
+           COMMAND sh -c [=[
+set -e; ob=$1; d=$2; w="$d/posed"; rm -rf "$w" "$d/segment_pcd_world" "$d/segment_pcd_world_out"; cp -r "$d/data" "$w"
+for f in frame_5000 frame_5001 frame_5002 frame_5003; do
+  printf '{"file": "%s.png", "split": "val", "camera": {"x": 1000, "y": 2000, "z": 0.5, "qx": 0, "qy": 0, "qz": 0, "qw": 1}}\n' "$f"
+done > "$w/poses.jsonl"
+"$ob" segment --backend oracle --images "$w/images/val" --out "$d/segment_pcd_world_out" --pcd "$d/segment_pcd_world"   --camera-info "$d/camera_info.json" --pcd-format ascii
+sed -n '8,13p' "$d/segment_pcd_world/frame_5000_traversable.pcd"
+]=] sh ${ob} ${cli_dir})
+  set_tests_properties(perception_cli.segment_pcd_world_frame PROPERTIES
+    FIXTURES_REQUIRED perception_cli_data LABELS "unit;cli"
+    PASS_REGULAR_EXPRESSION "DATA ascii\\).*\nHEIGHT 1\nVIEWPOINT 1000 2000 0.5 1 0 0 0\nPOINTS [1-9][0-9]*\nDATA ascii\n(99[0-9]|10[01][0-9])(\\.[0-9]+)? (19[0-9][0-9]|20[0-9][0-9])(\\.[0-9]+)? [0-9.]+ 1\n")
+  ob_add_cli_test(perception_cli.segment_pcd_needs_camera_info RC 2 ABSENT ${cli_dir}/segment_pcd_bad
+    REGEX "segment: --pcd: expected --camera-info FILE"
+    COMMAND ${ob} segment --backend oracle --images ${cli_dir}/data/images/val --out ${cli_dir}/segment_pcd_bad_out
+            --pcd ${cli_dir}/segment_pcd_bad
+    FIXTURES_REQUIRED perception_cli_data)
+endif()
