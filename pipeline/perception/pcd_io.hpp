@@ -38,9 +38,9 @@ struct PcdCloud {
   msgs::PointCloud cloud;
   //! pcl::PointXYZL's label per point (index-aligned with cloud.points); empty: no label field.
   std::vector<std::uint32_t> label;
-  //! VIEWPOINT tx ty tz [m] and qw qx qy qz: the pose of the frame the points are expressed in
-  //! (the sensor's) in the world frame, as pcl_ros's pointcloud_to_pcd writes it and pcl_viewer
-  //! applies it. Identity when the file has none (PCL's default).
+  //! VIEWPOINT tx ty tz [m] and qw qx qy qz: the sensor's pose in the frame the points are
+  //! expressed in (render and segment: the world frame; docs/perception.md, "PCD files").
+  //! Identity when the file has none (PCL's default).
   msgs::Pose viewpoint;
   //! False when the file had no VIEWPOINT line (a v0.6 file); the writer always writes one.
   bool has_viewpoint = true;
