@@ -233,6 +233,8 @@ int runSegment(const SegmentOptions& o) {
     if (o.camera_info.empty())
       throw UserError(
           "segment: --pcd: expected --camera-info FILE (render's camera_info_NNNN.json), got none");
+    if (fs::absolute(o.pcd).lexically_normal() == fs::absolute(o.out).lexically_normal())
+      throw UserError("segment: --pcd: expected a folder other than --out, got " + o.pcd);
     camera_info = readCameraInfoJson(o.camera_info);
     if (!dataset_root.empty() && fs::exists(dataset_root / "poses.jsonl"))
       camera_poses = readCameraPoses(dataset_root / "poses.jsonl");

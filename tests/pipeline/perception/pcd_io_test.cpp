@@ -159,6 +159,8 @@ TEST(Pcd, CompressedSizesAreCheckedAgainstTheHeader) {
   const std::string good = encodePcd(pcd, PcdFormat::kBinaryCompressed);
   const std::size_t data = good.find("DATA binary_compressed\n") + 23;
   EXPECT_EQ(errorOf(good), "");
+  // PCL 1.13's writer pads the file with zeros to a multiple of 4096 bytes after the LZF block.
+  EXPECT_EQ(errorOf(good + std::string(4096 - good.size() % 4096, '\0')), "");
   std::string wrong = good;
   const std::uint32_t lie = 24;  // two points' worth, the header says one
   std::memcpy(&wrong[data + 4], &lie, 4);
