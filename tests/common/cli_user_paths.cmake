@@ -20,7 +20,8 @@ function(expect_one_line expected)
   endif()
 endfunction()
 
-expect_one_line("${OUT}/outfile: cannot create the output folder: Not a directory"
+# costmap's --out must be new or empty (as render's and dataset's): a file there is refused first.
+expect_one_line("${OUT}/outfile: already exists and is not an empty folder (expected a new output folder)"
                 costmap --map ${MAP} --params ${PARAMS} --out ${OUT}/outfile)
 expect_one_line("/proc/ob_no_such_folder: cannot create the output folder: No such file or directory"
                 costmap --map ${MAP} --params ${PARAMS} --out /proc/ob_no_such_folder)
