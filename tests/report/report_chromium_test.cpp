@@ -1,7 +1,9 @@
 // report.html as a user opens it: headless Chromium loads it, every <img> must decode and the
-// console must stay silent. Skipped where /usr/bin/chromium is not installed (CI).
+// console must stay silent. Skipped where /usr/bin/chromium is not installed, except where
+// OB_REQUIRE_CHROMIUM=1 (CI, .ci/run): there a missing browser fails the test.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,6 +18,19 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kChromium = "/usr/bin/chromium";
+
+//! CI sets OB_REQUIRE_CHROMIUM=1: a missing browser is then a failure, not a skip.
+bool chromiumRequired() {
+  const char* v = std::getenv("OB_REQUIRE_CHROMIUM");
+  return v && std::string(v) == "1";
+}
+#define OB_NEED_CHROMIUM()                                                                        \
+  do {                                                                                            \
+    if (!fs::exists(kChromium)) {                                                                 \
+      if (chromiumRequired()) FAIL() << kChromium << " is not installed (OB_REQUIRE_CHROMIUM=1)"; \
+      GTEST_SKIP() << kChromium << " is not installed";                                           \
+    }                                                                                             \
+  } while (0)
 
 // Appended to a copy of the page (the report itself has no script). After `load`, an image is
 // broken when Chromium could not read it (not complete, or no size: bad base64, not a PNG) or
@@ -110,7 +125,7 @@ PageCheck loadInChromium(const std::string& html_path, const std::string& work) 
 }
 
 TEST(ReportInChromium, EveryImageDecodesAndTheConsoleIsSilent) {
-  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  OB_NEED_CHROMIUM();
   const std::string dir = test::exampleFolder("chromium_ok");
   const auto out = writeReport(dir, {});
   const auto c = loadInChromium(out.html_path, dir);
@@ -143,7 +158,7 @@ window.addEventListener('load', function () {
 </script>)";
 
 TEST(ReportInChromium, TablesFitA1400PxWindow) {
-  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  OB_NEED_CHROMIUM();
   const std::string dir = test::exampleFolder("chromium_layout");
   const auto out = writeReport(dir, {});
   std::string html = test::slurp(out.html_path);
@@ -171,7 +186,7 @@ TEST(ReportInChromium, TablesFitA1400PxWindow) {
 }
 
 TEST(ReportInChromium, ABrokenBase64ImageIsCaught) {
-  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  OB_NEED_CHROMIUM();
   const std::string dir = test::exampleFolder("chromium_broken");
   const auto out = writeReport(dir, {});
   // Corrupt the middle of the first image: still valid base64, no longer a valid PNG.
