@@ -14,17 +14,19 @@ constexpr int kAzimuthBins = 720;                      // 0.5° each
 //! Returns +inf when nothing lies within max_range.
 double measure(const Ray& ray, const RayHit& hit, const VegetationModel& veg, const BeamModel& beam,
                const std::vector<std::size_t>& candidates, double noise, double bias, Rng& rng,
-               BeamReturn& what) {
+               BeamReturn& what, std::uint32_t& object_id) {
   const double solid = hit.hit ? hit.distance : ray.max_range;
   double r = solid;
   bool returned = hit.hit;
   what = hit.hit ? BeamReturn::kSolid : BeamReturn::kNone;
+  object_id = hit.hit ? hit.object_id : 0;
   if (!candidates.empty()) {
     const auto v = veg.sampleReturn(ray, solid, beam, candidates, rng);
     if (v.distance < r) {
       r = v.distance;
       returned = true;
       what = BeamReturn::kVegetation;
+      object_id = v.object_id;
     }
   }
   if (!returned) return std::numeric_limits<double>::infinity();
@@ -38,13 +40,15 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
                std::vector<double>& ranges) {
-  castBeams(directions, pose, range_max, beam, noise, bias, world, vegetation, rng, scratch, ranges, nullptr);
+  castBeams(directions, pose, range_max, beam, noise, bias, world, vegetation, rng, scratch, ranges, nullptr,
+            nullptr);
 }
 
 void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
-               std::vector<double>& ranges, std::vector<BeamReturn>* returns) {
+               std::vector<double>& ranges, std::vector<BeamReturn>* returns,
+               std::vector<std::uint32_t>* object_ids) {
   scratch.rays.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
     scratch.rays[i] = Ray{pose.translation(), pose.linear() * directions[i], range_max};
@@ -53,20 +57,23 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
   const auto candidates = vegetation.near(origin, range_max);
   ranges.resize(directions.size());
   if (returns != nullptr) returns->resize(directions.size());
+  if (object_ids != nullptr) object_ids->resize(directions.size());
   // A large batch (a 3-D sweep) splits the candidates by azimuth: the same returns and draws,
   // each beam testing only the volumes it can reach (VegetationModel::candidatesByAzimuth).
   const bool binned = directions.size() >= kAzimuthBinningMinBeams && candidates.size() > 1;
   const auto by_azimuth = binned ? vegetation.candidatesByAzimuth(origin, candidates, kAzimuthBins)
                                  : std::vector<std::vector<std::size_t>>{};
   BeamReturn what = BeamReturn::kNone;
+  std::uint32_t object_id = 0;
   for (std::size_t i = 0; i < directions.size(); ++i) {
     const Ray& ray = scratch.rays[i];
     const auto& mine =
         binned
             ? by_azimuth[static_cast<std::size_t>(VegetationModel::azimuthBin(ray.direction, kAzimuthBins))]
             : candidates;
-    ranges[i] = measure(ray, scratch.hits[i], vegetation, beam, mine, noise, bias, rng, what);
+    ranges[i] = measure(ray, scratch.hits[i], vegetation, beam, mine, noise, bias, rng, what, object_id);
     if (returns != nullptr) (*returns)[i] = what;
+    if (object_ids != nullptr) (*object_ids)[i] = object_id;
   }
 }
 
@@ -141,7 +148,8 @@ Lidar3d::Lidar3d(const Lidar3dConfig& config, const CollisionWorld& world, const
   }
 }
 
-msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, Rng& rng) const {
+msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, Rng& rng,
+                               std::vector<std::uint32_t>* object_ids) const {
   msgs::PointCloud cloud;
   cloud.header.stamp = stamp;
   cloud.header.frame_id = kLidar3dFrame;
@@ -149,7 +157,7 @@ msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, 
   cloud.width = static_cast<std::uint32_t>(columns_);
   cloud.is_dense = false;
   castBeams(directions_, pose, config_.range_max, {config_.beam_exit_diameter, config_.beam_divergence},
-            config_.range_noise, 0.0, world_, vegetation_, rng, scratch_, measured_, &returns_);
+            config_.range_noise, 0.0, world_, vegetation_, rng, scratch_, measured_, &returns_, object_ids);
   const std::size_t n = directions_.size();
   cloud.points.resize(n);
   cloud.intensity.resize(n);
@@ -168,6 +176,7 @@ msgs::PointCloud Lidar3d::scan(const Eigen::Isometry3d& pose, msgs::Time stamp, 
     if (!std::isfinite(r) || r < config_.range_min || r > config_.range_max) {
       cloud.points[i] = {nan, nan, nan};
       cloud.intensity[i] = 0.0F;
+      if (object_ids != nullptr) (*object_ids)[i] = 0;
       continue;
     }
     const Eigen::Vector3d p = directions_[i] * r;

@@ -51,12 +51,14 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
                std::vector<double>& ranges);
-//! The same, and what each beam's return came from in `returns` (resized) when not null; the
-//! random draws and ranges are those of the call above.
+//! The same, and what each beam's return came from in `returns` and the Scene object id it came
+//! from in `object_ids` (0: none), each resized, when not null; the random draws and ranges are
+//! those of the call above.
 void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isometry3d& pose,
                double range_max, const BeamModel& beam, double noise, double bias,
                const CollisionWorld& world, const VegetationModel& vegetation, Rng& rng, BeamScratch& scratch,
-               std::vector<double>& ranges, std::vector<BeamReturn>* returns);
+               std::vector<double>& ranges, std::vector<BeamReturn>* returns,
+               std::vector<std::uint32_t>* object_ids = nullptr);
 
 class Lidar2d {
  public:
@@ -87,8 +89,11 @@ class Lidar3d {
   //! the lowest; NaN where no return lies in [range_min, range_max]. Every point carries the
   //! VLP-16 driver's fields: ring, time (column / (columns · rate) [s] after the stamp, the
   //! sweep's start; the points are still cast from the pose at the stamp) and intensity
-  //! (lidarIntensity(), 0 where NaN).
-  msgs::PointCloud scan(const Eigen::Isometry3d& sensor_in_world, msgs::Time stamp, Rng& rng) const;
+  //! (lidarIntensity(), 0 where NaN). `object_ids` (when not null): per point the Scene object id
+  //! the return came from, 0 where NaN — ground truth for tools (render --pcd's label), not a
+  //! field the driver has; the ranges and draws are the same either way.
+  msgs::PointCloud scan(const Eigen::Isometry3d& sensor_in_world, msgs::Time stamp, Rng& rng,
+                        std::vector<std::uint32_t>* object_ids = nullptr) const;
 
   int columns() const { return columns_; }
   const Lidar3dConfig& config() const { return config_; }

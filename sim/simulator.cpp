@@ -148,8 +148,9 @@ msgs::LaserScan Simulator::captureScan(const msgs::Pose2D& robot_pose, msgs::Tim
   return lidar_->scan(lidarPoseAt(robot_pose), stamp, lidar_rng_);
 }
 
-msgs::PointCloud Simulator::captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp) {
-  return lidar3d_->scan(lidar3dPoseAt(robot_pose), stamp, lidar3d_rng_);
+msgs::PointCloud Simulator::captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+                                         std::vector<std::uint32_t>* object_ids) {
+  return lidar3d_->scan(lidar3dPoseAt(robot_pose), stamp, lidar3d_rng_, object_ids);
 }
 
 void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Pose2D& o0, msgs::Time t1) {

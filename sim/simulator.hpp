@@ -78,7 +78,9 @@ class Simulator {
   //! Direct captures outside the schedule (tools, tests, benchmarks). The camera must be enabled.
   CameraFrame captureCamera(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed);
   msgs::LaserScan captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp);
-  msgs::PointCloud captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp);
+  //! `object_ids`: as Lidar3d::scan's (the Scene object each point came from; 0 where NaN).
+  msgs::PointCloud captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+                                std::vector<std::uint32_t>* object_ids = nullptr);
   Camera* camera() { return camera_.get(); }
   const Lidar2d& lidar() const { return *lidar_; }
   const Lidar3d& lidar3d() const { return *lidar3d_; }

@@ -13,6 +13,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "msgs/image_png.hpp"
+#include "msgs/labels.hpp"
 #include "pipeline/costmap/scan_file.hpp"
 #include "pipeline/perception/depth_cloud.hpp"
 #include "pipeline/perception/pcd_io.hpp"
@@ -102,9 +103,20 @@ int runRender(const RenderArgs& a) {
     if (pcd_dir) {
       // One sweep at the frame's stamp (organised rings x columns, NaN where no return) in the
       // world frame, VIEWPOINT the lidar3d frame's pose there (docs/perception.md, PCD files).
+      // `label`: the SegClass of the object each return came from (the label camera's truth:
+      // 0 obstacle, 1 traversable, 2 background = ground, and NaN points).
       perception::PcdCloud pcd;
       pcd.viewpoint = sim::toPose(sim.lidar3dPoseAt(pose));
-      pcd.cloud = perception::transformCloud(sim.captureCloud(pose, stamp), pcd.viewpoint, "map");
+      std::vector<std::uint32_t> object_ids;
+      pcd.cloud =
+          perception::transformCloud(sim.captureCloud(pose, stamp, &object_ids), pcd.viewpoint, "map");
+      pcd.label.reserve(object_ids.size());
+      for (const std::uint32_t id : object_ids) {
+        const sim::SceneObject* o = id == 0 ? nullptr : sim.scene().object(id);
+        const msgs::SegClass c =
+            o ? msgs::segClassOf(static_cast<std::uint8_t>(o->info.label)) : msgs::SegClass::kBackground;
+        pcd.label.push_back(static_cast<std::uint32_t>(c));
+      }
       perception::writePcd(pcd_dir->file("cloud_" + s + ".pcd"), pcd, pcd_format);
     }
   }

@@ -285,6 +285,42 @@ TEST(Lidar3d, VelodyneFieldsRingTimeAndIntensity) {
   EXPECT_EQ(lidarIntensity(BeamReturn::kNone, 2.0), 0.0F);
 }
 
+TEST(Lidar3d, ObjectIdsNameWhatEachReturnCameFromAndChangeNoRange) {
+  // The post ahead and the grass behind of the test above, and the ground below: each point's
+  // object id is the Scene object it came from (render --pcd's label), 0 where NaN; the sweep is
+  // the same point for point as one cast without ids.
+  sim::WorldConfig w = test::emptyWorld(40, 40);
+  w.obstacles.push_back(test::post(23, 20, 0.15, 2.0));
+  w.patches.push_back(test::grass(12, 17, 18.5, 23, 400, 1.5, 0.05));
+  const Scene scene = Scene::build(w, 1);
+  const CollisionWorld world(scene);
+  const VegetationModel veg(scene);
+  const Lidar3d lidar(Lidar3dConfig{}, world, veg);
+  Rng a(3), b(3);
+  std::vector<std::uint32_t> ids;
+  const msgs::PointCloud plain = lidar.scan(sensorAt(20, 20, 0.75), msgs::Time::fromSeconds(1.0), a);
+  const msgs::PointCloud c = lidar.scan(sensorAt(20, 20, 0.75), msgs::Time::fromSeconds(1.0), b, &ids);
+  ASSERT_EQ(ids.size(), c.size());
+  ASSERT_EQ(plain.size(), c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const bool nan = std::isnan(c.points[i].x);
+    ASSERT_EQ(nan, std::isnan(plain.points[i].x)) << i;
+    if (!nan) ASSERT_EQ(c.points[i].x, plain.points[i].x) << i;
+    EXPECT_EQ(nan, ids[i] == 0) << i;
+  }
+  const auto kindAt = [&](std::size_t i) {
+    const SceneObject* o = scene.object(ids[i]);
+    return o ? o->info.kind : ObjectKind::kGround;
+  };
+  const std::size_t cols = c.width;
+  ASSERT_NE(ids[8 * cols + 900], 0U);
+  EXPECT_EQ(kindAt(8 * cols + 900), ObjectKind::kPost);  // ahead, +x
+  ASSERT_NE(ids[8 * cols + 0], 0U);
+  EXPECT_EQ(kindAt(8 * cols + 0), ObjectKind::kGrass);  // behind, −x
+  ASSERT_NE(ids[0 * cols + 450], 0U);                   // the lowest ring, sideways: the ground
+  EXPECT_EQ(kindAt(0 * cols + 450), ObjectKind::kGround);
+}
+
 TEST(Lidar3d, ReturnKindsLeaveTheRandomDrawsAndRangesAlone) {
   sim::WorldConfig w = test::emptyWorld(40, 40);
   w.patches.push_back(test::grass(15, 15, 25, 25, 300, 0.6, 0.1));
