@@ -6,6 +6,8 @@
 #include <sstream>
 #include <type_traits>
 
+#include "common/yaml_document.hpp"
+
 namespace ob {
 namespace {
 
@@ -88,20 +90,8 @@ void YamlParams::rejectDuplicateKeys(const YAML::Node& root, const std::string& 
 }
 
 YamlParams YamlParams::loadFile(const std::string& path) {
-  // A directory opens as a stream and fails on the first read, past yaml-cpp's BadFile.
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw UserError(path + ": cannot read file (it is a directory)");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw UserError(path + ": cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  } catch (const std::exception& e) {
-    throw UserError(path + ": cannot read file (" + e.what() + ")");
-  }
+  // Size, text, node count and depth are checked before yaml-cpp builds the document.
+  const YAML::Node root = loadYamlDocument(path);
   if (root.IsNull()) throw UserError(path + ":1: expected a YAML mapping, got an empty file");
   if (!root.IsMap())
     throw UserError(path + ":" + std::to_string(root.Mark().line + 1) +
@@ -111,12 +101,7 @@ YamlParams YamlParams::loadFile(const std::string& path) {
 }
 
 YamlParams YamlParams::fromString(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw UserError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = parseYamlDocument(text, file);
   if (!root.IsNull() && !root.IsMap()) {
     throw UserError(file + ":" + std::to_string(root.Mark().line + 1) +
                     ": expected a YAML mapping at the top level");
@@ -322,6 +307,15 @@ std::vector<T> YamlParams::getList(const std::string& key, const std::vector<T>&
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
     if (!e.IsScalar()) fail(key, std::string("a list of ") + typeNamePlural<T>());
+    if constexpr (std::is_floating_point_v<T>) {
+      // .nan / .inf in a list: name the element, not "a list" (YAML reads them as numbers).
+      double d = 0.0;
+      if (YAML::convert<double>::decode(e, d) && !std::isfinite(d)) {
+        const std::string p = keyPath(key) + "[" + std::to_string(i) + "]";
+        throw UserError(fileOf(p) + ":" + std::to_string(e.Mark().line + 1) + ": " + p +
+                        ": expected a finite number, got " + describe(e));
+      }
+    }
     out.push_back(convert<T>(key, e));
   }
   return out;
