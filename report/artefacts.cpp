@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/yaml_document.hpp"
 #include "records/run_folder.hpp"
 
 namespace ob::report {
@@ -54,12 +55,7 @@ std::optional<GeoImage> readGeoImage(const std::string& png_path) {
 std::map<std::string, std::string> flattenYamlSection(const std::string& yaml_path, const std::string& key) {
   std::map<std::string, std::string> out;
   if (!fs::exists(yaml_path)) return out;
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw UserError(yaml_path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
+  YAML::Node n = loadYamlDocument(yaml_path);
   std::istringstream parts(key);
   for (std::string part; std::getline(parts, part, '.');) {
     if (!n.IsMap()) return out;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "common/yaml_document.hpp"
 #include "pipeline/costmap/layer_factory.hpp"
 #include "runner/scenario.hpp"
 
@@ -15,15 +16,9 @@ YAML::Node loadParamsFile(const std::string& path, const std::string& where) {
   if (!fs::exists(path)) throw UserError(where + ": costmap: no such Nav2 params file " + path);
   if (!fs::is_regular_file(path))
     throw UserError(where + ": costmap: expected a Nav2 params file, got a folder or device: " + path);
-  try {
-    YAML::Node doc = YAML::LoadFile(path);
-    YamlParams::rejectDuplicateKeys(doc, path);
-    return doc;
-  } catch (const YAML::ParserException& e) {
-    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw UserError(path + ": cannot open file");
-  }
+  YAML::Node doc = loadYamlDocument(path);  // bounded: size, UTF-8 text, nodes, depth
+  YamlParams::rejectDuplicateKeys(doc, path);
+  return doc;
 }
 
 //! {a: {b: {c: value}}} for a path a.b.c.

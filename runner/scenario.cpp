@@ -8,6 +8,8 @@
 #include <set>
 
 #include "common/error.hpp"
+#include "common/text.hpp"
+#include "common/yaml_document.hpp"
 
 namespace ob::runner {
 namespace fs = std::filesystem;
@@ -21,29 +23,23 @@ const std::vector<std::string> kTopLevelKeys = {
     "costmap", "planner", "navigator",   "goals", "variants", "static", "limits",  "map"};
 
 constexpr int kMaxIncludeDepth = 16;
+// Files one scenario may load, includes of includes counted each time: each file is bounded
+// (common/yaml_document), and this bounds how often a list of includes can repeat one.
+constexpr int kMaxIncludedFiles = 64;
 
 std::string joinPath(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
 YAML::Node loadYamlFile(const std::string& file) {
-  std::error_code ec;
-  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
-    throw UserError(file + ": cannot read file (expected a YAML file, not a folder or device)");
-  try {
-    YAML::Node doc = YAML::LoadFile(file);
-    YamlParams::rejectDuplicateKeys(doc, file);
-    return doc;
-  } catch (const YAML::BadFile&) {
-    throw UserError(file + ": cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw UserError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
+  YAML::Node doc = loadYamlDocument(file);  // bounded: size, UTF-8 text, nodes, depth
+  YamlParams::rejectDuplicateKeys(doc, file);
+  return doc;
 }
 
 //! Loads `file` with its includes merged underneath it.
 YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sources,
-                            std::vector<std::string>& chain) {
+                            std::vector<std::string>& chain, int* loaded) {
   const std::string canonical = fs::weakly_canonical(fs::path(file)).string();
   for (const auto& c : chain) {
     if (c == canonical)
@@ -53,6 +49,10 @@ YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sour
     throw UserError(file + ":1: include: includes nested deeper than " + std::to_string(kMaxIncludeDepth));
   }
   chain.push_back(canonical);
+  if (++*loaded > kMaxIncludedFiles) {
+    throw UserError(file + ":1: include: expected at most " + std::to_string(kMaxIncludedFiles) +
+                    " files loaded for one scenario (includes counted each time), got more");
+  }
 
   YAML::Node doc = loadYamlFile(file);
   if (!doc.IsMap()) {
@@ -84,7 +84,7 @@ YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sour
         throw UserError(file + ":" + std::to_string(inc.Mark().line + 1) + ": include: no such file " +
                         p.string());
       }
-      const YAML::Node base = loadWithIncludes(p.string(), sources, chain);
+      const YAML::Node base = loadWithIncludes(p.string(), sources, chain, loaded);
       merged = mergeYaml(merged, base);  // sources of `base` were recorded when it was loaded
     }
   }
@@ -214,9 +214,13 @@ Scenario Scenario::load(const std::string& path) {
   s.path_ = path;
   s.sources_ = std::make_shared<YamlParams::SourceMap>();
   std::vector<std::string> chain;
-  s.doc_ = loadWithIncludes(path, *s.sources_, chain);
+  int loaded = 0;
+  s.doc_ = loadWithIncludes(path, *s.sources_, chain, &loaded);
 
   const YamlParams root = s.params();
+  // The name and the path reach run folders and JSON records: both must be text.
+  requireText(path, path + ": the scenario's path");
+  if (!root.has("name")) requireText(fs::path(path).stem().string(), path + ": name (from the file name)");
   s.name_ = root.get<std::string>("name", fs::path(path).stem().string());
   s.mode_ = *records::parseRunMode(
       root.getChoice("mode", records::toString(Mode::kClosedLoop),

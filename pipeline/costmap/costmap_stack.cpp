@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/image_header.hpp"
 #include "pipeline/costmap/costmap_layer.hpp"
 #include "pipeline/costmap/layer_factory.hpp"
 #include "pipeline/costmap/params_util.hpp"
@@ -51,6 +52,14 @@ CostmapStackConfig CostmapStackConfig::fromParams(const ob::YamlParams& p) {
   c.height = p.getInRange("height", c.height, 1, 1000000);
   c.resolution = p.get("resolution", c.resolution);
   if (!(c.resolution > 0.0)) p.fail("resolution", "a number > 0 [m/cell]");
+  // The window is allocated as it is given (several bytes a cell per layer): bounded, as a map
+  // image is (common/image_header.hpp).
+  const double cells = std::ceil(c.width / c.resolution) * std::ceil(c.height / c.resolution);
+  if (cells > static_cast<double>(kMaxImagePixels)) {
+    p.fail("resolution", "a resolution that keeps the " + std::to_string(c.width) + " m x " +
+                             std::to_string(c.height) + " m window at most " +
+                             std::to_string(kMaxImagePixels) + " cells");
+  }
   c.origin_x = p.get("origin_x", c.origin_x);
   c.origin_y = p.get("origin_y", c.origin_y);
   c.rolling_window = p.get("rolling_window", c.rolling_window);

@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/image_header.hpp"
 #include "common/yaml_params.hpp"
 #include "pipeline/costmap/params_util.hpp"
 
@@ -81,7 +82,14 @@ OccupancyGrid loadMapFromFile(const MapLoadParameters& lp, const std::string& ya
   if (!std::filesystem::is_regular_file(lp.image_file_name, ec)) {
     throw ob::UserError(where + ": no such image file '" + lp.image_file_name + "'");
   }
-  const cv::Mat img = cv::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
+  // The header first: a small file can declare more pixels than memory holds.
+  ob::checkImageFileSize(lp.image_file_name, where);
+  cv::Mat img;
+  try {
+    img = cv::imread(lp.image_file_name, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    img.release();  // OpenCV's own size limits, a truncated file: said below as "cannot decode"
+  }
   if (img.empty()) throw ob::UserError(where + ": cannot decode image '" + lp.image_file_name + "'");
   if (img.depth() != CV_8U && img.depth() != CV_16U) {
     throw ob::UserError(where + ": expected an 8- or 16-bit image, '" + lp.image_file_name + "' is not");

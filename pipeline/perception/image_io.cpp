@@ -5,12 +5,14 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/image_header.hpp"
 #include "pipeline/perception/image_cv.hpp"
 
 namespace ob::perception {
 
 msgs::Image readImage(const std::string& path, ImageKind kind) {
   const std::string bytes = readFile(path);
+  checkImageBytesSize(bytes, path, path);  // before the decoder allocates what the header declares
   const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
   cv::Mat mat;
   try {
