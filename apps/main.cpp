@@ -8,6 +8,7 @@
 
 #include "apps/cli/command_registry.hpp"
 #include "common/error.hpp"
+#include "common/text.hpp"
 #include "common/version.hpp"
 #include "pipeline/perception/external_segmenter.hpp"
 
@@ -48,10 +49,10 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const CLI::ParseError& e) {
     // One line, exit 2 — CLI11's own exit codes are not ours.
-    std::cerr << "orchard-bench: error: " << e.what() << " (see --help)\n";
+    std::cerr << "orchard-bench: error: " << ob::escapeForMessage(e.what()) << " (see --help)\n";
     return ob::kExitBadInput;
   } catch (const ob::UserError& e) {
-    std::cerr << "orchard-bench: error: " << e.what() << "\n";
+    std::cerr << "orchard-bench: error: " << ob::escapeForMessage(e.what()) << "\n";
     return ob::kExitBadInput;
   }
 
@@ -59,14 +60,14 @@ int main(int argc, char** argv) {
   try {
     return registry.run();
   } catch (const ob::UserError& e) {
-    std::cerr << "orchard-bench: error: " << e.what() << "\n";
+    std::cerr << "orchard-bench: error: " << ob::escapeForMessage(e.what()) << "\n";
     return ob::kExitBadInput;
   } catch (const ob::perception::SegmenterProcessError& e) {
     // Not our bug and not the user's input: the run failed; the suite records it as an error.
-    std::cerr << "orchard-bench: error: " << e.what() << "\n";
+    std::cerr << "orchard-bench: error: " << ob::escapeForMessage(e.what()) << "\n";
     return ob::kExitRunFailed;
   } catch (const std::exception& e) {
-    std::cerr << "orchard-bench: internal error: " << e.what() << "\n";
+    std::cerr << "orchard-bench: internal error: " << ob::escapeForMessage(e.what()) << "\n";
     return 3;
   }
 }

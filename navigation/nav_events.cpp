@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_text.hpp"
+
 namespace ob::navigation {
 
 const char* navEventTypeName(NavEventType type) {
@@ -69,7 +71,7 @@ std::string navEventToJson(const NavEvent& e) {
   j["x"] = e.pose.x;
   j["y"] = e.pose.y;
   j["yaw"] = e.pose.theta;
-  return j.dump();
+  return dumpJson(j);
 }
 
 }  // namespace ob::navigation

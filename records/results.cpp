@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 
 namespace ob::records {
 namespace {
@@ -89,13 +90,15 @@ DetectionCounts instancesFromJson(const ordered_json& j, const std::string& wher
     for (const auto& b : c.at("bins")) {
       const std::string expected =
           ": malformed run record: segmentation.instances: expected bins as [bin, tp, fp] ";
-      if (!b.is_array() || b.size() != 3) throw UserError(where + expected + "(3 numbers), got " + b.dump());
+      if (!b.is_array() || b.size() != 3)
+        throw UserError(where + expected + "(3 numbers), got " + dumpJson(b));
       const int bin = b.at(0).get<int>();
       if (bin < 0 || bin > kScoreBins)
         throw UserError(where + expected + "with a confidence bin in 0.." + std::to_string(kScoreBins) +
                         ", got " + std::to_string(bin));
       const std::uint64_t tp = b.at(1).get<std::uint64_t>(), fp = b.at(2).get<std::uint64_t>();
-      if (tp + fp == 0) throw UserError(where + expected + "with at least one prediction, got " + b.dump());
+      if (tp + fp == 0)
+        throw UserError(where + expected + "with at least one prediction, got " + dumpJson(b));
       if (cd.bins.count(bin) != 0)
         throw UserError(where + expected + "each bin once, got bin " + std::to_string(bin) + " twice");
       cd.bins[bin] = {tp, fp};
@@ -215,7 +218,7 @@ std::string toJsonLine(const GoalRecord& r) {
   j["sim_time"] = r.sim_time;
   j["wall_time"] = r.wall_time;
   j["rtf"] = r.rtf;
-  return j.dump();
+  return dumpJson(j);
 }
 
 GoalRecord fromJsonLine(const std::string& line, const std::string& where) {

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 
 namespace ob::records {
 namespace fs = std::filesystem;
@@ -28,7 +29,7 @@ std::string geometryJson(const GridGeometry& g) {
   j["width"] = g.width;
   j["height"] = g.height;
   j["frame_id"] = g.frame_id;
-  return j.dump(2) + "\n";
+  return dumpJson(j, 2) + "\n";
 }
 
 GridGeometry parseGeometryJson(const std::string& text, const std::string& where) {

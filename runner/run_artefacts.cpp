@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
+#include "common/json_text.hpp"
 #include "msgs/image_png.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "records/run_folder.hpp"
@@ -93,7 +94,7 @@ std::string perceptionJson(const RunArtefacts& a) {
         {"convert_mean_ms", x.frames > 0 ? x.convert_s / static_cast<double>(x.frames) * 1e3 : 0.0},
         {"startup_s", x.startup_s}};
   }
-  return pj.dump(2) + "\n";
+  return dumpJson(pj, 2) + "\n";
 }
 
 }  // namespace
@@ -101,17 +102,16 @@ std::string perceptionJson(const RunArtefacts& a) {
 void RunLog::event(const navigation::NavEvent& e, int goal_index) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(navigation::navEventToJson(e));
   j["goal_index"] = goal_index;
-  events_ += j.dump() + "\n";
+  events_ += dumpJson(j) + "\n";
 }
 
 void RunLog::collision(const records::CollisionEvent& c, msgs::Time stamp, int goal_index) {
-  events_ += nlohmann::ordered_json({{"t", stamp.seconds()},
-                                     {"event", "collision"},
-                                     {"goal_index", goal_index},
-                                     {"object_id", c.object_id},
-                                     {"kind", c.kind},
-                                     {"hidden", c.hidden}})
-                 .dump() +
+  events_ += dumpJson(nlohmann::ordered_json({{"t", stamp.seconds()},
+                                              {"event", "collision"},
+                                              {"goal_index", goal_index},
+                                              {"object_id", c.object_id},
+                                              {"kind", c.kind},
+                                              {"hidden", c.hidden}})) +
              "\n";
 }
 

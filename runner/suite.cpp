@@ -16,6 +16,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "common/version.hpp"
 #include "records/results.hpp"
 #include "records/run_folder.hpp"
@@ -93,7 +94,7 @@ std::string suiteIdentity(const ordered_json& m) {
     }
     id.push_back(entry);
   }
-  return id.dump();
+  return dumpJson(id);
 }
 
 ordered_json readManifest(const std::string& dir) {
@@ -131,13 +132,21 @@ void dropPartialTail(const std::string& path) {
   fs::resize_file(path, last_nl == std::string::npos ? 0 : last_nl + 1);
 }
 
-records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
+//! The fields of a record that the suite knows without the run: which run, and which layer.
+records::GoalRecord specRecord(const RunSpec& spec) {
   records::GoalRecord r;
   r.run_id = spec.id();
   r.scenario = spec.scenario_name;
   r.scenario_hash = spec.scenario_hash;
   r.seed = spec.seed;
   r.variant = spec.variant;
+  r.layer = spec.layer;
+  if (spec.layer) r.clearing_policy = spec.clearing_policy;  // no policy acts with the layer off
+  return r;
+}
+
+records::GoalRecord errorRecord(const RunSpec& spec, const std::string& message) {
+  records::GoalRecord r = specRecord(spec);
   r.outcome = records::Outcome::kError;
   r.error = message;
   return r;
@@ -339,6 +348,8 @@ std::vector<RunSpec> enumerateRuns(const std::vector<Scenario>& suite, Shard sha
         r.scenario_hash = hash;
         r.seed = seed;
         r.variant = v.name;
+        r.layer = v.layer;
+        r.clearing_policy = v.clearing_policy;
         if (mine) out.push_back(std::move(r));
       }
     }
@@ -351,11 +362,8 @@ void writeSummaryCsv(const std::string& out_dir, const std::vector<RunSpec>& not
   std::vector<records::GoalRecord> records =
       fs::exists(jsonl) ? records::readRunsJsonl(jsonl) : std::vector<records::GoalRecord>{};
   for (const auto& spec : not_run) {
-    records::GoalRecord r;
-    r.run_id = spec.id();
-    r.scenario = spec.scenario_name;
-    r.seed = spec.seed;
-    r.variant = spec.variant;
+    records::GoalRecord r = specRecord(spec);
+    r.scenario_hash.clear();  // as before: a run that did not run is not tied to the file's hash
     r.outcome = records::Outcome::kNotRun;
     records.push_back(r);
   }
@@ -378,7 +386,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   // Never mix results of two suites, and never silently redo or overwrite results.
   const std::set<std::string> finished = finishedRuns(o, manifest);
   createOutputFolder((out / records::result_file::kRunsDir).string());
-  writeFileAtomic((out / records::result_file::kManifest).string(), manifest.dump(2) + "\n");
+  writeFileAtomic((out / records::result_file::kManifest).string(), dumpJson(manifest, 2) + "\n");
 
   std::vector<RunSpec> pending;
   for (const auto& r : runs) {
@@ -493,7 +501,7 @@ void mergeShards(const std::vector<std::string>& shard_dirs, const std::string& 
   for (const auto& [i, dir] : by_index) from.push_back(dir);
   base["merged_from"] = from;
   base["runs_in_shard"] = owner.size();
-  writeFileAtomic((out / records::result_file::kManifest).string(), base.dump(2) + "\n");
+  writeFileAtomic((out / records::result_file::kManifest).string(), dumpJson(base, 2) + "\n");
   writeSummaryCsv(out_dir);
 }
 

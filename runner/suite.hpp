@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct RunSpec {
   std::string scenario_hash;
   std::uint64_t seed = 0;
   std::string variant;
+  //! The variant's layer switch and policy override, so that a record the suite writes itself
+  //! (a run killed or not run) says which layer it was.
+  bool layer = true;
+  std::optional<records::ClearingPolicy> clearing_policy;
   //! "<scenario>/seed_<seed>/<variant>": the run's folder under runs/ and its id in runs.jsonl.
   std::string id() const;
 };

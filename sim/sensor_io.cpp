@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "msgs/labels.hpp"
 
 namespace ob::sim {
@@ -51,7 +52,7 @@ std::string toJson(const msgs::CameraInfo& info) {
   j["k"] = std::vector<double>(info.k, info.k + 9);
   j["r"] = std::vector<double>(info.r, info.r + 9);
   j["p"] = std::vector<double>(info.p, info.p + 12);
-  return j.dump(2) + "\n";
+  return dumpJson(j, 2) + "\n";
 }
 
 std::string toJson(const msgs::LaserScan& s) {
@@ -68,7 +69,7 @@ std::string toJson(const msgs::LaserScan& s) {
   for (float r : s.ranges) ranges.push_back(number(r));
   j["ranges"] = ranges;
   j["intensities"] = s.intensities;
-  return j.dump(1) + "\n";
+  return dumpJson(j, 1) + "\n";
 }
 
 std::string toJson(const msgs::Pose& p) {
@@ -76,7 +77,7 @@ std::string toJson(const msgs::Pose& p) {
   j["position"] = {{"x", p.position.x}, {"y", p.position.y}, {"z", p.position.z}};
   j["orientation"] = {
       {"x", p.orientation.x}, {"y", p.orientation.y}, {"z", p.orientation.z}, {"w", p.orientation.w}};
-  return j.dump(2) + "\n";
+  return dumpJson(j, 2) + "\n";
 }
 
 StagedDirectory::StagedDirectory(const std::string& path) : path_(path) {

@@ -15,6 +15,7 @@
 #include "apps/cli/plan_support.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "common/yaml_params.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "planner/planner_factory.hpp"
@@ -107,7 +108,7 @@ int runPlan(const PlanOptions& o) {
   j["poses"] = poses;
   // Encode everything before writing anything: no half-written output.
   const std::string png = pathPng(costmap.stack.getCostmap(), result.path, start, goal);
-  const std::string json = j.dump(2) + "\n";
+  const std::string json = dumpJson(j, 2) + "\n";
   writeFileAtomic(o.out + "/path.csv", csv.str());
   writeFileAtomic(o.out + "/path.json", json);
   writeFileAtomic(o.out + "/path.png", png);

@@ -14,6 +14,7 @@
 #include "common/atomic_file.hpp"
 #include "common/detection_metrics.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "common/yaml_params.hpp"
 #include "msgs/image_png.hpp"
 #include "pipeline/perception/annotation.hpp"
@@ -236,7 +237,7 @@ int runSegment(const SegmentOptions& o) {
               {"frames", frames},
               {"accumulated", metricsJson(total)},
               {"instance_level", instanceMetricsJson(instances)}};
-    writeFileAtomic((staged.dir() / "metrics.json").string(), report.dump(1) + "\n");
+    writeFileAtomic((staged.dir() / "metrics.json").string(), dumpJson(report, 1) + "\n");
   }
   staged.commit();
   std::cout << "segment: " << stems.size() << " images with '" << segmenter->name() << "', mean "

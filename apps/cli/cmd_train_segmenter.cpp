@@ -8,6 +8,7 @@
 #include "apps/cli/segmentation_report.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "pipeline/perception/annotation.hpp"
 #include "pipeline/perception/forest_segmenter.hpp"
 #include "pipeline/perception/instance_metrics.hpp"
@@ -89,7 +90,7 @@ int runTrain(const TrainOptions& o) {
                              {"seed", params.seed},
                              {"held_out", metricsJson(cm)},
                              {"held_out_instance_level", instanceMetricsJson(instances)}};
-    writeFileAtomic(o.metrics_json, report.dump(1) + "\n");
+    writeFileAtomic(o.metrics_json, dumpJson(report, 1) + "\n");
   }
   return 0;
 }

@@ -7,6 +7,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "common/json_text.hpp"
+
 namespace ob::perception::protocol {
 namespace {
 
@@ -94,7 +96,7 @@ std::string encodeHello(const Hello& hello) {
   j["cy"] = hello.cy;
   j["seed"] = hello.seed;
   j["classes"] = {"obstacle", "traversable", "background"};
-  return j.dump();
+  return dumpJson(j);
 }
 
 Ready decodeReady(const std::string& json) {
