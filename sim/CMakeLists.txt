@@ -35,6 +35,7 @@ ob_add_library(ob_sim
     simulator.cpp
     top_down_map.cpp
     vegetation_model.cpp
+    world_budget.cpp
     world_config.cpp
   PUBLIC_LIBS ob_msgs ob_common Eigen3::Eigen
   PRIVATE_LIBS ${BULLET_LIBRARIES} PkgConfig::OSMESA ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

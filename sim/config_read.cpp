@@ -28,6 +28,22 @@ bool asDouble(const YAML::Node& n, double& out) {
   return std::isfinite(out);
 }
 
+//! .nan and .inf are YAML numbers: an element that is one is named as what it is, not as a list
+//! of the wrong shape. `n` is a list of `size` elements that asDouble rejected.
+void failNonFinite(const YamlParams& p, const YAML::Node& n, std::size_t size, const std::string& key_path) {
+  if (!n.IsSequence() || n.size() != size) return;
+  for (std::size_t i = 0; i < size; ++i) {
+    double v = 0;
+    if (asDouble(n[i], v) || !n[i].IsScalar()) continue;
+    try {
+      v = n[i].as<double>();
+    } catch (const YAML::Exception&) {
+      continue;
+    }
+    failAt(p, n[i], key_path + "[" + std::to_string(i) + "]", "a finite number");
+  }
+}
+
 }  // namespace
 
 double readPositive(const YamlParams& p, const std::string& key, double fallback, bool required) {
@@ -54,8 +70,10 @@ Vec2 readVec2(const YamlParams& p, const std::string& key, Vec2 fallback, bool r
   const YAML::Node n = p.node()[key];
   p.markUsed(key);
   double x = 0, y = 0;
-  if (!n.IsSequence() || n.size() != 2 || !asDouble(n[0], x) || !asDouble(n[1], y))
+  if (!n.IsSequence() || n.size() != 2 || !asDouble(n[0], x) || !asDouble(n[1], y)) {
+    failNonFinite(p, n, 2, p.keyPath(key));
     p.fail(key, "a list of 2 numbers [x, y]");
+  }
   return {x, y};
 }
 
@@ -67,8 +85,10 @@ std::vector<Vec2> readPolygon(const YamlParams& p, const std::string& key) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
     double x = 0, y = 0;
-    if (!e.IsSequence() || e.size() != 2 || !asDouble(e[0], x) || !asDouble(e[1], y))
+    if (!e.IsSequence() || e.size() != 2 || !asDouble(e[0], x) || !asDouble(e[1], y)) {
+      failNonFinite(p, e, 2, p.keyPath(key) + "[" + std::to_string(i) + "]");
       failAt(p, e, p.keyPath(key) + "[" + std::to_string(i) + "]", "a point [x, y] (2 numbers)");
+    }
     out.push_back({x, y});
   }
   if (out.size() < 3) {

@@ -66,4 +66,15 @@ inline constexpr int kBladeSegments = 1;
 inline constexpr int kBladeVertices = 2 * kBladeSegments + 1;
 inline constexpr int kBladeTriangles = 2 * kBladeSegments - 1;
 
+//! Facets of the meshes Scene::build makes for each kind of object (segments around, rings of
+//! latitude), named so that the world's size can be estimated before it is built (world_budget).
+inline constexpr int kTrunkSegments = 24;
+inline constexpr int kFoliageRings = 10, kFoliageSegments = 20;  // canopies and bush foliage
+inline constexpr int kBushStemSegments = 12;
+inline constexpr int kRockRings = 10, kRockSegments = 18;
+inline constexpr int kPostSegments = 16;
+inline constexpr int kBranchSegments = 12;
+//! Side of the planar ground's tiles [m].
+inline constexpr double kGroundTile = 4.0;
+
 }  // namespace ob::sim

@@ -270,7 +270,8 @@ std::vector<std::uint8_t> smoothNoise(Rng& rng) {
         double tx = fx - x0, ty = fy - y0;
         tx = tx * tx * (3 - 2 * tx);
         ty = ty * ty * (3 - 2 * ty);
-        auto at = [&](int i, int j) { return lattice[(j % cells) * cells + (i % cells)]; };
+        // `n`, not the binding: clang 14 cannot capture a structured binding (C++20 allows it).
+        auto at = [&, n = cells](int i, int j) { return lattice[(j % n) * n + (i % n)]; };
         const double top = at(x0, y0) * (1 - tx) + at(x0 + 1, y0) * tx;
         const double bottom = at(x0, y0 + 1) * (1 - tx) + at(x0 + 1, y0 + 1) * tx;
         acc[y * kNoiseSize + x] += weight * (top * (1 - ty) + bottom * ty);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "sim/world_budget.hpp"
 
 namespace ob::sim {
 
@@ -79,8 +80,6 @@ double bladeHeightMin(double mean, double std) { return std::max(0.1 * mean, mea
 
 namespace {
 
-constexpr std::size_t kMaxBlades = 5'000'000;
-
 //! A truncated normal draw (redrawn below `lo`).
 double drawTruncated(Rng& rng, double mean, double std, double lo) {
   if (std <= 0) return std::max(mean, lo);
@@ -143,7 +142,7 @@ Mesh groundMesh(const Ground& g, const ColourRange& colour) {
     c[i] = static_cast<std::uint8_t>(std::lround((colour.min[i] + colour.max[i]) / 2));
   if (g.rough()) return roughGroundMesh(g, c);
   Mesh m;
-  const double tile = 4.0;  // [m]
+  const double tile = kGroundTile;  // [m]
   const int nx = std::max(1, static_cast<int>(std::ceil((g.max.x - g.min.x) / tile)));
   const int ny = std::max(1, static_cast<int>(std::ceil((g.max.y - g.min.y) / tile)));
   const Eigen::Vector3f n = g.planeNormal().cast<float>();
@@ -286,8 +285,9 @@ void Scene::addTrees(Rng& rng) {
       const double canopy_h = r.canopy_height * k_height, canopy_r = r.canopy_radius * k_canopy;
       // The trunk starts below the ground (no gap on a slope) and ends inside the canopy.
       const double sink = 0.05 + trunk_r * slopeUnder(x, y, trunk_r);
-      Mesh trunk = makeCylinder(Eigen::Vector3d(x, y, gz - sink), Eigen::Vector3d::UnitZ(), trunk_r,
-                                sink + r.trunk_height + 0.4 * canopy_h, 24, r.trunk_colour, mesh_rng);
+      Mesh trunk =
+          makeCylinder(Eigen::Vector3d(x, y, gz - sink), Eigen::Vector3d::UnitZ(), trunk_r,
+                       sink + r.trunk_height + 0.4 * canopy_h, kTrunkSegments, r.trunk_colour, mesh_rng);
       add(ObjectKind::kTrunk, std::move(trunk), Eigen::Vector3d(x, y, gz), 0.0);
       addFoliage(ObjectKind::kCanopy, Eigen::Vector3d(x, y, gz + r.trunk_height + canopy_h / 2),
                  Eigen::Vector3d(canopy_r, canopy_r, canopy_h / 2), r.canopy_extinction, r.canopy_colour,
@@ -300,8 +300,9 @@ SceneObject& Scene::addFoliage(ObjectKind kind, const Eigen::Vector3d& centre, c
                                double extinction, const ColourRange& colour, Rng& rng) {
   const double gz = ground_.height(centre.x(), centre.y());
   // Axis-aligned, as the LiDAR model's ellipsoid.
-  SceneObject& o = add(kind, makeEllipsoid(centre, radii, 0.0, 10, 20, 0.0, colour, rng),
-                       Eigen::Vector3d(centre.x(), centre.y(), gz), 0.0);
+  SceneObject& o =
+      add(kind, makeEllipsoid(centre, radii, 0.0, kFoliageRings, kFoliageSegments, 0.0, colour, rng),
+          Eigen::Vector3d(centre.x(), centre.y(), gz), 0.0);
   std::vector<Vec2> outline;
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * M_PI * k / 24;
@@ -337,7 +338,7 @@ void Scene::addPatch(std::size_t index, const PatchConfig& p, Rng& rng) {
       const double gz = ground_.height(c.x, c.y);
       // Woody core (SOLID) inside the foliage (VEGETATION), which starts a little above the ground.
       Mesh stem = makeCylinder(Eigen::Vector3d(c.x, c.y, gz - 0.05), Eigen::Vector3d::UnitZ(), p.stem_radius,
-                               0.05 + 0.7 * h, 12, {{70, 55, 40}, {100, 80, 55}}, mesh_rng);
+                               0.05 + 0.7 * h, kBushStemSegments, {{70, 55, 40}, {100, 80, 55}}, mesh_rng);
       add(ObjectKind::kBushStem, std::move(stem), Eigen::Vector3d(c.x, c.y, gz), 0.0);
       SceneObject& foliage =
           addFoliage(ObjectKind::kBushFoliage, Eigen::Vector3d(c.x, c.y, gz + 0.55 * h),
@@ -400,14 +401,15 @@ void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double sc
     case ObstacleKind::kRock: {
       // Half buried: the ellipsoid's equator lies on the ground, `size[2]` above it.
       const Eigen::Vector3d radii(o.size[0] / 2 * scale, o.size[1] / 2 * scale, o.size[2] * scale);
-      mesh = makeEllipsoid(Eigen::Vector3d(pos.x, pos.y, gz), radii, yaw, 10, 18, 0.15, o.colour, mesh_rng);
+      mesh = makeEllipsoid(Eigen::Vector3d(pos.x, pos.y, gz), radii, yaw, kRockRings, kRockSegments, 0.15,
+                           o.colour, mesh_rng);
       kind = ObjectKind::kRock;
       break;
     }
     case ObstacleKind::kPost: {
       const double sink = 0.05 + o.radius * scale * slopeUnder(pos.x, pos.y, o.radius * scale);
       mesh = makeCylinder(Eigen::Vector3d(pos.x, pos.y, gz - sink), Eigen::Vector3d::UnitZ(),
-                          o.radius * scale, o.length * scale + sink, 16, o.colour, mesh_rng);
+                          o.radius * scale, o.length * scale + sink, kPostSegments, o.colour, mesh_rng);
       kind = ObjectKind::kPost;
       break;
     }
@@ -427,7 +429,7 @@ void Scene::addObstacle(const ObstacleConfig& o, Vec2 pos, double yaw, double sc
       const Eigen::Vector3d axis(std::cos(yaw), std::sin(yaw), 0.0);
       const double sink = 0.5 * len * slopeUnder(pos.x, pos.y, 0.5 * len);
       const Eigen::Vector3d base = Eigen::Vector3d(pos.x, pos.y, gz + 0.8 * rad - sink) - axis * (len / 2);
-      mesh = makeCylinder(base, axis, rad, len, 12, o.colour, mesh_rng);
+      mesh = makeCylinder(base, axis, rad, len, kBranchSegments, o.colour, mesh_rng);
       kind = ObjectKind::kBranch;
       break;
     }

@@ -7,10 +7,13 @@
 
 #include "common/error.hpp"
 #include "runner/suite.hpp"
+#include "sim/scenario_sections.hpp"
+#include "sim/world_budget.hpp"
 #include "tests/support/helpers.hpp"
 
 namespace ob::runner {
 namespace {
+namespace fs = std::filesystem;
 
 const std::string kDir = "tests/runner/fixtures/";
 
@@ -189,6 +192,31 @@ TEST(Suite, LoadsScenarioFilesSkippingBasesAndEnumeratesPairs) {
   EXPECT_EQ(all[0].id(), "crossing/seed_0/layer_off");
   EXPECT_EQ(all.back().id(), "weeds/seed_11/layer_on");
   for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].index, i);
+}
+
+TEST(Suite, EnumeratedRunsCarryTheirVariantsLayerForTheRecordsTheSuiteWrites) {
+  const auto suite = loadSuite("scenarios/ci");
+  for (const RunSpec& r : enumerateRuns(suite)) {
+    const Scenario* s = nullptr;
+    for (const auto& sc : suite) s = sc.name() == r.scenario_name ? &sc : s;
+    ASSERT_NE(s, nullptr) << r.scenario_name;
+    EXPECT_EQ(r.layer, s->variant(r.variant).layer) << r.id();
+    EXPECT_EQ(r.clearing_policy, s->variant(r.variant).clearing_policy) << r.id();
+  }
+}
+
+TEST(Scenario, EveryShippedWorldFitsFarInsideTheWorldBudget) {
+  for (const char* folder : {"scenarios/default", "scenarios/ci", "scenarios/full"}) {
+    for (const auto& e : fs::directory_iterator(folder)) {
+      if (e.path().extension() != ".yaml" || e.path().filename().string()[0] == '_') continue;
+      const Scenario s = Scenario::load(e.path().string());
+      for (const auto& v : s.variants()) {
+        const sim::SimScenario sim = sim::readSimScenario(s.paramsOf(s.resolve(s.seeds().front(), v), v));
+        EXPECT_LT(sim::estimateWorld(sim.world).bytes(), sim::kMaxWorldBytes / 8)
+            << e.path() << " " << v.name;
+      }
+    }
+  }
 }
 
 TEST(Suite, ShardsPartitionTheSuiteAndKeepPairsTogether) {

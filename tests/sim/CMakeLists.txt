@@ -4,6 +4,7 @@ if(OB_BUILD_TESTS)
   ob_add_gtest(sim_test
     SOURCES
       world_config_test.cpp
+      world_budget_test.cpp
       scene_test.cpp
       render_agreement_test.cpp
       lidar_test.cpp
