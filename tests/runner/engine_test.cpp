@@ -454,5 +454,31 @@ TEST(EngineCli, AFailingSegmenterProcessIsAnErrorRecordAndTheSuiteGoesOn) {
   EXPECT_EQ(one.err.find("internal error"), std::string::npos) << one.err;
 }
 
+TEST(EngineCli, AnErrorRecordTheSuiteWritesSaysWhichLayerTheRunHad) {
+  // The record of a run that died is written by the suite, not the run: it must still say
+  // layer off for a layer_off run (issue 15 found `layer: on` there).
+  const fs::path suite = freshDir("ext_fail_layer_suite"), out = freshDir("ext_fail_layer_out");
+  externalScenario(suite, "tiny_dies_off",
+                   "[" + std::string(OB_SEGMENTER_PEER) + ", --mode, exit-after, --frames, 2]",
+                   "variants:\n  - {name: layer_off, layer: off}\n  - {name: respect, layer: on, "
+                   "clearing_policy: respect_obstacles}\n");
+  const auto r = test::runCommand(std::string(OB_CLI) + " suite " + suite.string() + " --jobs 2 -q --out " +
+                                  out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const auto recs = records::readRunsJsonl((out / "runs.jsonl").string());
+  ASSERT_EQ(recs.size(), 2U);
+  for (const auto& rec : recs) {
+    EXPECT_EQ(rec.outcome, records::Outcome::kError) << rec.run_id;
+    if (rec.variant == "layer_off") {
+      EXPECT_FALSE(rec.layer);
+      EXPECT_FALSE(rec.clearing_policy.has_value());
+    } else {
+      EXPECT_TRUE(rec.layer);
+      ASSERT_TRUE(rec.clearing_policy.has_value());
+      EXPECT_EQ(*rec.clearing_policy, records::ClearingPolicy::kRespectObstacles);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ob::runner
