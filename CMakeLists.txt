@@ -20,6 +20,7 @@ option(OB_BUILD_TESTS "Build the unit tests" ON)
 option(OB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(OB_USE_CCACHE "Use ccache when it is installed" ON)
 option(OB_USE_PCH "Precompile the heavy third-party headers" ON)
+option(OB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 if(OB_USE_CCACHE)
   find_program(OB_CCACHE ccache)
@@ -87,6 +88,10 @@ if(OB_BUILD_TESTS OR OB_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
   endif()
   add_subdirectory(tests)
+endif()
+
+if(OB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The link direction of the ob_* libraries, for tests/arch (arch.link_direction).
