@@ -63,23 +63,38 @@ class BoundsCheck : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    countChild();
+    leaf(mark, anchor);
+  }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
-                const std::string&) override {
+                const std::string& value) override {
+    // Escapes ("\0", "\e", "\n" in double quotes) put control characters into a scalar that
+    // the file's bytes do not show: keys take none, values no more than line breaks and tabs.
+    const bool key = isKey();
+    const std::size_t ctl = firstControlChar(value, /*allow_line_breaks=*/!key);
+    if (ctl != std::string::npos) {
+      throw UserError(at(file_, mark) + ": expected " + (key ? "a key" : "text") +
+                      " without control characters, got \"" + escapeForMessage(value) + "\"");
+    }
+    countChild();
     leaf(mark, anchor);
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    countChild();
     const auto it = size_of_.find(anchor);
     add(mark, it == size_of_.end() ? 1 : it->second);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    open(mark, anchor);
+    countChild();
+    open(mark, anchor, false);
   }
   void OnSequenceEnd() override { close(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    open(mark, anchor);
+    countChild();
+    open(mark, anchor, true);
   }
   void OnMapEnd() override { close(); }
 
@@ -87,7 +102,19 @@ class BoundsCheck : public YAML::EventHandler {
   struct Open {
     YAML::anchor_t anchor;
     std::uint64_t count_before;  // nodes counted before this one
+    bool map = false;
+    std::uint64_t children = 0;  // events directly inside it so far (a map's alternate key, value)
   };
+
+  //! Whether the next node is a mapping's key; counts it as a child of the open node.
+  bool isKey() {
+    if (stack_.empty()) return false;
+    Open& top = stack_.back();
+    return top.map && top.children % 2 == 0;
+  }
+  void countChild() {
+    if (!stack_.empty()) ++stack_.back().children;
+  }
 
   void add(const YAML::Mark& mark, std::uint64_t n) {
     count_ = n > limits_.max_nodes ? limits_.max_nodes + 1 : count_ + n;  // no overflow: n is capped
@@ -100,8 +127,8 @@ class BoundsCheck : public YAML::EventHandler {
     add(mark, 1);
     if (anchor != YAML::NullAnchor) size_of_[anchor] = 1;
   }
-  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
-    stack_.push_back({anchor, count_});
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    stack_.push_back({anchor, count_, map, 0});
     add(mark, 1);
     if (static_cast<int>(stack_.size()) > limits_.max_depth) {
       throw UserError(at(file_, mark) + ": expected lists and mappings nested at most " +
@@ -160,7 +187,12 @@ YAML::Node loadYamlDocument(const std::string& path, const YamlLimits& limits) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError(path + ": cannot open file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  try {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {  // opens, then fails on the first read (EIO: /proc/self/mem)
+    throw UserError(path + ": cannot read file (" + e.what() + ")");
+  }
   if (in.bad()) throw UserError(path + ": cannot read file");
   return parseYamlDocument(text, path, limits);
 }

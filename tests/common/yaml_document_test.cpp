@@ -73,6 +73,14 @@ TEST(YamlDocument, RefusesTextThatIsNotUtf8OrHasControlCharacters) {
   EXPECT_EQ(errorOf("a:\tb\r\n"), test::kNoError);  // tab and CR LF are whitespace
 }
 
+TEST(YamlDocument, RefusesControlCharactersThatOnlyEscapesPutIntoAScalar) {
+  // Found by fuzz_scenario_loader: a double-quoted key with "\n" gave a UserError of two lines.
+  EXPECT_EQ(errorOf("\"a\\nb\": 1\n"),
+            "f.yaml:1: expected a key without control characters, got \"a\\x0ab\"");
+  EXPECT_EQ(errorOf("k: \"x\\0y\"\n"), "f.yaml:1: expected text without control characters, got \"x\\x00y\"");
+  EXPECT_EQ(errorOf("k: \"two\\nlines\\tok\"\nd: |\n  a\n  b\n"), test::kNoError);  // values may break lines
+}
+
 TEST(YamlDocument, RefusesAFileLargerThanTheLimitBeforeReadingIt) {
   const auto path = std::filesystem::temp_directory_path() / "ob_yaml_document_large.yaml";
   { std::ofstream(path).put('a'); }
