@@ -15,8 +15,8 @@ std::size_t firstInvalidUtf8(std::string_view s);
 //! here unless `allow_line_breaks`.
 std::size_t firstControlChar(std::string_view s, bool allow_line_breaks = false);
 
-//! `s` made safe for a one-line message: control characters (tab, line breaks and NUL included)
-//! and bytes that are not UTF-8 become `\xNN`; a backslash stays as it is; other UTF-8 text is kept.
+//! `s` made safe for a one-line message: control characters (line breaks and NUL included; a tab
+//! is kept) and bytes that are not UTF-8 become `\xNN`; other UTF-8 text is kept as it is.
 std::string escapeForMessage(std::string_view s);
 
 //! Throws UserError `WHERE: expected UTF-8 text without control characters, got "…"` (escaped) when

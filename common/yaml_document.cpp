@@ -64,6 +64,7 @@ class BoundsCheck : public YAML::EventHandler {
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    notAKey(mark, "null");
     countChild();
     leaf(mark, anchor);
   }
@@ -81,18 +82,21 @@ class BoundsCheck : public YAML::EventHandler {
     leaf(mark, anchor);
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    notAKey(mark, "an alias");
     countChild();
     const auto it = size_of_.find(anchor);
     add(mark, it == size_of_.end() ? 1 : it->second);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
+    notAKey(mark, "a list");
     countChild();
     open(mark, anchor, false);
   }
   void OnSequenceEnd() override { close(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
+    notAKey(mark, "a mapping");
     countChild();
     open(mark, anchor, true);
   }
@@ -111,6 +115,11 @@ class BoundsCheck : public YAML::EventHandler {
     if (stack_.empty()) return false;
     Open& top = stack_.back();
     return top.map && top.children % 2 == 0;
+  }
+  //! Keys are text: every reader of a mapping takes its keys as strings (yaml-cpp's as<string>
+  //! throws on a list or mapping as a key). Found by fuzz_scenario_loader.
+  void notAKey(const YAML::Mark& mark, const char* what) {
+    if (isKey()) throw UserError(at(file_, mark) + ": expected a key that is text, got " + what);
   }
   void countChild() {
     if (!stack_.empty()) ++stack_.back().children;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "common/text.hpp"
 #include "common/yaml_document.hpp"
 
 namespace ob {
@@ -200,7 +201,8 @@ YAML::Node YamlParams::valueNode(const std::string& key) const {
 
 std::string YamlParams::describe(const YAML::Node& n) const {
   if (!n || n.IsNull()) return "null";
-  if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+  // Escaped: a value may hold a line break (a block scalar), a message is one line.
+  if (n.IsScalar()) return "\"" + escapeForMessage(n.Scalar()) + "\"";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "?";

@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "common/text.hpp"
+
 namespace ob::sim {
 namespace {
 
 std::string describe(const YAML::Node& n) {
   if (!n || n.IsNull()) return "null";
-  if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+  if (n.IsScalar()) return "\"" + escapeForMessage(n.Scalar()) + "\"";  // one line, whatever the value
   if (n.IsSequence()) return "a list of " + std::to_string(n.size());
   return "a mapping";
 }

@@ -37,7 +37,7 @@ TEST(Text, FindsControlCharactersButTabAndOptionalLineBreaks) {
 
 TEST(Text, EscapesEverythingThatCouldSplitOrGarbleALine) {
   EXPECT_EQ(escapeForMessage(std::string_view("wor\0ld", 6)), "wor\\x00ld");
-  EXPECT_EQ(escapeForMessage("a\nb\tc"), "a\\x0ab\\x09c");
+  EXPECT_EQ(escapeForMessage("a\nb\rc\td"), "a\\x0ab\\x0dc\td");  // a tab does not break the line
   EXPECT_EQ(escapeForMessage("caf\xe9 \xc2\x85"), "caf\\xe9 \\xc2\\x85");
   EXPECT_EQ(escapeForMessage("Bäume → ok \\x41"), "Bäume → ok \\x41");
 }

@@ -81,6 +81,14 @@ TEST(YamlDocument, RefusesControlCharactersThatOnlyEscapesPutIntoAScalar) {
   EXPECT_EQ(errorOf("k: \"two\\nlines\\tok\"\nd: |\n  a\n  b\n"), test::kNoError);  // values may break lines
 }
 
+TEST(YamlDocument, RefusesKeysThatAreNotText) {
+  // Found by fuzz_scenario_loader: `? a: b` as a key made yaml-cpp's as<string> throw later.
+  EXPECT_EQ(errorOf("x: 1\n? a: b\n"), "f.yaml:2: expected a key that is text, got a mapping");
+  EXPECT_EQ(errorOf("[a, b]: 1\n"), "f.yaml:1: expected a key that is text, got a list");
+  EXPECT_EQ(errorOf("a: &k x\n*k : 2\n"), "f.yaml:2: expected a key that is text, got an alias");
+  EXPECT_EQ(errorOf("a: [1, {b: 2}]\n"), test::kNoError);
+}
+
 TEST(YamlDocument, RefusesAFileLargerThanTheLimitBeforeReadingIt) {
   const auto path = std::filesystem::temp_directory_path() / "ob_yaml_document_large.yaml";
   { std::ofstream(path).put('a'); }
