@@ -1,7 +1,7 @@
 # ob_msgs: sensor_msgs-like value types, the sensor mount, the one PNG codec of msgs::Image
 # (image_png.cpp) and the image files of the OpenCV code (image_codecs.cpp: PNG written with
 # libpng, the rest through OpenCV's imgcodecs, opened on first use, never linked). OpenCV stays
-# PRIVATE (only image_codecs.hpp includes it, for .cpp files that use OpenCV). Uses common/.
+# PRIVATE (only image_codecs_cv.hpp includes it, for .cpp files that use OpenCV). Uses common/.
 find_package(OpenCV REQUIRED COMPONENTS core)
 find_package(PNG REQUIRED)
 

@@ -1,4 +1,4 @@
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 
 #include <dlfcn.h>
 #include <png.h>

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 
 namespace ob::msgs {
 

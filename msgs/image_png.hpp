@@ -1,6 +1,6 @@
 #pragma once
 // msgs::Image <-> PNG bytes, the one PNG codec of the project's images (through
-// msgs/image_codecs.hpp: libpng writes, OpenCV's imgcodecs, opened on first use, reads).
+// msgs/image_codecs_cv.hpp: libpng writes, OpenCV's imgcodecs, opened on first use, reads).
 
 #include <string>
 

@@ -9,5 +9,5 @@ ob_add_library(ob_report
     document.cpp format.cpp report.cpp compare.cpp check.cpp
     plot.cpp figures.cpp
   PUBLIC_LIBS ob_records ob_common
-  PRIVATE_LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  PRIVATE_LIBS ob_msgs nlohmann_json::nlohmann_json ${OpenCV_LIBS})  # ob_msgs: the PNG codecs (msgs/image_codecs_cv.hpp)
 set_source_files_properties(plot.cpp figures.cpp PROPERTIES INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")

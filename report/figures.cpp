@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 #include "report/plot_cv.hpp"
 #include "report/stats.hpp"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 #include "report/document.hpp"
 #include "report/plot_cv.hpp"
 

@@ -16,7 +16,7 @@
 #include "common/error.hpp"
 #include "common/json_text.hpp"
 #include "common/yaml_params.hpp"
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 #include "pipeline/costmap/costmap_export.hpp"
 #include "planner/planner_factory.hpp"
 

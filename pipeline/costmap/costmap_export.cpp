@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 
 namespace ob::costmap {
 

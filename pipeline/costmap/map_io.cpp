@@ -14,7 +14,7 @@
 #include "common/error.hpp"
 #include "common/image_header.hpp"
 #include "common/yaml_params.hpp"
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 #include "pipeline/costmap/params_util.hpp"
 
 namespace ob::costmap {

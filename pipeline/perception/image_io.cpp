@@ -5,7 +5,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/image_header.hpp"
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 #include "pipeline/perception/image_cv.hpp"
 
 namespace ob::perception {

@@ -11,7 +11,7 @@
 #   planner/             -> common/, msgs/, pipeline/costmap/, planner/
 #   navigation/          -> common/, msgs/, pipeline/costmap/, planner/, navigation/
 #   records/             -> common/, records/
-#   report/              -> common/, records/, report/
+#   report/              -> common/, msgs/, records/, report/  (msgs: the PNG codecs its figures use)
 #   runner/              -> anything but report/, apps/ and tests/
 #   apps/, tests/        -> anything (not checked)
 # And the rule that keeps heavy third-party headers out of shared headers: a .hpp in any of these
@@ -31,7 +31,7 @@ set(allowed_sim "common/;msgs/;sim/")
 set(allowed_planner "common/;msgs/;pipeline/costmap/;planner/")
 set(allowed_navigation "common/;msgs/;pipeline/costmap/;planner/;navigation/")
 set(allowed_records "common/;records/")
-set(allowed_report "common/;records/;report/")
+set(allowed_report "common/;msgs/;records/;report/")
 set(allowed_runner "common/;msgs/;pipeline/;sim/;planner/;navigation/;records/;runner/")
 
 set(globs "")

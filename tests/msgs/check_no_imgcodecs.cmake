@@ -1,4 +1,4 @@
-# The orchard-bench binary must not need OpenCV's imgcodecs at start-up (msgs/image_codecs.hpp
+# The orchard-bench binary must not need OpenCV's imgcodecs at start-up (msgs/image_codecs_cv.hpp
 # opens it on first use): its NEEDED entries, and what they pull in, are what every run loads.
 execute_process(COMMAND ldd ${BIN} OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -1,6 +1,6 @@
 // msgs::codecs: PNG written by libpng must be OpenCV's bytes exactly (the project's files keep
 // their bytes), and the rest goes through the lazily opened imgcodecs.
-#include "msgs/image_codecs.hpp"
+#include "msgs/image_codecs_cv.hpp"
 
 #include <gtest/gtest.h>
 
