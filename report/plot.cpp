@@ -35,29 +35,6 @@ std::string svgColour(const cv::Scalar& c) {
   return buf;
 }
 
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string stroke(const cv::Scalar& c, int thickness) {
   return "fill=\"none\" stroke=\"" + svgColour(c) + "\" stroke-width=\"" +
          std::to_string(std::max(1, thickness)) + "\"";
@@ -124,7 +101,7 @@ void Canvas::text(const std::string& s, cv::Point at, Font f, const cv::Scalar& 
       "fill=\"%s\"%s>",
       at.x, at.y, sz.height / 0.72, std::max(1, sz.width), svgColour(colour).c_str(),
       f.thickness > 1 ? " font-weight=\"bold\"" : "");
-  body_ += buf + xmlEscape(s) + "</text>\n";
+  body_ += buf + htmlEscape(s) + "</text>\n";
 }
 
 void Canvas::verticalText(const std::string& s, cv::Point centre, Font f, const cv::Scalar& colour) {
@@ -150,7 +127,7 @@ void Canvas::verticalText(const std::string& s, cv::Point centre, Font f, const 
       "text-anchor=\"middle\" fill=\"%s\" transform=\"rotate(-90 %d %d)\">",
       centre.x, centre.y + sz.height / 2, sz.height / 0.72, std::max(1, sz.width), svgColour(colour).c_str(),
       centre.x, centre.y);
-  body_ += buf + xmlEscape(s) + "</text>\n";
+  body_ += buf + htmlEscape(s) + "</text>\n";
 }
 
 void Canvas::image(const cv::Rect& at, const cv::Mat& bgr) {

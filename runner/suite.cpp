@@ -35,20 +35,6 @@ std::string machineDescription() {
          std::to_string(::sysconf(_SC_NPROCESSORS_ONLN)) + " cores";
 }
 
-std::string formatDuration(double s) {
-  if (!(s >= 0) || s > 1e7) return "?";
-  const int total = static_cast<int>(s + 0.5);
-  char buf[32];
-  if (total >= 3600) {
-    std::snprintf(buf, sizeof buf, "%dh%02dm", total / 3600, (total / 60) % 60);
-  } else if (total >= 60) {
-    std::snprintf(buf, sizeof buf, "%dm%02ds", total / 60, total % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%ds", total);
-  }
-  return buf;
-}
-
 ordered_json manifestOf(const std::vector<Scenario>& suite, const std::vector<RunSpec>& runs,
                         const SuiteOptions& o) {
   ordered_json m;
@@ -283,6 +269,20 @@ ChildRecords recordsOf(const FinishedRun& f, const fs::path& run_dir) {
 }
 
 }  // namespace
+
+std::string formatDuration(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  const int total = static_cast<int>(s + 0.5);
+  char buf[32];
+  if (total >= 3600) {
+    std::snprintf(buf, sizeof buf, "%dh%02dm", total / 3600, (total / 60) % 60);
+  } else if (total >= 60) {
+    std::snprintf(buf, sizeof buf, "%dm%02ds", total / 60, total % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ds", total);
+  }
+  return buf;
+}
 
 Shard parseShard(const std::string& text, const std::string& flag) {
   Shard s;

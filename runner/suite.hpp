@@ -20,6 +20,9 @@ struct Shard {
 //! Parses "i/N" (0 <= i < N); throws UserError naming `flag`.
 Shard parseShard(const std::string& text, const std::string& flag = "--shard");
 
+//! A duration for progress lines: "42s", "3m05s", "1h02m"; "?" when negative or absurd.
+std::string formatDuration(double seconds);
+
 //! One run of a suite: a scenario, a seed and a variant.
 struct RunSpec {
   std::size_t index = 0;  //!< position in the whole suite's enumeration (shard-independent)

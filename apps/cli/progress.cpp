@@ -4,24 +4,9 @@
 
 #include <algorithm>
 
+#include "runner/suite.hpp"
+
 namespace ob::cli {
-namespace {
-
-std::string duration(double s) {
-  if (!(s >= 0) || s > 1e7) return "?";
-  const int total = static_cast<int>(s + 0.5);
-  char buf[32];
-  if (total >= 3600) {
-    std::snprintf(buf, sizeof buf, "%dh%02dm", total / 3600, (total / 60) % 60);
-  } else if (total >= 60) {
-    std::snprintf(buf, sizeof buf, "%dm%02ds", total / 60, total % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%ds", total);
-  }
-  return buf;
-}
-
-}  // namespace
 
 Progress::Progress(std::string what, std::string unit, long total, bool quiet, int tty, std::FILE* out)
     : what_(std::move(what)),
@@ -46,7 +31,7 @@ void Progress::advance(long n) {
     const int filled = static_cast<int>(width * done_ / total_);
     std::fprintf(out_, "\r%s [%s%s] %ld/%ld %s  elapsed %s  ETA %s   ", what_.c_str(),
                  std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done_, total_,
-                 unit_.c_str(), duration(elapsed).c_str(), duration(eta).c_str());
+                 unit_.c_str(), runner::formatDuration(elapsed).c_str(), runner::formatDuration(eta).c_str());
     std::fflush(out_);
     return;
   }
@@ -54,8 +39,8 @@ void Progress::advance(long n) {
   if (tenth > last_tenth_ || (done_ == total_ && last_tenth_ < 10)) {
     last_tenth_ = tenth;
     std::fprintf(out_, "%s: %ld/%ld %s (%d%%), elapsed %s, ETA %s\n", what_.c_str(), done_, total_,
-                 unit_.c_str(), static_cast<int>(100 * done_ / total_), duration(elapsed).c_str(),
-                 duration(eta).c_str());
+                 unit_.c_str(), static_cast<int>(100 * done_ / total_),
+                 runner::formatDuration(elapsed).c_str(), runner::formatDuration(eta).c_str());
     std::fflush(out_);
   }
 }
