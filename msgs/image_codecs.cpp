@@ -1,5 +1,3 @@
-#include "msgs/image_codecs_cv.hpp"
-
 #include <dlfcn.h>
 #include <png.h>
 #include <zlib.h>
@@ -7,6 +5,8 @@
 #include <atomic>
 #include <csetjmp>
 #include <stdexcept>
+
+#include "msgs/image_codecs_cv.hpp"
 
 namespace ob::msgs::codecs {
 namespace {

@@ -1,10 +1,10 @@
 // msgs::codecs: PNG written by libpng must be OpenCV's bytes exactly (the project's files keep
 // their bytes), and the rest goes through the lazily opened imgcodecs.
-#include "msgs/image_codecs_cv.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "msgs/image_codecs_cv.hpp"
 
 namespace ob::msgs::codecs {
 namespace {
