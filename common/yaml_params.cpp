@@ -143,7 +143,11 @@ std::string YamlParams::fileOf(const std::string& key_path) const {
   return best ? *best : file_;
 }
 
-std::string YamlParams::keyPath(const std::string& key) const { return joinKey(path_, key); }
+// A key is user text: escaped (common/text.hpp) so that every message naming it stays one line,
+// whatever a YAML quoted scalar folded into it (an empty line in a multi-line key is a line break).
+std::string YamlParams::keyPath(const std::string& key) const {
+  return joinKey(path_, escapeForMessage(key));
+}
 
 namespace {
 
