@@ -125,18 +125,6 @@ void RunLog::plan(const planner::Path& path, int goal_index) {
   for (const auto& p : path.poses) plans_ += records::csvRow({static_cast<double>(goal_index), p.x, p.y});
 }
 
-void writeCostmapImage(const costmap::Costmap2D& map, const std::string& frame, const std::string& png_path) {
-  writeFileAtomic(png_path, costmap::encodeCostmapPng(map));
-  records::GridGeometry g;
-  g.origin_x = map.getOriginX();
-  g.origin_y = map.getOriginY();
-  g.resolution = map.getResolution();
-  g.width = map.getSizeInCellsX();
-  g.height = map.getSizeInCellsY();
-  g.frame_id = frame;
-  writeFileAtomic(records::geometryPathOf(png_path), records::geometryJson(g));
-}
-
 namespace {
 
 records::GridGeometry geometryOf(const costmap::Costmap2D& map, const std::string& frame) {
@@ -151,6 +139,11 @@ records::GridGeometry geometryOf(const costmap::Costmap2D& map, const std::strin
 }
 
 }  // namespace
+
+void writeCostmapImage(const costmap::Costmap2D& map, const std::string& frame, const std::string& png_path) {
+  writeFileAtomic(png_path, costmap::encodeCostmapPng(map));
+  writeFileAtomic(records::geometryPathOf(png_path), records::geometryJson(geometryOf(map, frame)));
+}
 
 void CostmapMoments::observe(msgs::Time now, bool on_vegetation, const costmap::CostmapStack& local,
                              const costmap::CostmapStack& global) {
