@@ -32,7 +32,7 @@ std::string commandLine(const CLI::App& app) {
       if (opt->count() == 0 || opt->get_name() == "--help") continue;
       const auto results = opt->results();
       const std::string name = opt->get_lnames().empty() ? "" : "--" + opt->get_lnames().front();
-      if (opt->get_type_size() == 0) {
+      if (opt->get_items_expected_max() == 0) {  // a flag (-q): its results read "true"
         out += " " + name;
         continue;
       }
@@ -74,8 +74,9 @@ void addSuiteCommand(CommandRegistry& registry) {
                                    opts.out_dir.c_str(), res.done_before, res.ran, res.failed,
                                    res.interrupted ? ", interrupted" : "");
                        if (res.interrupted) {
-                         std::printf("%d runs not run; continue with: %s --resume\n", res.not_run,
-                                     opts.command_line.c_str());
+                         const bool resumed = opts.command_line.find(" --resume") != std::string::npos;
+                         std::printf("%d runs not run; continue with: %s%s\n", res.not_run,
+                                     opts.command_line.c_str(), resumed ? "" : " --resume");
                          return 130;
                        }
                        std::printf("results: %s/runs.jsonl, %s/summary.csv\n", opts.out_dir.c_str(),

@@ -312,8 +312,16 @@ TEST(EngineCli, InterruptStopsCleanlyAndMarksTheRestNotRun) {
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   const std::string summary = test::slurp((dir / "summary.csv").string());
   EXPECT_NE(summary.find("not_run"), std::string::npos) << summary;
-  const auto resumed = test::runCommand(suite + " --resume");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  // The line it prints is the command to run next, as the parsed options reproduce it (a flag
+  // as its name, not "--quiet true").
+  const std::string hint = "continue with: orchard-bench ";
+  const auto at = r.out.find(hint);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string rest = r.out.substr(at + hint.size(), r.out.find('\n', at) - at - hint.size());
+  EXPECT_NE(rest.find(" --quiet"), std::string::npos) << rest;
+  EXPECT_EQ(rest.find(" true"), std::string::npos) << rest;
+  const auto resumed = test::runCommand(std::string(OB_CLI) + " " + rest);
+  ASSERT_EQ(resumed.exit_code, 0) << rest << "\n" << resumed.err;
   EXPECT_EQ(deterministicRecords(dir).size(), 4U);
   EXPECT_EQ(test::slurp((dir / "summary.csv").string()).find("not_run"), std::string::npos);
 }
