@@ -7,8 +7,8 @@ namespace ob::sim {
 namespace {
 
 constexpr int kSolidMask = kGroupSolid | kGroupGround;
-constexpr std::size_t kAzimuthBinningMinBeams = 4096;  // a 3-D sweep, not the LMS111's 541 beams
-constexpr int kAzimuthBins = 720;                      // 0.5° each
+constexpr std::size_t kAzimuthBinningMinBeams = 256;  // a sweep: the LMS111 (541 beams), a VLP-16
+constexpr int kAzimuthBins = 720;                     // 0.5° each
 
 //! Range of one beam: the nearer of the SOLID/ground hit and a vegetation return, plus noise.
 //! Returns +inf when nothing lies within max_range.
@@ -58,8 +58,10 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
   ranges.resize(directions.size());
   if (returns != nullptr) returns->resize(directions.size());
   if (object_ids != nullptr) object_ids->resize(directions.size());
-  // A large batch (a 3-D sweep) splits the candidates by azimuth: the same returns and draws,
-  // each beam testing only the volumes it can reach (VegetationModel::candidatesByAzimuth).
+  // A sweep (the LMS111's 541 beams, a VLP-16's 28 800) splits the candidates by azimuth: the
+  // same returns and draws, each beam testing only the volumes it can reach
+  // (VegetationModel::candidatesByAzimuth). In the orchard this took the LMS111's interval
+  // search from 6.3 % of a run to 3.5 % (binning included).
   const bool binned = directions.size() >= kAzimuthBinningMinBeams && candidates.size() > 1;
   const auto by_azimuth = binned ? vegetation.candidatesByAzimuth(origin, candidates, kAzimuthBins)
                                  : std::vector<std::vector<std::size_t>>{};
