@@ -42,11 +42,16 @@ struct PlanBudget {
   std::optional<double> max_planning_time;  // [s] wall clock
 };
 
-//! What a planner returns: the path or a typed failure, and what it cost to find it.
 //! A planner's parameters as OMPL's Benchmark records them (ParamSet::getParams): name and value
 //! as text, e.g. {"range", "2.5"}, {"goal_bias", "0.05"}.
 using PlannerSettings = std::vector<std::pair<std::string, std::string>>;
 
+//! A setting's value as PlannerSettings holds it: a number to 10 significant digits, a bool as
+//! "1" / "0" (as OMPL's ParamSet prints one).
+std::string settingText(double v);
+std::string settingText(bool v);
+
+//! What a planner returns: the path or a typed failure, and what it cost to find it.
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoValidPath;
   Path path;                   // empty unless status is kSuccess or kApproximate

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include "common/error.hpp"
 
@@ -268,14 +267,6 @@ PlanResult NavfnPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pos
 // --- Benchmark log ----------------------------------------------------------------------------
 
 namespace {
-
-std::string settingText(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
-std::string settingText(bool v) { return v ? "1" : "0"; }  // as OMPL's ParamSet prints a bool
 
 std::optional<double> navfnTimeLimit(const PlanBudget& budget, double configured) {
   const double t = budget.max_planning_time.value_or(configured);

@@ -538,30 +538,21 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& costmap, const msgs::Pose
   return finish(result.status, std::string(status.asString()));
 }
 
-namespace {
-std::string settingText(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
-}  // namespace
-
 PlannerSettings OmplPlanner::settings() const {
   const auto& c = config_;
   PlannerSettings s = {
       {"planner", c.planner},
       {"state_space", c.state_space},
       {"collision_model", c.collision_model},
-      {"allow_unknown", c.allow_unknown ? "1" : "0"},
+      {"allow_unknown", settingText(c.allow_unknown)},
       {"cost_travel_multiplier", settingText(c.cost_travel_multiplier)},
       {"termination", c.termination == OmplTermination::kTime ? "time" : "iterations"},
       {"max_iterations", std::to_string(c.max_iterations)},
       {"max_planning_time", settingText(c.max_planning_time)},
-      {"stop_on_first_solution", c.stop_on_first_solution ? "1" : "0"},
+      {"stop_on_first_solution", settingText(c.stop_on_first_solution)},
       {"goal_tolerance", settingText(c.goal_tolerance)},
       {"range", settingText(c.range)},
-      {"simplify", c.simplify ? "1" : "0"},
+      {"simplify", settingText(c.simplify)},
   };
   s.insert(s.end(), ompl_params_.begin(), ompl_params_.end());
   return s;

@@ -10,6 +10,15 @@
 #include "common/random.hpp"
 
 namespace ob::planner {
+
+std::string settingText(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+std::string settingText(bool v) { return v ? "1" : "0"; }
+
 namespace {
 
 void pathCosts(const costmap::Costmap2D& costmap, const Path& path, double& avg, double& max) {
