@@ -63,9 +63,9 @@ struct CollisionWorld::Impl {
   }
 };
 
-CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+CollisionWorld::CollisionWorld(const Scene& scene, int groups) : impl_(std::make_unique<Impl>()) {
   for (const SceneObject& o : scene.objects()) {
-    if (o.mesh.empty()) continue;
+    if (o.mesh.empty() || (o.info.group & groups) == 0) continue;
     auto body = std::make_unique<Impl::Body>();
     body->vertices.reserve(o.mesh.positions.size() * 3);
     for (const auto& p : o.mesh.positions) {

@@ -1,8 +1,9 @@
 #pragma once
-// The Bullet side of the scene: one btCollisionWorld holding every object's triangle mesh
+// The Bullet side of the scene: one btCollisionWorld holding the objects' triangle meshes
 // (btBvhTriangleMeshShape; a grass patch is one mesh of all its blades; a rough ground is the
-// mesh of its grid, see sim/ground.hpp) in the collision groups of sim/scene.hpp. Bullet stays inside
-// collision_world.cpp; this header is Bullet-free.
+// mesh of its grid, see sim/ground.hpp) in the collision groups of sim/scene.hpp. The simulator's
+// world holds the ground and SOLID objects only (what its queries ask for); tests may add the
+// vegetation meshes. Bullet stays inside collision_world.cpp; this header is Bullet-free.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -31,8 +32,10 @@ struct RayHit {
 
 class CollisionWorld {
  public:
-  //! Builds the world from the scene's meshes (copied: the scene may go away afterwards).
-  explicit CollisionWorld(const Scene& scene);
+  //! Builds the world from the meshes of the scene's objects whose group is in `groups` (copied:
+  //! the scene may go away afterwards). Objects of other groups are left out, and no query can
+  //! then meet them.
+  explicit CollisionWorld(const Scene& scene, int groups = kGroupGround | kGroupSolid | kGroupVegetation);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;

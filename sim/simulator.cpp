@@ -38,7 +38,10 @@ Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std
       lidar3d_rng_(makeRng(seed, "sensor.lidar3d")),
       step_(msgs::Duration::fromSeconds(world.robot.step)) {
   scene_ = std::make_unique<Scene>(Scene::build(world, seed));
-  world_ = std::make_unique<CollisionWorld>(*scene_);
+  // Bullet answers the LiDARs (SOLID and ground; vegetation is VegetationModel's) and the
+  // robot's contacts (SOLID): grass blades and foliage meshes would only cost a BVH build and
+  // every ray's broadphase walk.
+  world_ = std::make_unique<CollisionWorld>(*scene_, kGroupGround | kGroupSolid);
   truth_ = std::make_unique<GroundTruth>(*scene_);
   vegetation_ = std::make_unique<VegetationModel>(*scene_);
   robot_ = std::make_unique<Robot>(world.robot, *scene_, *world_, seed);

@@ -305,7 +305,9 @@ TEST(Lidar3d, ObjectIdsNameWhatEachReturnCameFromAndChangeNoRange) {
   for (std::size_t i = 0; i < c.size(); ++i) {
     const bool nan = std::isnan(c.points[i].x);
     ASSERT_EQ(nan, std::isnan(plain.points[i].x)) << i;
-    if (!nan) ASSERT_EQ(c.points[i].x, plain.points[i].x) << i;
+    if (!nan) {
+      ASSERT_EQ(c.points[i].x, plain.points[i].x) << i;
+    }
     EXPECT_EQ(nan, ids[i] == 0) << i;
   }
   const auto kindAt = [&](std::size_t i) {
