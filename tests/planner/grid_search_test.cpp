@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -572,6 +573,136 @@ TEST_F(Fixture, SameRequestSamePath) {
     EXPECT_EQ(r1.path.poses[i].y, r3.path.poses[i].y);
   }
   EXPECT_EQ(r1.iterations, r3.iterations);
+}
+
+namespace smoother_reference {
+
+//! Smac's smoother pass as the plain one-sweep-at-a-time loop (the implementation before the
+//! sweeps were pipelined): the reference the pipelined pass must equal bit for bit.
+bool admissible(const Costmap2D* map, const msgs::Pose2D& p) {
+  if (map == nullptr) return true;
+  unsigned int mx = 0, my = 0;
+  if (!map->worldToMap(p.x, p.y, mx, my)) return false;
+  const std::uint8_t c = map->getCost(mx, my);
+  return !(c > costmap::MAX_NON_OBSTACLE && c != costmap::NO_INFORMATION);
+}
+
+double& field(msgs::Pose2D& p, int d) { return d == 0 ? p.x : p.y; }
+
+bool pass(const SmootherParams& prm, std::vector<msgs::Pose2D>& path, const Costmap2D* map, int refinement) {
+  std::vector<msgs::Pose2D> new_path = path, last_path = path;
+  const std::size_t n = path.size();
+  int iterations = 0;
+  double change = prm.tolerance;
+  while (change >= prm.tolerance) {
+    ++iterations;
+    change = 0.0;
+    if (iterations >= prm.max_iterations) {
+      path = last_path;
+      return false;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      for (int d = 0; d < 2; ++d) {
+        const double x_i = field(path[i], d);
+        double& y_i = field(new_path[i], d);
+        const double y_prev = field(new_path[i - 1], d), y_next = field(new_path[i + 1], d);
+        const double before = y_i;
+        y_i += prm.w_data * (x_i - y_i) + prm.w_smooth * (y_next + y_prev - 2.0 * y_i);
+        change += std::abs(y_i - before);
+      }
+      if (!admissible(map, new_path[i])) {
+        path = last_path;
+        return false;
+      }
+    }
+    last_path = new_path;
+  }
+  bool ok = true;
+  if (prm.do_refinement && refinement < 4) ok = pass(prm, new_path, map, refinement + 1);
+  path = new_path;
+  return ok;
+}
+
+bool smooth(const SmootherParams& prm, std::vector<msgs::Pose2D>& poses, const Costmap2D* map) {
+  if (prm.max_iterations <= 0) return false;
+  if (poses.size() <= 11) return true;
+  return pass(prm, poses, map, 0);
+}
+
+}  // namespace smoother_reference
+
+TEST(GridSearch, PipelinedSmootherIsTheOneSweepAtATimeLoop) {
+  // Random grid paths on random maps (obstacles, unknown, costs), with sweep limits around the
+  // pipeline's depth, tolerances that converge early or never, and refinement on and off: the
+  // pipelined pass gives the reference's status and every coordinate to the bit.
+  Rng rng(20261222);
+  std::uniform_int_distribution<int> cell(0, 59), step(-1, 1), length(12, 160), pick(0, 99);
+  const int limits[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 50, 1000};
+  const double tolerances[] = {1e-10, 1e-6, 1e-3, 1e-1, 10.0};
+  int converged = 0, stopped = 0, same_path = 0, edge_rejects = 0, edge_accepts = 0;
+  for (int c = 0; c < 3000; ++c) {
+    Costmap2D map(60, 60, 0.05, -1.0 + 0.001 * pick(rng), 2.0);
+    const int clutter = pick(rng) % 4;  // 0: open ... 3: dense
+    for (unsigned y = 0; y < 60; ++y) {
+      for (unsigned x = 0; x < 60; ++x) {
+        const int r = pick(rng);
+        std::uint8_t cost = static_cast<std::uint8_t>(r < 60 ? 0 : r * 2);
+        if (r < clutter * 2) cost = costmap::LETHAL_OBSTACLE;
+        if (r == 99 && clutter > 0) cost = costmap::NO_INFORMATION;
+        if (r == 98 && clutter > 1) cost = costmap::INSCRIBED_INFLATED_OBSTACLE;
+        map.setCost(x, y, cost);
+      }
+    }
+    std::vector<msgs::Pose2D> path;
+    const bool on_edges = pick(rng) < 15;
+    int x = cell(rng), y = cell(rng);
+    const int n = length(rng);
+    for (int i = 0; i < n; ++i) {
+      double wx = 0, wy = 0;
+      map.mapToWorld(static_cast<unsigned>(x), static_cast<unsigned>(y), wx, wy);
+      if (on_edges) {  // a cell's corner: the admissibility check's division decides the cell
+        wx -= 0.025;
+        wy -= 0.025;
+      }
+      path.push_back({wx, wy, 0.01 * i});
+      x = std::clamp(x + step(rng), 0, 59);
+      y = std::clamp(y + step(rng), 0, 59);
+    }
+    SmootherParams prm;
+    prm.max_iterations = limits[pick(rng) % 12];
+    prm.tolerance = tolerances[pick(rng) % 5];
+    prm.w_data = 0.05 + 0.004 * pick(rng);
+    prm.w_smooth = 0.05 + 0.0045 * pick(rng);
+    prm.do_refinement = pick(rng) < 70;
+    if (on_edges && pick(rng) < 50) {  // the points stay where they are and are all checked
+      prm.w_data = 1.0;
+      prm.w_smooth = 0.0;
+    }
+    const Costmap2D* m = pick(rng) < 90 ? &map : nullptr;
+    std::vector<msgs::Pose2D> want = path, got = path;
+    const bool want_ok = smoother_reference::smooth(prm, want, m);
+    const bool got_ok = PathSmoother(prm).smooth(got, m);
+    ASSERT_EQ(got_ok, want_ok) << "case " << c;
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(got[i].x, want[i].x) << "case " << c << " point " << i;
+      ASSERT_EQ(got[i].y, want[i].y) << "case " << c << " point " << i;
+      ASSERT_EQ(got[i].theta, want[i].theta) << "case " << c << " point " << i;
+    }
+    (want_ok ? converged : stopped) += 1;
+    if (on_edges && prm.w_data == 1.0 && m != nullptr && prm.max_iterations > 1)
+      (want_ok ? edge_accepts : edge_rejects) += 1;
+    bool moved = false;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      moved = moved || got[i].x != path[i].x || got[i].y != path[i].y;
+    if (!moved) ++same_path;
+  }
+  // Both ends of a pass are exercised, and so are passes that end on their first sweep.
+  EXPECT_GT(converged, 300);
+  EXPECT_GT(stopped, 300);
+  EXPECT_GT(same_path, 30);
+  EXPECT_GT(edge_rejects, 20);
+  EXPECT_GT(edge_accepts, 20);
 }
 
 }  // namespace
