@@ -411,8 +411,10 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
 
   std::vector<RunSpec> not_run;
   if (outcome.interrupted) {
-    std::set<std::string> recorded;
-    for (const auto& r : records::readRunsJsonl(jsonl)) recorded.insert(r.run_id);
+    std::set<std::string> recorded;  // none when the first run had not finished
+    if (fs::exists(jsonl)) {
+      for (const auto& r : records::readRunsJsonl(jsonl)) recorded.insert(r.run_id);
+    }
     for (const auto& r : runs) {
       if (!recorded.count(r.id())) not_run.push_back(r);
     }

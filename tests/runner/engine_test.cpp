@@ -301,6 +301,26 @@ TEST(EngineCli, ResumeAfterAKilledSuiteLosesNoFinishedRun) {
   EXPECT_EQ(deterministicRecords(dir), deterministicRecords(whole));
 }
 
+TEST(EngineCli, TerminatedBeforeTheFirstRunEndsMarksEveryRunNotRun) {
+  // SIGTERM while the first run is still running: no runs.jsonl yet, and none is needed to say
+  // what did not run.
+  const fs::path dir = freshDir("sigterm_first");
+  const std::string suite =
+      std::string(OB_CLI) + " suite " + kDir + "suite --jobs 1 -q --out " + dir.string();
+  const auto r =
+      test::runCommand("(" + suite + " & pid=$!; for i in $(seq 600); do [ -d " + (dir / "runs").string() +
+                       " ] && break; sleep 0.05; done; kill -TERM $pid; "
+                       "wait $pid; echo rc=$?)");
+  ASSERT_FALSE(fs::exists(dir / "runs.jsonl")) << "the first run finished before the signal";
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  EXPECT_EQ(r.err.find("cannot open"), std::string::npos) << r.err;
+  const std::string summary = test::slurp((dir / "summary.csv").string());
+  EXPECT_NE(summary.find("not_run"), std::string::npos) << summary;
+  const auto resumed = test::runCommand(suite + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(deterministicRecords(dir).size(), 4U);
+}
+
 TEST(EngineCli, InterruptStopsCleanlyAndMarksTheRestNotRun) {
   const fs::path dir = freshDir("sigint");
   const std::string suite =
