@@ -56,8 +56,8 @@ std::size_t firstPixel(const cv::Mat& components, int k, const PixelRect& r, int
 //! part of an image `width` wide whose top-left pixel is (x0, y0).
 void componentInstances(const cv::Mat& binary, msgs::SegClass seg_class, int min_area, int x0, int y0,
                         int width, std::vector<std::pair<std::size_t, Instance>>& out) {
-  cv::Mat components, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(binary, components, stats, centroids, 8, CV_32S);
+  cv::Mat components, stats;
+  const int n = connectedComponents8(binary, components, stats);
   for (int k = 1; k < n; ++k) {
     if (stats.at<int>(k, cv::CC_STAT_AREA) < min_area) continue;
     const PixelRect r{stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),

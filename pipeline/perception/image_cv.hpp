@@ -25,4 +25,11 @@ inline cv::Mat toCvMat(const msgs::Image& image) {
 //! A copy of `mat` as an image of `encoding` (whose type must match the mat's).
 msgs::Image fromCvMat(const cv::Mat& mat, const std::string& encoding, const msgs::Header& header = {});
 
+//! cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S), centroids left
+//! out; returns the number of labels. A run labels each segmented frame's traversable mask twice
+//! (the oracle segmenter's instances, and the truth's annotation it is scored against), so the
+//! last two inputs (per thread) and their results are kept: the same pixels give the same labels
+//! and stats, shared with the cache. Callers only read `labels` and `stats`.
+int connectedComponents8(const cv::Mat& binary, cv::Mat& labels, cv::Mat& stats);
+
 }  // namespace ob::perception

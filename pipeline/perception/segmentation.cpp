@@ -79,8 +79,8 @@ std::vector<Instance> instancesFromClassImage(const msgs::Image& classes,
   const cv::Mat cls = toCvMat(classes);
   for (const msgs::SegClass c : wanted) {
     cv::Mat binary = cls == static_cast<int>(c);
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+    cv::Mat labels, stats;
+    const int n = connectedComponents8(binary, labels, stats);
     for (int k = 1; k < n; ++k) {
       const int area = stats.at<int>(k, cv::CC_STAT_AREA);
       if (area < min_area) continue;
