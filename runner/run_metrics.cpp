@@ -68,7 +68,7 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   if (!frame) return;
   const auto it = truth_.find(frame->segmentation.header.stamp.ns);
   if (it == truth_.end()) return;
-  const Truth& t = it->second;
+  const Truth t = it->second;
   const bool have_ids = t.objects && !t.objects->empty();
   const perception::Annotation truth =
       perception::annotateFrame(*t.labels, have_ids ? t.objects.get() : nullptr);
@@ -78,6 +78,9 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   perception::addInstanceFrame(instances_, frame->segmentation.instances, truth.instances,
                                perception::kInstanceMatchIou, perception::kAnnotationMinAreaPx);
   ++frames_;
+  // A frame is handed on once: its truth (~1.3 MB of labels and object ids) can go. Keeping every
+  // frame's until the 64th newer one pushed it out grew a run by ~80 MB of fresh pages.
+  truth_.erase(it);
 }
 
 records::SegmentationCounts SegmentationTally::counts() const {

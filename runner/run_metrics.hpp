@@ -66,7 +66,7 @@ class SegmentationTally {
  public:
   //! The truth is the one ground truth, perception::annotateFrame() (kAnnotationClosingPx).
   SegmentationTally() = default;
-  //! Keeps the ground truth of a rendered frame (the newest 64) until the pipeline hands it on:
+  //! Keeps the ground truth of a rendered frame (at most the newest 64) until the pipeline hands it on:
   //! its label image and the scene object id per pixel (row-major, the labels' size; null or empty
   //! when the camera gave none: obstacles are then split by label components).
   void rememberFrame(const std::shared_ptr<const msgs::Image>& labels,

@@ -120,7 +120,10 @@ void CameraFeed::add(sim::CameraFrame frame) {
 CameraFeed::Unrendered& CameraFeed::renderedWith(msgs::Time stamp, bool is_depth) {
   for (auto& f : unrendered_) {
     if ((is_depth ? f.depth_stamp : f.rgb_stamp) == stamp) {
-      sim_.render(f.frame);
+      if (!f.frame.rendered) {
+        sim_.render(f.frame);
+        std::vector<float>().swap(f.frame.true_depth);  // the pipeline gets no exact depth
+      }
       return f;
     }
   }
