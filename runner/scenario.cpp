@@ -43,7 +43,8 @@ YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sour
   const std::string canonical = fs::weakly_canonical(fs::path(file)).string();
   for (const auto& c : chain) {
     if (c == canonical)
-      throw UserError(file + ":1: include: include cycle (" + chain.front() + " ... " + file + ")");
+      throw UserError(file + ":1: include: include cycle (" + escapeForMessage(chain.front()) + " ... " +
+                      escapeForMessage(file) + ")");
   }
   if (static_cast<int>(chain.size()) >= kMaxIncludeDepth) {
     throw UserError(file + ":1: include: includes nested deeper than " + std::to_string(kMaxIncludeDepth));
@@ -79,10 +80,11 @@ YAML::Node loadWithIncludes(const std::string& file, YamlParams::SourceMap& sour
     }
     const fs::path dir = fs::path(file).parent_path();
     for (const auto& f : files) {
+      requireText(f, file + ":" + std::to_string(inc.Mark().line + 1) + ": include");
       const fs::path p = fs::path(f).is_absolute() ? fs::path(f) : dir / f;
       if (!fs::exists(p)) {
         throw UserError(file + ":" + std::to_string(inc.Mark().line + 1) + ": include: no such file " +
-                        p.string());
+                        escapeForMessage(p.string()));
       }
       const YAML::Node base = loadWithIncludes(p.string(), sources, chain, loaded);
       merged = mergeYaml(merged, base);  // sources of `base` were recorded when it was loaded
