@@ -53,6 +53,8 @@ int connectedComponents8(const cv::Mat& binary, cv::Mat& labels, cv::Mat& stats)
   }
   Entry& e = cache[next];
   next = 1 - next;
+  // New buffers: a caller may still hold this entry's labels and stats, which must not change.
+  e = Entry{};
   cv::Mat centroids;
   e.count = cv::connectedComponentsWithStats(binary, e.labels, e.stats, centroids, 8, CV_32S);
   binary.copyTo(e.binary);

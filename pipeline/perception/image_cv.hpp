@@ -29,7 +29,8 @@ msgs::Image fromCvMat(const cv::Mat& mat, const std::string& encoding, const msg
 //! out; returns the number of labels. A run labels each segmented frame's traversable mask twice
 //! (the oracle segmenter's instances, and the truth's annotation it is scored against), so the
 //! last two inputs (per thread) and their results are kept: the same pixels give the same labels
-//! and stats, shared with the cache. Callers only read `labels` and `stats`.
+//! and stats, shared with the cache (never written after they are handed out). Callers only
+//! read `labels` and `stats`.
 int connectedComponents8(const cv::Mat& binary, cv::Mat& labels, cv::Mat& stats);
 
 }  // namespace ob::perception

@@ -20,7 +20,9 @@ if(OB_BUILD_TESTS)
     SOURCES annotation_test.cpp forest_test.cpp oracle_segmenter_test.cpp segmentation_dataset_test.cpp segmentation_test.cpp
             perception_costmap_test.cpp perception_pipeline_test.cpp yolo_segmenter_test.cpp
     # ob_runner: the pipeline into costmap stacks through the runner's CostmapFanOut.
-    LIBS ob_test_synthetic_scene ob_runner nlohmann_json::nlohmann_json)
+    LIBS ob_test_synthetic_scene ob_runner nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  # segmentation_test calls connectedComponents8 (image_cv.hpp) with cv::Mat masks.
+  target_include_directories(perception_segmenter_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 endif()
 
 if(OB_BUILD_TESTS)

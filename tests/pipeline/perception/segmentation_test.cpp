@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "common/random.hpp"
+#include "pipeline/perception/image_cv.hpp"
 #include "pipeline/perception/masked_depth.hpp"
 #include "pipeline/perception/segmentation_metrics.hpp"
 #include "tests/pipeline/perception/label_art.hpp"
@@ -288,6 +291,43 @@ TEST(SegmentationMetrics, ConfusionMatrixPrecisionRecallIou) {
   EXPECT_EQ(cm.total(), 12U);
   EXPECT_DOUBLE_EQ(cm.metrics(SegClass::kTraversable).iou, 0.25);
   EXPECT_DOUBLE_EQ(cm.pixelAccuracy(), 0.25);
+}
+
+TEST(ConnectedComponents8, IsOpenCvsAndWhatItHandedOutStaysAsItWas) {
+  // Three random masks labelled in turn, twice over, through the two-entry cache: every result
+  // is OpenCV's own, and the labels and stats handed out first do not change while the cache
+  // takes other inputs (an entry is refilled in new buffers, never in the ones handed out).
+  Rng rng(5);
+  std::uniform_int_distribution<int> bit(0, 2);
+  std::vector<cv::Mat> masks, want_labels, want_stats;
+  std::vector<int> want_n;
+  for (int m = 0; m < 3; ++m) {
+    cv::Mat mask(30, 40, CV_8UC1);
+    for (int r = 0; r < mask.rows; ++r)
+      for (int c = 0; c < mask.cols; ++c) mask.at<std::uint8_t>(r, c) = bit(rng) == 0 ? 255 : 0;
+    cv::Mat labels, stats, centroids;
+    want_n.push_back(cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S));
+    masks.push_back(mask);
+    want_labels.push_back(labels);
+    want_stats.push_back(stats);
+  }
+  const auto same = [](const cv::Mat& a, const cv::Mat& b) {
+    return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+  };
+  cv::Mat held_labels, held_stats;
+  ASSERT_EQ(connectedComponents8(masks[0], held_labels, held_stats), want_n[0]);
+  const cv::Mat held_labels_copy = held_labels.clone(), held_stats_copy = held_stats.clone();
+  for (int round = 0; round < 2; ++round) {
+    for (int m = 0; m < 3; ++m) {
+      cv::Mat labels, stats;
+      ASSERT_EQ(connectedComponents8(masks[m], labels, stats), want_n[m])
+          << "round " << round << " mask " << m;
+      EXPECT_TRUE(same(labels, want_labels[m])) << "round " << round << " mask " << m;
+      EXPECT_TRUE(same(stats, want_stats[m])) << "round " << round << " mask " << m;
+    }
+  }
+  EXPECT_TRUE(same(held_labels, held_labels_copy));
+  EXPECT_TRUE(same(held_stats, held_stats_copy));
 }
 
 }  // namespace
