@@ -68,7 +68,7 @@ void SegmentationTally::update(const perception::PerceptionPipeline& pipeline) {
   if (!frame) return;
   const auto it = truth_.find(frame->segmentation.header.stamp.ns);
   if (it == truth_.end()) return;
-  const Truth t = it->second;
+  const Truth& t = it->second;
   const bool have_ids = t.objects && !t.objects->empty();
   const perception::Annotation truth =
       perception::annotateFrame(*t.labels, have_ids ? t.objects.get() : nullptr);

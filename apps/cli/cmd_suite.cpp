@@ -74,9 +74,8 @@ void addSuiteCommand(CommandRegistry& registry) {
                                    opts.out_dir.c_str(), res.done_before, res.ran, res.failed,
                                    res.interrupted ? ", interrupted" : "");
                        if (res.interrupted) {
-                         const bool resumed = opts.command_line.find(" --resume") != std::string::npos;
                          std::printf("%d runs not run; continue with: %s%s\n", res.not_run,
-                                     opts.command_line.c_str(), resumed ? "" : " --resume");
+                                     opts.command_line.c_str(), opts.resume ? "" : " --resume");
                          return 130;
                        }
                        std::printf("results: %s/runs.jsonl, %s/summary.csv\n", opts.out_dir.c_str(),
