@@ -1,6 +1,6 @@
 // Simulator benchmarks: camera render at 640×400 with 10k and 50k grass blades (goal ≥ 100 fps on
-// one core), a full camera frame (render + stereo depth model), an LMS111 scan from inside a
-// grass field (goal ≤ 4 ms), a 16-ring 3-D scan, and one robot step in grass; building a rough
+// one core), a full camera frame (render + stereo depth model), the noise models alone, an LMS111 scan from
+// inside a grass field (goal ≤ 4 ms), a 16-ring 3-D scan, and one robot step in grass; building a rough
 // ground (height field) and a scan over it, each against the plane.
 //
 // llvmpipe runs on LP_NUM_THREADS rasteriser threads; the benchmarks set 0 (everything on the
@@ -94,6 +94,35 @@ void BM_CameraFrame640x400(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CameraFrame640x400)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+//! The camera's noise models alone on one rendered 640 × 400 frame: Arg 0 the stereo depth
+//! model (disparity noise and speckle dropouts), Arg 1 the RGB pixel noise.
+void BM_CameraNoise640x400(benchmark::State& state) {
+  World& w = world(10000);
+  const CameraConfig cc;
+  RenderSettings rs;
+  rs.intrinsics = PinholeIntrinsics::fromHfov(640, 400, cc.hfov);
+  rs.sun = cc.sun;
+  Renderer renderer(w.scene, rs);
+  RenderOutput frame;
+  renderer.render(Robot::pose3dAt(kPose, w.scene.ground(), w.scene.config().robot) *
+                      mountTransform(cc.mount) * opticalInLink(),
+                  frame);
+  std::vector<float> depth;
+  std::vector<std::uint8_t> rgb;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      applyDepthModel(cc, rs.intrinsics.fx, frame.width, frame.height, frame.depth, ++seed, depth);
+      benchmark::DoNotOptimize(depth.data());
+    } else {
+      rgb = frame.rgb;
+      applyPixelNoise(rgb, cc.pixel_noise, ++seed);
+      benchmark::DoNotOptimize(rgb.data());
+    }
+  }
+}
+BENCHMARK(BM_CameraNoise640x400)->ArgName("rgb")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_Lms111ScanInGrass(benchmark::State& state) {
   World& w = world(static_cast<int>(state.range(0)));

@@ -138,11 +138,13 @@ std::vector<float> referenceDepthModel(const CameraConfig& c, double fx, int wid
 
 TEST(CameraModel, PixelNoiseEqualsTheFixedPointReferenceBitForBit) {
   std::mt19937_64 rng(5);
-  std::vector<std::uint8_t> image(3 * 640 * 40);
+  // Not a whole number of 256-pixel blocks, and an odd last block (the SSE2 path's pairs).
+  std::vector<std::uint8_t> image(3 * (640 * 40 + 7));
   for (auto& b : image) b = static_cast<std::uint8_t>(rng());
   image[0] = 0;  // both clamps are reached: dark and bright pixels under strong noise
   image[1] = 255;
-  for (const double std : {0.0, 0.4, 2.0, 7.5, 50.0}) {
+  // 300: a scale beyond 16 bits, which the SSE2 path leaves to the table.
+  for (const double std : {0.0, 0.4, 2.0, 7.5, 50.0, 208.0, 300.0}) {
     for (const std::uint64_t seed : {0ULL, 17ULL}) {
       std::vector<std::uint8_t> got = image, want = image;
       applyPixelNoise(got, std, seed);
@@ -155,7 +157,7 @@ TEST(CameraModel, PixelNoiseEqualsTheFixedPointReferenceBitForBit) {
 
 TEST(CameraModel, DepthModelEqualsThePixelByPixelReferenceBitForBit) {
   CameraConfig c;
-  const int w = 640, h = 41;  // not a whole number of 256-pixel blocks
+  const int w = 641, h = 41;  // not a whole number of 256-pixel blocks, an odd last one
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<float> depth(0.0F, 12.0F);
   std::vector<float> truth(static_cast<std::size_t>(w) * h);
