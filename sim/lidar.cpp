@@ -63,8 +63,8 @@ void castBeams(const std::vector<Eigen::Vector3d>& directions, const Eigen::Isom
   // (VegetationModel::candidatesByAzimuth). In the orchard this took the LMS111's interval
   // search from 6.3 % of a run to 3.5 % (binning included).
   const bool binned = directions.size() >= kAzimuthBinningMinBeams && candidates.size() > 1;
-  const auto by_azimuth = binned ? vegetation.candidatesByAzimuth(origin, candidates, kAzimuthBins)
-                                 : std::vector<std::vector<std::size_t>>{};
+  if (binned) vegetation.candidatesByAzimuth(origin, candidates, kAzimuthBins, scratch.by_azimuth);
+  const auto& by_azimuth = scratch.by_azimuth;
   BeamReturn what = BeamReturn::kNone;
   std::uint32_t object_id = 0;
   for (std::size_t i = 0; i < directions.size(); ++i) {

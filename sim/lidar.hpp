@@ -26,6 +26,7 @@ inline constexpr const char* kLidar3dFrame = "lidar3d";
 struct BeamScratch {
   std::vector<Ray> rays;
   std::vector<RayHit> hits;
+  std::vector<std::vector<std::size_t>> by_azimuth;  // VegetationModel::candidatesByAzimuth's bins
 };
 
 //! What a beam's return came from.

@@ -7,6 +7,7 @@ namespace ob::sim {
 namespace {
 
 constexpr double kStep = 0.05;  // [m] steps over which a sloping beam takes the stems' survival as constant
+constexpr double kSumMargin = 1e-6;  // relative: a bound on a sum of steps' masses, against its rounding
 
 //! Upper tail of the standard normal, 1 − Φ(x).
 double upperTail(double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); }
@@ -106,7 +107,15 @@ std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
 
 std::vector<std::vector<std::size_t>> VegetationModel::candidatesByAzimuth(
     Vec2 origin, const std::vector<std::size_t>& candidates, int bins) const {
-  std::vector<std::vector<std::size_t>> out(static_cast<std::size_t>(bins));
+  std::vector<std::vector<std::size_t>> out;
+  candidatesByAzimuth(origin, candidates, bins, out);
+  return out;
+}
+
+void VegetationModel::candidatesByAzimuth(Vec2 origin, const std::vector<std::size_t>& candidates, int bins,
+                                          std::vector<std::vector<std::size_t>>& out) const {
+  out.resize(static_cast<std::size_t>(bins));
+  for (auto& b : out) b.clear();
   const double width = 2 * M_PI / bins;
   constexpr double kPad = 1e-6;  // [m] and [rad]: rounding in clipToBox never reaches this far
   for (std::size_t idx : candidates) {
@@ -138,7 +147,6 @@ std::vector<std::vector<std::size_t>> VegetationModel::candidatesByAzimuth(
       if (list.empty() || list.back() != idx) list.push_back(idx);
     }
   }
-  return out;
 }
 
 int VegetationModel::azimuthBin(const Eigen::Vector3d& direction, int bins) {
@@ -231,6 +239,19 @@ void VegetationModel::intervals(const Ray& ray, double limit, const std::vector<
 VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
                                                       const std::vector<std::size_t>& candidates,
                                                       Rng& rng) const {
+  return sampleReturn(ray, limit, beam, candidates, rng, true);
+}
+
+VegetationModel::Return VegetationModel::sampleReturnEveryStep(const Ray& ray, double limit,
+                                                               const BeamModel& beam,
+                                                               const std::vector<std::size_t>& candidates,
+                                                               Rng& rng) const {
+  return sampleReturn(ray, limit, beam, candidates, rng, false);
+}
+
+VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
+                                                      const std::vector<std::size_t>& candidates, Rng& rng,
+                                                      bool cut_thinning) const {
   thread_local std::vector<Interval> ivs;
   intervals(ray, limit, candidates, ivs);
   Return best;
@@ -251,11 +272,17 @@ VegetationModel::Return VegetationModel::sampleReturn(const Ray& ray, double lim
     const double c = stems ? v.stem_width + beam.exit_diameter : 1.0;
     const double div = stems ? beam.divergence : 0.0;
     const double step = (!stems || std::abs(dz) < 1e-9) ? INFINITY : kStep;
+    // A rising beam meets ever fewer stems: the survival falls with height, so no later step is
+    // denser than the current one. Once the rest of the interval at the current step's density
+    // could not hold the remaining mass, no later step can return and the interval is done. The
+    // margin is far beyond the rounding of the steps' sum: the same returns, to the bit.
+    const bool thinning = cut_thinning && step < INFINITY && dz > 0;
     for (double a = iv.t0; a < end;) {
       const double b = std::min(end, a + step);
       const double A =
           stems ? v.k * v.stem_density * survival(iv.volume, z0 + dz * 0.5 * (a + b)) : v.extinction;
       const LinearPiece piece{A, c, div};
+      if (thinning && piece.integral(a, end) * (1.0 + kSumMargin) < remaining) break;
       const double mass = piece.integral(a, b);
       if (mass >= remaining) {
         best = {piece.reach(a, b, remaining), v.object_id};

@@ -49,6 +49,9 @@ class VegetationModel {
   std::vector<std::vector<std::size_t>> candidatesByAzimuth(Vec2 origin,
                                                             const std::vector<std::size_t>& candidates,
                                                             int bins) const;
+  //! The same into `out`, whose lists keep their capacity from one scan to the next.
+  void candidatesByAzimuth(Vec2 origin, const std::vector<std::size_t>& candidates, int bins,
+                           std::vector<std::vector<std::size_t>>& out) const;
   //! The bin of candidatesByAzimuth() a direction falls in.
   static int azimuthBin(const Eigen::Vector3d& direction, int bins);
 
@@ -57,6 +60,10 @@ class VegetationModel {
   //! (from near()) are considered.
   Return sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
                       const std::vector<std::size_t>& candidates, Rng& rng) const;
+  //! sampleReturn() taking every integration step: a rising beam is not let off the rest of a
+  //! patch whose thinning stems can no longer stop it. The same returns and draws; for tests.
+  Return sampleReturnEveryStep(const Ray& ray, double limit, const BeamModel& beam,
+                               const std::vector<std::size_t>& candidates, Rng& rng) const;
 
   //! Optical depth ∫ λ(s) ds along `ray` over [0, limit] summed over all volumes: the beam gets
   //! through with probability exp(−opticalDepth). For tests and expected-value checks.
@@ -75,6 +82,8 @@ class VegetationModel {
   };
   void intervals(const Ray& ray, double limit, const std::vector<std::size_t>& candidates,
                  std::vector<Interval>& out) const;
+  Return sampleReturn(const Ray& ray, double limit, const BeamModel& beam,
+                      const std::vector<std::size_t>& candidates, Rng& rng, bool cut_thinning) const;
   //! P(stem taller than z) of volume `index`, from a table (erfc per call is the model's cost).
   double survival(std::size_t index, double z) const;
   //! Height of the ray above the ground at t = 0 and its change per metre along the ray.

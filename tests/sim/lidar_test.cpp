@@ -348,6 +348,42 @@ TEST(Lidar3d, ReturnKindsLeaveTheRandomDrawsAndRangesAlone) {
   EXPECT_GT(veg_returns, 100);  // inside the grass, most beams end on a blade
 }
 
+TEST(VegetationModel, RisingBeamsLeaveThinningStemsWithTheSameReturnsAndDraws) {
+  // Tall grass round the sensor (lidar3d_tall_grass's and taller, sparse and dense), on a
+  // sloping ground, from inside and outside the patches; beams rising (most) and falling.
+  sim::WorldConfig w = test::emptyWorld(40, 40);
+  w.ground.slope_x = 0.03;
+  w.ground.slope_y = -0.02;
+  w.patches.push_back(test::grass(8, 3, 14, 13, 100, 0.7, 0.1));
+  w.patches.push_back(test::grass(16, 3, 30, 13, 400, 0.5, 0.25));
+  w.patches.push_back(test::grass(4, 20, 30, 30, 20, 0.9, 0.02));
+  const Scene scene = Scene::build(w, 2);
+  const VegetationModel veg(scene);
+  int returned = 0, passed = 0;
+  for (const Vec2 origin : {Vec2{11, 8}, Vec2{3, 8}, Vec2{18, 10}, Vec2{10, 25}, Vec2{35, 15}}) {
+    const auto candidates = veg.near(origin, 100.0);
+    Rng pick(3);
+    std::uniform_real_distribution<double> az(-M_PI, M_PI), el(-0.1, 0.27);
+    for (int i = 0; i < 4000; ++i) {
+      const double a = az(pick), e = el(pick);
+      const Ray ray{Eigen::Vector3d(origin.x, origin.y, 0.75),
+                    Eigen::Vector3d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)),
+                    100.0};
+      for (const BeamModel beam : {BeamModel{0.009, 0.003}, BeamModel{0.0, 0.0}, BeamModel{0.05, 0.02}}) {
+        Rng ra(static_cast<std::uint64_t>(i)), rb(static_cast<std::uint64_t>(i));
+        const auto cut = veg.sampleReturn(ray, 100.0, beam, candidates, ra);
+        const auto every = veg.sampleReturnEveryStep(ray, 100.0, beam, candidates, rb);
+        ASSERT_EQ(cut.distance, every.distance) << "ray " << i << " azimuth " << a << " elevation " << e;
+        ASSERT_EQ(cut.object_id, every.object_id) << "ray " << i;
+        ASSERT_EQ(ra(), rb()) << "ray " << i << ": another number of draws";
+        ++(std::isinf(every.distance) ? passed : returned);
+      }
+    }
+  }
+  EXPECT_GT(returned, 5000);  // both outcomes, many times
+  EXPECT_GT(passed, 5000);
+}
+
 TEST(VegetationModel, CandidatesByAzimuthGiveTheSameReturnsAndDraws) {
   // Patches, bushes and canopies all round the sensor; rays in every direction, rising and falling.
   sim::WorldConfig w = test::emptyWorld(40, 40);
