@@ -89,6 +89,10 @@ CollisionWorld::CollisionWorld(const Scene& scene, int groups) : impl_(std::make
     impl_->bodies.push_back(std::move(body));
   }
   impl_->world.updateAabbs();
+  // The broadphase's tree was grown one insertion at a time and nothing moves after this: a
+  // top-down rebuild gives every ray a shallower walk (BM_Lms111ScanInGrass 231 -> 211 us). The
+  // same objects are tested and the closest hit wins as before.
+  impl_->broadphase.optimize();
 }
 
 CollisionWorld::~CollisionWorld() = default;
