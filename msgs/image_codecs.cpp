@@ -90,6 +90,41 @@ bool encodePngLikeOpenCv(const cv::Mat& image, int level, std::vector<std::uint8
 
 }  // namespace
 
+bool encodeIndexedPng(const std::uint8_t* indices, int cols, int rows, const std::uint8_t* palette,
+                      const std::uint8_t* alpha, std::vector<std::uint8_t>& buf) {
+  buf.clear();
+  if (cols <= 0 || rows <= 0) return false;
+  std::vector<png_bytep> row_pointers(static_cast<std::size_t>(rows));
+  for (int y = 0; y < rows; ++y)
+    row_pointers[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(indices + static_cast<std::size_t>(y) * static_cast<std::size_t>(cols));
+  png_color entries[256];
+  for (int i = 0; i < 256; ++i) entries[i] = {palette[3 * i], palette[3 * i + 1], palette[3 * i + 2]};
+  int transparent = 256;  // tRNS entries: up to the last index that is not opaque
+  while (transparent > 0 && alpha[transparent - 1] == 255) --transparent;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, &buf, appendBytes, noFlush);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_compression_level(png, Z_BEST_SPEED);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(cols), static_cast<png_uint_32>(rows), 8,
+               PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_PLTE(png, info, entries, 256);
+  if (transparent > 0) png_set_tRNS(png, info, alpha, transparent, nullptr);
+  png_write_info(png, info);
+  png_write_image(png, row_pointers.data());
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 bool imencode(const std::string& ext, const cv::Mat& image, std::vector<std::uint8_t>& buf,
               const std::vector<int>& params) {
   const bool png = ext == ".png" || ext == ".PNG";

@@ -20,6 +20,13 @@ namespace ob::msgs::codecs {
 //! anything else by imgcodecs.
 bool imencode(const std::string& ext, const cv::Mat& image, std::vector<std::uint8_t>& buf,
               const std::vector<int>& params = {});
+//! An 8-bit palette PNG (colour type 3) of `rows` × `cols` palette indices, row-major from the
+//! top: `palette` the 256 entries' RGB triples (768 bytes), `alpha` their opacities (written as
+//! tRNS up to the last one below 255; OpenCV's IMREAD_UNCHANGED and RViz-like viewers expand it
+//! to RGBA). A quarter of an RGBA image's bytes to filter and compress: no filter (the PNG
+//! specification's advice for palette images), zlib level 1 with the RLE strategy.
+bool encodeIndexedPng(const std::uint8_t* indices, int cols, int rows, const std::uint8_t* palette,
+                      const std::uint8_t* alpha, std::vector<std::uint8_t>& buf);
 //! cv::imdecode, through imgcodecs.
 cv::Mat imdecode(const cv::Mat& buf, int flags);
 //! cv::imread, through imgcodecs.

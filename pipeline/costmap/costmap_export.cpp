@@ -1,5 +1,6 @@
 #include "pipeline/costmap/costmap_export.hpp"
 
+#include <array>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -68,22 +69,36 @@ std::string encodeCostmapPng(const Costmap2D& costmap) {
             cols = static_cast<int>(costmap.getSizeInCellsX());
   if (rows == 0 || cols == 0) throw std::invalid_argument("encodeCostmapPng: empty costmap");
   const auto& table = costTranslationTable();
-  const auto& palette = costmapPalette();
-  // RGBA: free cells (palette index 0) are transparent, as RViz draws them; their colour stays
-  // white for viewers that drop the alpha channel.
-  cv::Mat image(rows, cols, CV_8UC4);
-  for (int y = 0; y < rows; ++y) {
-    const unsigned int my = static_cast<unsigned>(rows - 1 - y);
-    auto* row = image.ptr<cv::Vec4b>(y);
-    for (int x = 0; x < cols; ++x) {
-      const auto index = static_cast<std::uint8_t>(table[costmap.getCost(static_cast<unsigned>(x), my)]);
-      const Rgb c = palette[index];
-      row[x] = cv::Vec4b(c.b, c.g, c.r, index == 0 ? 0 : 255);  // OpenCV stores BGRA
+  // The costmap's own palette (RViz's "costmap" scheme) in a palette PNG, read as RGBA: free
+  // cells (palette index 0) are transparent, as RViz draws them; their colour stays white for
+  // viewers that drop the alpha channel.
+  static const auto colours = [] {
+    std::array<std::uint8_t, 3 * 256> rgb{};
+    for (std::size_t i = 0; i < 256; ++i) {
+      const Rgb c = costmapPalette()[i];
+      rgb[3 * i] = c.r;
+      rgb[3 * i + 1] = c.g;
+      rgb[3 * i + 2] = c.b;
     }
+    return rgb;
+  }();
+  static const auto alpha = [] {
+    std::array<std::uint8_t, 256> a{};
+    a.fill(255);
+    a[0] = 0;
+    return a;
+  }();
+  std::vector<std::uint8_t> indices(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  const unsigned char* cells = costmap.getCharMap();
+  for (int y = 0; y < rows; ++y) {  // the image's top row is the map's last
+    const unsigned char* cell =
+        cells + static_cast<std::size_t>(rows - 1 - y) * static_cast<std::size_t>(cols);
+    std::uint8_t* out = indices.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cols);
+    for (int x = 0; x < cols; ++x) out[x] = static_cast<std::uint8_t>(table[cell[x]]);
   }
   std::vector<std::uint8_t> bytes;
-  if (!msgs::codecs::imencode(".png", image, bytes))
-    throw std::runtime_error("encodeCostmapPng: OpenCV cannot encode png");
+  if (!msgs::codecs::encodeIndexedPng(indices.data(), cols, rows, colours.data(), alpha.data(), bytes))
+    throw std::runtime_error("encodeCostmapPng: libpng cannot encode the png");
   return std::string(bytes.begin(), bytes.end());
 }
 

@@ -108,6 +108,28 @@ std::string readText(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+TEST(CostmapExport, PngIsAPaletteImageThatReadsAsTheRgbaOfEveryCost) {
+  const Costmap2D costmap = everyCost();
+  const std::string bytes = encodeCostmapPng(costmap);
+  ASSERT_GT(bytes.size(), 26U);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[25]), 3U) << "IHDR colour type 3: palette";
+  const cv::Mat png =
+      cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data())),
+                   cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(png.rows, 16);
+  ASSERT_EQ(png.cols, 16);
+  ASSERT_EQ(png.type(), CV_8UC4) << "read as RGBA (BGRA in OpenCV)";
+  for (unsigned c = 0; c < 256; ++c) {
+    const int row = 15 - static_cast<int>(c / 16),
+              col = static_cast<int>(c % 16);  // the top row is the map's last
+    const cv::Vec4b bgra = png.at<cv::Vec4b>(row, col);
+    const auto index = static_cast<std::uint8_t>(costTranslationTable()[c]);
+    const Rgb want = costmapPalette()[index];
+    EXPECT_EQ((Rgb{bgra[2], bgra[1], bgra[0]}), want) << "cost " << c;
+    EXPECT_EQ(bgra[3], index == 0 ? 0 : 255) << "cost " << c << ": only free cells are transparent";
+  }
+}
+
 TEST(CostmapExport, RawModeReadsBackThePublishedOccupancyExactly) {
   const fs::path dir = fs::temp_directory_path() / "ob_costmap_export_test_raw";
   fs::remove_all(dir);
