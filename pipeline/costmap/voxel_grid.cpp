@@ -111,18 +111,17 @@ void VoxelGrid::clearVoxelLineInMap(double x0, double y0, double z0, double x1, 
 }
 
 unsigned int VoxelGrid::numBits(unsigned int n) {
-  unsigned int count = 0;
-  for (; n; ++count) n &= n - 1;  // clears the lowest set bit
-  return count;
+  // Bits summed in pairs, nibbles, bytes, then the four bytes: no branch, where Nav2's loop of
+  // n &= n - 1 takes one (mispredicted at its end) per bit. A clearing ray asks this of every
+  // voxel it passes, whose column's unknown bits are often most of its 16.
+  n = n - ((n >> 1) & 0x55555555U);
+  n = (n & 0x33333333U) + ((n >> 2) & 0x33333333U);
+  n = (n + (n >> 4)) & 0x0F0F0F0FU;
+  return (n * 0x01010101U) >> 24;
 }
 
 bool VoxelGrid::bitsBelowThreshold(unsigned int n, unsigned int bit_threshold) {
-  unsigned int count = 0;
-  while (n) {
-    if (++count > bit_threshold) return false;
-    n &= n - 1;
-  }
-  return true;
+  return numBits(n) <= bit_threshold;
 }
 
 }  // namespace ob::costmap

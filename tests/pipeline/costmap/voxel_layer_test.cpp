@@ -31,6 +31,24 @@ TEST(VoxelGrid, ColumnsStartUnknownAndCountMarkedAndUnknownVoxels) {
   EXPECT_THROW(VoxelGrid(1, 1, 17), std::invalid_argument);
 }
 
+TEST(VoxelGrid, BitCountsAreNav2sLoopsForEveryColumnValue) {
+  // Nav2's: clear the lowest set bit until none is left.
+  auto loop = [](unsigned int n) {
+    unsigned int count = 0;
+    for (; n; ++count) n &= n - 1;
+    return count;
+  };
+  std::vector<unsigned int> values;
+  for (unsigned int n = 0; n <= 0xFFFFU; ++n) values.push_back(n);  // every 16-bit half of a column
+  for (unsigned int n = 0; n < 20000; ++n) values.push_back(n * 2654435761U);  // and whole columns
+  values.push_back(0xFFFFFFFFU);
+  for (const unsigned int n : values) {
+    ASSERT_EQ(VoxelGrid::numBits(n), loop(n)) << n;
+    for (const unsigned int threshold : {0U, 1U, 2U, 7U, 15U, 16U, 31U, 32U, 100U})
+      ASSERT_EQ(VoxelGrid::bitsBelowThreshold(n, threshold), loop(n) <= threshold) << n << ", " << threshold;
+  }
+}
+
 TEST(VoxelGrid, MarkVoxelInMapReportsWhenTheColumnPassesTheThreshold) {
   VoxelGrid grid(1, 1, 10);
   EXPECT_FALSE(grid.markVoxelInMap(0, 0, 2, 1));
