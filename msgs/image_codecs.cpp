@@ -45,14 +45,11 @@ void appendBytes(png_structp png, png_bytep data, png_size_t n) {
 }
 void noFlush(png_structp) {}
 
-//! OpenCV 4's PngEncoder::write: with no level, tuned for speed (Sub filter, zlib level 1, RLE
-//! strategy); with a level, that level and the default strategy; BGR(A) and host-order 16-bit
-//! samples swapped to PNG's order by libpng.
-bool encodePngLikeOpenCv(const cv::Mat& image, int level, std::vector<std::uint8_t>& buf) {
-  const int channels = image.channels();
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
-  for (int y = 0; y < image.rows; ++y)
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr(y));
+//! A PNG into `buf` through libpng: `setUp(png, info)` sets compression, filter, the header
+//! chunks and png_write_info, and any row transform, before the rows go out. False (and `buf`
+//! unspecified) when libpng fails.
+template <class SetUp>
+bool writePng(std::vector<std::uint8_t>& buf, std::vector<png_bytep>& rows, SetUp setUp) {
   buf.clear();
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return false;
@@ -62,30 +59,43 @@ bool encodePngLikeOpenCv(const cv::Mat& image, int level, std::vector<std::uint8
     return false;
   }
   png_set_write_fn(png, &buf, appendBytes, noFlush);
-  if (level >= 0) {
-    png_set_compression_level(png, level);
-    png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
-  } else {
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_set_compression_level(png, Z_BEST_SPEED);
-    png_set_compression_strategy(png, Z_RLE);
-  }
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols), static_cast<png_uint_32>(image.rows),
-               image.depth() == CV_8U ? 8 : 16,
-               channels == 1   ? PNG_COLOR_TYPE_GRAY
-               : channels == 3 ? PNG_COLOR_TYPE_RGB
-                               : PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_set_bgr(png);
-  if (image.depth() == CV_16U) {
-    const std::uint16_t probe = 1;
-    if (*reinterpret_cast<const std::uint8_t*>(&probe) == 1) png_set_swap(png);  // little-endian host
-  }
+  setUp(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return true;
+}
+
+//! OpenCV 4's PngEncoder::write: with no level, tuned for speed (Sub filter, zlib level 1, RLE
+//! strategy); with a level, that level and the default strategy; BGR(A) and host-order 16-bit
+//! samples swapped to PNG's order by libpng.
+bool encodePngLikeOpenCv(const cv::Mat& image, int level, std::vector<std::uint8_t>& buf) {
+  const int channels = image.channels();
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
+  for (int y = 0; y < image.rows; ++y)
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr(y));
+  return writePng(buf, rows, [&](png_structp png, png_infop info) {
+    if (level >= 0) {
+      png_set_compression_level(png, level);
+      png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
+    } else {
+      png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+      png_set_compression_level(png, Z_BEST_SPEED);
+      png_set_compression_strategy(png, Z_RLE);
+    }
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols), static_cast<png_uint_32>(image.rows),
+                 image.depth() == CV_8U ? 8 : 16,
+                 channels == 1   ? PNG_COLOR_TYPE_GRAY
+                 : channels == 3 ? PNG_COLOR_TYPE_RGB
+                                 : PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    png_set_bgr(png);
+    if (image.depth() == CV_16U) {
+      const std::uint16_t probe = 1;
+      if (*reinterpret_cast<const std::uint8_t*>(&probe) == 1) png_set_swap(png);  // little-endian host
+    }
+  });
 }
 
 }  // namespace
@@ -102,27 +112,17 @@ bool encodeIndexedPng(const std::uint8_t* indices, int cols, int rows, const std
   for (int i = 0; i < 256; ++i) entries[i] = {palette[3 * i], palette[3 * i + 1], palette[3 * i + 2]};
   int transparent = 256;  // tRNS entries: up to the last index that is not opaque
   while (transparent > 0 && alpha[transparent - 1] == 255) --transparent;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (png == nullptr) return false;
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, &buf, appendBytes, noFlush);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_compression_level(png, Z_BEST_SPEED);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(cols), static_cast<png_uint_32>(rows), 8,
-               PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_PLTE(png, info, entries, 256);
-  if (transparent > 0) png_set_tRNS(png, info, alpha, transparent, nullptr);
-  png_write_info(png, info);
-  png_write_image(png, row_pointers.data());
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
+  return writePng(buf, row_pointers, [&](png_structp png, png_infop info) {
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    png_set_compression_level(png, Z_BEST_SPEED);
+    png_set_compression_strategy(png, Z_RLE);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(cols), static_cast<png_uint_32>(rows), 8,
+                 PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_PLTE(png, info, entries, 256);
+    if (transparent > 0) png_set_tRNS(png, info, alpha, transparent, nullptr);
+    png_write_info(png, info);
+  });
 }
 
 bool imencode(const std::string& ext, const cv::Mat& image, std::vector<std::uint8_t>& buf,
