@@ -203,11 +203,6 @@ void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t s
   // nearest: half an LSB before the arithmetic shift), clamped to ±255, beyond which every pixel
   // clamps the same.
   const auto scale = static_cast<std::int64_t>(std::lround(std * std::sqrt(6.0) / 1024.0 * 65536.0));
-  // The offset depends on a + b alone (0 … 2046): a table of the 2047 offsets.
-  std::array<std::int16_t, 2047> offset{};
-  for (std::int64_t ab = 0; ab < 2047; ++ab)
-    offset[static_cast<std::size_t>(ab)] =
-        static_cast<std::int16_t>(std::clamp<std::int64_t>(((ab - 1023) * scale + 32768) >> 16, -255, 255));
   const std::size_t n = rgb.size() / 3;
   std::uint8_t* px = rgb.data();
   // The pixels' hashes a block at a time (hashBlock).
@@ -217,7 +212,16 @@ void applyPixelNoise(std::vector<std::uint8_t>& rgb, double std, std::uint64_t s
   // arithmetic above in 16-bit lanes, then each channel plus its offset saturated to 0 … 255.
   const bool vector = scale <= 32767;
   std::array<std::int16_t, 3 * kBlock + 4> offsets{};  // a pixel's 8-byte store writes one lane past it
+#else
+  const bool vector = false;
 #endif
+  // Otherwise a table: the offset depends on a + b alone (0 … 2046).
+  std::array<std::int16_t, 2047> offset{};
+  if (!vector) {
+    for (std::int64_t ab = 0; ab < 2047; ++ab)
+      offset[static_cast<std::size_t>(ab)] =
+          static_cast<std::int16_t>(std::clamp<std::int64_t>(((ab - 1023) * scale + 32768) >> 16, -255, 255));
+  }
   for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
     const std::size_t m = std::min(kBlock, n - i0);
     hashBlock(key, i0, m, hashes.data());

@@ -105,13 +105,6 @@ std::vector<std::size_t> VegetationModel::near(Vec2 c, double radius) const {
   return out;
 }
 
-std::vector<std::vector<std::size_t>> VegetationModel::candidatesByAzimuth(
-    Vec2 origin, const std::vector<std::size_t>& candidates, int bins) const {
-  std::vector<std::vector<std::size_t>> out;
-  candidatesByAzimuth(origin, candidates, bins, out);
-  return out;
-}
-
 void VegetationModel::candidatesByAzimuth(Vec2 origin, const std::vector<std::size_t>& candidates, int bins,
                                           std::vector<std::vector<std::size_t>>& out) const {
   out.resize(static_cast<std::size_t>(bins));

@@ -45,11 +45,8 @@ class VegetationModel {
   //! azimuth in that bin can touch (all of them when `origin` is in the box). Every other
   //! candidate is missed by such a ray, so sampleReturn() over the bin's list gives the very
   //! return, and the very random draws, it gives over all of `candidates`. For the many beams of
-  //! one scan from one origin (Lidar3d): each beam then tests a few volumes instead of all.
-  std::vector<std::vector<std::size_t>> candidatesByAzimuth(Vec2 origin,
-                                                            const std::vector<std::size_t>& candidates,
-                                                            int bins) const;
-  //! The same into `out`, whose lists keep their capacity from one scan to the next.
+  //! one scan from one origin (castBeams): each beam then tests a few volumes instead of all.
+  //! `out` is resized to `bins` lists, which keep their capacity from one scan to the next.
   void candidatesByAzimuth(Vec2 origin, const std::vector<std::size_t>& candidates, int bins,
                            std::vector<std::vector<std::size_t>>& out) const;
   //! The bin of candidatesByAzimuth() a direction falls in.

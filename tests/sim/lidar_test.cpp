@@ -399,7 +399,9 @@ TEST(VegetationModel, CandidatesByAzimuthGiveTheSameReturnsAndDraws) {
   for (const Vec2 origin : {Vec2{10, 10}, Vec2{20, 3}, Vec2{13, 14}}) {
     const auto all = veg.near(origin, 100.0);
     ASSERT_GT(all.size(), 10U);
-    const auto bins = veg.candidatesByAzimuth(origin, all, 720);
+    std::vector<std::vector<std::size_t>> bins{{99}};  // a stale list from an earlier scan is cleared
+    veg.candidatesByAzimuth(origin, all, 720, bins);
+    ASSERT_EQ(bins.size(), 720U);
     std::size_t binned_total = 0;
     for (const auto& b : bins) binned_total += b.size();
     EXPECT_LT(binned_total, all.size() * 720 / 4) << "the bins should hold far fewer than all candidates";
