@@ -2,12 +2,26 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "common/atomic_file.hpp"
 #include "msgs/image_codecs_cv.hpp"
 
 namespace ob::msgs {
+
+std::string encodeIndexedPng(const std::vector<std::uint8_t>& indices, std::uint32_t width,
+                             std::uint32_t height, const std::array<std::uint8_t, 3 * 256>& palette,
+                             const std::array<std::uint8_t, 256>& alpha) {
+  if (width == 0 || height == 0 || indices.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("encodeIndexedPng: expected " + std::to_string(width) + " x " +
+                                std::to_string(height) + " indices, got " + std::to_string(indices.size()));
+  std::vector<std::uint8_t> bytes;
+  if (!codecs::encodeIndexedPng(indices.data(), static_cast<int>(width), static_cast<int>(height),
+                                palette.data(), alpha.data(), bytes))
+    throw std::runtime_error("encodeIndexedPng: libpng cannot encode the png");
+  return std::string(bytes.begin(), bytes.end());
+}
 
 std::string encodePng(const Image& im, PngCompression compression) {
   const int w = static_cast<int>(im.width), h = static_cast<int>(im.height);

@@ -2,12 +2,11 @@
 
 #include <array>
 #include <filesystem>
-#include <opencv2/core.hpp>
 #include <stdexcept>
 #include <vector>
 
 #include "common/atomic_file.hpp"
-#include "msgs/image_codecs_cv.hpp"
+#include "msgs/image_png.hpp"
 
 namespace ob::costmap {
 
@@ -96,10 +95,8 @@ std::string encodeCostmapPng(const Costmap2D& costmap) {
     std::uint8_t* out = indices.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cols);
     for (int x = 0; x < cols; ++x) out[x] = static_cast<std::uint8_t>(table[cell[x]]);
   }
-  std::vector<std::uint8_t> bytes;
-  if (!msgs::codecs::encodeIndexedPng(indices.data(), cols, rows, colours.data(), alpha.data(), bytes))
-    throw std::runtime_error("encodeCostmapPng: libpng cannot encode the png");
-  return std::string(bytes.begin(), bytes.end());
+  return msgs::encodeIndexedPng(indices, static_cast<std::uint32_t>(cols), static_cast<std::uint32_t>(rows),
+                                colours, alpha);
 }
 
 EncodedMap encodeCostmapAsMap(const Costmap2D& costmap, const std::string& frame_id,
