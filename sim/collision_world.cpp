@@ -91,7 +91,8 @@ CollisionWorld::CollisionWorld(const Scene& scene, int groups) : impl_(std::make
   impl_->world.updateAabbs();
   // The broadphase's tree was grown one insertion at a time and nothing moves after this: a
   // top-down rebuild gives every ray a shallower walk (BM_Lms111ScanInGrass 231 -> 211 us). The
-  // same objects are tested and the closest hit wins as before.
+  // same objects are tested and the closest hit wins, so every distance is as before; only an
+  // exact tie of two objects' hits could name the other object (the first one met wins).
   impl_->broadphase.optimize();
 }
 
