@@ -31,7 +31,8 @@ namespace {
 
 sim::SimulatorOptions simOptions(const RunRequest& req) {
   sim::SimulatorOptions o;
-  o.lazy_camera = !req.eager_camera;
+  o.lazy_camera = !req.eager_sensors;
+  o.lazy_lidar = !req.eager_sensors;
   return o;
 }
 

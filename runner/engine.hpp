@@ -20,9 +20,10 @@ struct RunRequest {
   const Variant* variant = nullptr;
   std::string out_dir;  //!< the run's folder (created); every file in it is written atomically
   std::string run_id;   //!< defaults to "<scenario>/seed_<seed>/<variant>"
-  //! Render every camera frame the simulator schedules instead of only those the pipeline
-  //! segments (SimulatorOptions::lazy_camera). Same numbers, slower; tests compare the two.
-  bool eager_camera = false;
+  //! Render every camera frame and cast every LiDAR scan the simulator schedules, instead of only
+  //! the frames the pipeline segments and the scans the costmaps read
+  //! (SimulatorOptions::lazy_camera, lazy_lidar). Same numbers, slower; tests compare the two.
+  bool eager_sensors = false;
   //! > 0: every this many seconds of sim time, write both costmaps (PNG + geometry JSON) and the
   //! path being followed (CSV) to OUT/snapshots/ — for looking at what the robot saw [s].
   double snapshot_period = 0.0;

@@ -42,7 +42,7 @@ std::optional<msgs::Pose2D> CostmapFanOut::transformFor(const costmap::CostmapSt
                          " (the robot's frames are map, odom, base_link)");
 }
 
-void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud,
                                   const msgs::Point& origin) {
   for (costmap::CostmapStack* s : stacks_) {
     if (cloud.header.frame_id == s->getGlobalFrameID()) {
@@ -51,23 +51,30 @@ void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::PointClo
     }
     const auto t = transformFor(*s, cloud.header.frame_id, cloud.header.stamp);
     if (!t) continue;
-    msgs::PointCloud moved = cloud;
-    moved.header.frame_id = s->getGlobalFrameID();
+    const std::string frame = s->getGlobalFrameID();
     msgs::Point moved_origin = origin;
     if (!msgs::isIdentity(*t)) {
       const double c = std::cos(t->theta), sn = std::sin(t->theta);
-      for (msgs::Point32& p : moved.points) {
-        const double x = p.x, y = p.y;  // NaN points stay NaN
-        p.x = static_cast<float>(t->x + c * x - sn * y);
-        p.y = static_cast<float>(t->y + sn * x + c * y);
-      }
       moved_origin = {t->x + c * origin.x - sn * origin.y, t->y + sn * origin.x + c * origin.y, origin.z};
     }
+    const msgs::Lazy<msgs::PointCloud> moved(msgs::Header{cloud.header.stamp, frame}, [cloud, t = *t, frame] {
+      msgs::PointCloud m = cloud.get();
+      m.header.frame_id = frame;
+      if (!msgs::isIdentity(t)) {
+        const double c = std::cos(t.theta), sn = std::sin(t.theta);
+        for (msgs::Point32& p : m.points) {
+          const double x = p.x, y = p.y;  // NaN points stay NaN
+          p.x = static_cast<float>(t.x + c * x - sn * y);
+          p.y = static_cast<float>(t.y + sn * x + c * y);
+        }
+      }
+      return m;
+    });
     s->addPointCloud(topic, moved, moved_origin);
   }
 }
 
-void CostmapFanOut::addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+void CostmapFanOut::addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                                  const msgs::TransformStamped& laser_in_global) {
   for (costmap::CostmapStack* s : stacks_) {
     const auto t = transformFor(*s, laser_in_global.header.frame_id, scan.header.stamp);

@@ -71,9 +71,10 @@ class CostmapFanOut : public perception::CostmapSink {
   //! `frames` null: map ≡ odom (a relabel), as with perfect localisation.
   explicit CostmapFanOut(std::vector<costmap::CostmapStack*> stacks, const RobotFrames* frames = nullptr)
       : stacks_(std::move(stacks)), frames_(frames) {}
-  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+  //! A lazy cloud stays lazy: a map-frame stack gets one that is moved when it is made.
+  void addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud,
                      const msgs::Point& origin) override;
-  void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  void addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                     const msgs::TransformStamped& laser_in_global) override;
   //! Messages a map-frame stack did not get: no map → odom at their stamp.
   std::uint64_t droppedNoTransform() const { return dropped_no_transform_; }

@@ -25,7 +25,8 @@ msgs::Pose2D interpolate(const msgs::Pose2D& a, const msgs::Pose2D& b, double s)
 struct Simulator::Pending {
   msgs::Time delivery;
   std::uint64_t order;
-  std::variant<CameraFrame, msgs::LaserScan, msgs::PointCloud, msgs::Odometry> message;
+  std::variant<CameraFrame, msgs::Lazy<msgs::LaserScan>, msgs::Lazy<msgs::PointCloud>, msgs::Odometry>
+      message;
 };
 
 Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std::uint64_t seed,
@@ -34,8 +35,6 @@ Simulator::Simulator(const WorldConfig& world, const SensorsConfig& sensors, std
       sensors_(sensors),
       seed_(seed),
       options_(options),
-      lidar_rng_(makeRng(seed, "sensor.lidar")),
-      lidar3d_rng_(makeRng(seed, "sensor.lidar3d")),
       step_(msgs::Duration::fromSeconds(world.robot.step)) {
   scene_ = std::make_unique<Scene>(Scene::build(world, seed));
   // Bullet answers the LiDARs (SOLID and ground; vegetation is VegetationModel's) and the
@@ -147,13 +146,35 @@ void Simulator::render(CameraFrame& frame) {
   frame = captureCamera(frame.robot_pose, frame.rgb.header.stamp, frame.render_seed);
 }
 
-msgs::LaserScan Simulator::captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp) {
-  return lidar_->scan(lidarPoseAt(robot_pose), stamp, lidar_rng_);
+std::uint64_t Simulator::lidarScanSeed(std::uint64_t k) const {
+  return deriveSeed(seed_, "lidar.scan") ^ splitMix64(k);
+}
+
+std::uint64_t Simulator::lidar3dSweepSeed(std::uint64_t k) const {
+  return deriveSeed(seed_, "lidar3d.sweep") ^ splitMix64(k);
+}
+
+msgs::LaserScan Simulator::captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+                                       std::uint64_t scan_seed) {
+  Rng rng(scan_seed);
+  return lidar_->scan(lidarPoseAt(robot_pose), stamp, rng);
 }
 
 msgs::PointCloud Simulator::captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp,
-                                         std::vector<std::uint32_t>* object_ids) {
-  return lidar3d_->scan(lidar3dPoseAt(robot_pose), stamp, lidar3d_rng_, object_ids);
+                                         std::uint64_t sweep_seed, std::vector<std::uint32_t>* object_ids) {
+  Rng rng(sweep_seed);
+  return lidar3d_->scan(lidar3dPoseAt(robot_pose), stamp, rng, object_ids);
+}
+
+template <class Message, class Capture>
+msgs::Lazy<Message> Simulator::lidarMessage(msgs::Time stamp, const char* frame, Capture capture) {
+  if (!options_.lazy_lidar) return capture();
+  return msgs::Lazy<Message>(
+      msgs::Header{stamp, frame}, [alive = std::weak_ptr<const bool>(alive_), capture]() -> Message {
+        if (alive.expired())
+          throw std::logic_error("a lazy LiDAR message read after its Simulator was destroyed");
+        return capture();
+      });
 }
 
 void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Pose2D& o0, msgs::Time t1) {
@@ -176,12 +197,18 @@ void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Po
           p.message = options_.lazy_camera ? cameraStub(pose, cap.stamp, frame_seed)
                                            : captureCamera(pose, cap.stamp, frame_seed);
         } break;
-        case kLidar:
-          p.message = captureScan(pose, cap.stamp);
-          break;
-        case kLidar3d:
-          p.message = captureCloud(pose, cap.stamp);
-          break;
+        case kLidar: {
+          const std::uint64_t scan_seed = lidarScanSeed(cap.sequence);
+          p.message = lidarMessage<msgs::LaserScan>(
+              cap.stamp, msgs::frames::kLaser,
+              [this, pose, cap, scan_seed] { return captureScan(pose, cap.stamp, scan_seed); });
+        } break;
+        case kLidar3d: {
+          const std::uint64_t sweep_seed = lidar3dSweepSeed(cap.sequence);
+          p.message = lidarMessage<msgs::PointCloud>(cap.stamp, kLidar3dFrame, [this, pose, cap, sweep_seed] {
+            return captureCloud(pose, cap.stamp, sweep_seed);
+          });
+        } break;
         default: {
           msgs::Odometry o = odom1;
           const msgs::Pose2D op = interpolate(o0, o1, s);
@@ -222,9 +249,9 @@ SimOutput Simulator::step(msgs::Duration dt) {
     auto& m = pending_[delivered].message;
     if (auto* f = std::get_if<CameraFrame>(&m)) {
       out.camera.push_back(std::move(*f));
-    } else if (auto* s = std::get_if<msgs::LaserScan>(&m)) {
+    } else if (auto* s = std::get_if<msgs::Lazy<msgs::LaserScan>>(&m)) {
       out.scans.push_back(std::move(*s));
-    } else if (auto* c = std::get_if<msgs::PointCloud>(&m)) {
+    } else if (auto* c = std::get_if<msgs::Lazy<msgs::PointCloud>>(&m)) {
       out.clouds.push_back(std::move(*c));
     } else {
       out.odometry.push_back(std::move(std::get<msgs::Odometry>(m)));

@@ -11,6 +11,7 @@
 
 #include "msgs/geometry.hpp"
 #include "msgs/laser_scan.hpp"
+#include "msgs/lazy.hpp"
 #include "msgs/point_cloud.hpp"
 #include "sim/camera.hpp"
 #include "sim/collision_world.hpp"
@@ -28,8 +29,9 @@ namespace ob::sim {
 //! Messages delivered during one step(), each list in delivery order.
 struct SimOutput {
   std::vector<CameraFrame> camera;
-  std::vector<msgs::LaserScan> scans;
-  std::vector<msgs::PointCloud> clouds;  // 3-D LiDAR, when enabled
+  //! The LiDARs' messages: cast when first read (SimulatorOptions::lazy_lidar), else already.
+  std::vector<msgs::Lazy<msgs::LaserScan>> scans;
+  std::vector<msgs::Lazy<msgs::PointCloud>> clouds;  // 3-D LiDAR, when enabled
   std::vector<msgs::Odometry> odometry;
   std::vector<CollisionEvent> collisions;  // ground truth: raised in the step, no latency
 };
@@ -40,6 +42,11 @@ struct SimulatorOptions {
   //! A pipeline that segments 2 frames a second out of 10 then renders 2: the frames it uses are
   //! identical to eager captures (same pose, stamps and noise seed), the others are never drawn.
   bool lazy_camera = false;
+  //! Deliver LiDAR scans and clouds that are ray-cast when a consumer first reads them
+  //! (msgs::Lazy): a costmap that reads only the newest scan at each update leaves most of them
+  //! uncast. What is read is identical to an eager capture (same pose, stamp and noise seed).
+  //! A lazy message must be read while its Simulator exists (std::logic_error after).
+  bool lazy_lidar = false;
 };
 
 class Simulator {
@@ -47,6 +54,9 @@ class Simulator {
   Simulator(const WorldConfig& world, const SensorsConfig& sensors, std::uint64_t seed,
             const SimulatorOptions& options = {});
   ~Simulator();
+  //! Fixed in memory: lazy messages call back into the Simulator that delivered them.
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
 
   //! Body twist command for the robot (linear.x, angular.z); holds until changed. A non-finite
   //! value throws std::invalid_argument (Robot::setCommand).
@@ -77,10 +87,16 @@ class Simulator {
 
   //! Direct captures outside the schedule (tools, tests, benchmarks). The camera must be enabled.
   CameraFrame captureCamera(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed);
-  msgs::LaserScan captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp);
+  //! `scan_seed`: the seed of the scan's noise draws. The schedule gives scan k of a run
+  //! lidarScanSeed(k) (lidar3dSweepSeed(k) for the 3-D LiDAR's sweeps), so every scan has a
+  //! stream of its own: which scans are cast, and in what order, changes none of them.
+  msgs::LaserScan captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t scan_seed);
   //! `object_ids`: as Lidar3d::scan's (the Scene object each point came from; 0 where NaN).
-  msgs::PointCloud captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp,
+  msgs::PointCloud captureCloud(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t sweep_seed,
                                 std::vector<std::uint32_t>* object_ids = nullptr);
+  //! The noise seeds of the k-th scheduled capture (k counts dropped captures too).
+  std::uint64_t lidarScanSeed(std::uint64_t k) const;
+  std::uint64_t lidar3dSweepSeed(std::uint64_t k) const;
   Camera* camera() { return camera_.get(); }
   const Lidar2d& lidar() const { return *lidar_; }
   const Lidar3d& lidar3d() const { return *lidar3d_; }
@@ -92,6 +108,9 @@ class Simulator {
   msgs::Time depthStamp(msgs::Time stamp, std::uint64_t frame_seed) const;
   //! A frame without pixels: what captureCamera() would deliver, minus the rendering.
   CameraFrame cameraStub(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed) const;
+  //! `capture()` now, or a lazy message with its header that calls it when first read.
+  template <class Message, class Capture>
+  msgs::Lazy<Message> lidarMessage(msgs::Time stamp, const char* frame, Capture capture);
 
   WorldConfig world_config_;
   SensorsConfig sensors_;
@@ -107,7 +126,8 @@ class Simulator {
   std::unique_ptr<Lidar3d> lidar3d_;
   std::vector<SensorClock> clocks_;  // camera, lidar, lidar3d, odometry (enabled ones only)
   std::vector<int> clock_sensor_;    // which sensor each clock drives
-  Rng lidar_rng_, lidar3d_rng_;
+  //! Expires when the Simulator does: a lazy scan read after that throws, not reads freed memory.
+  std::shared_ptr<const bool> alive_ = std::make_shared<const bool>(true);
   msgs::Time now_;
   msgs::Duration step_;
   std::vector<Pending> pending_;

@@ -68,7 +68,12 @@ int runRender(const RenderArgs& a) {
                     ": sensors.lidar3d.enabled: expected true for render --pcd (the clouds are the "
                     "3-D LiDAR's)");
   const std::uint64_t seed = a.seed.value_or(sc.seed);
-  sim::Simulator sim(sc.world, sc.sensors, seed, {a.threads});
+  // What step() delivers is dropped here: lazy messages that nothing reads are never made.
+  sim::SimulatorOptions options;
+  options.render_threads = a.threads;
+  options.lazy_camera = true;
+  options.lazy_lidar = true;
+  sim::Simulator sim(sc.world, sc.sensors, seed, options);
   sim::StagedDirectory dir(a.out);
   std::optional<sim::StagedDirectory> pcd_dir;
   if (!a.pcd.empty()) pcd_dir.emplace(a.pcd);
@@ -87,7 +92,8 @@ int runRender(const RenderArgs& a) {
     const msgs::Time stamp = sim.now();
     sim::CameraFrame f =
         sim.captureCamera(pose, stamp, deriveSeed(seed, "render.frame." + std::to_string(i)));
-    const msgs::LaserScan scan = sim.captureScan(pose, stamp);
+    const msgs::LaserScan scan =
+        sim.captureScan(pose, stamp, deriveSeed(seed, "render.scan." + std::to_string(i)));
     char n[16];
     std::snprintf(n, sizeof(n), "%04d", i);
     const std::string s(n);
@@ -108,8 +114,9 @@ int runRender(const RenderArgs& a) {
       perception::PcdCloud pcd;
       pcd.viewpoint = sim::toPose(sim.lidar3dPoseAt(pose));
       std::vector<std::uint32_t> object_ids;
-      pcd.cloud =
-          perception::transformCloud(sim.captureCloud(pose, stamp, &object_ids), pcd.viewpoint, "map");
+      pcd.cloud = perception::transformCloud(
+          sim.captureCloud(pose, stamp, deriveSeed(seed, "render.sweep." + std::to_string(i)), &object_ids),
+          pcd.viewpoint, "map");
       pcd.label.reserve(object_ids.size());
       for (const std::uint32_t id : object_ids) {
         const sim::SceneObject* o = id == 0 ? nullptr : sim.scene().object(id);

@@ -190,13 +190,14 @@ void CostmapStack::route(const std::string& topic, Deliver deliver) {
   }
 }
 
-void CostmapStack::addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+void CostmapStack::addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                                 const msgs::TransformStamped& laser_in_global) {
   checkFrame(laser_in_global.header.frame_id, "a laser transform");
   route(topic, [&](Layer& layer, const std::string& t) { layer.onLaserScan(t, scan, laser_in_global); });
 }
 
-void CostmapStack::addPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+void CostmapStack::addPointCloud(const std::string& topic,
+                                 const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                                  const msgs::Point& sensor_origin_in_global) {
   checkFrame(cloud_in_global.header.frame_id, "a point cloud");
   route(topic, [&](Layer& layer, const std::string& t) {

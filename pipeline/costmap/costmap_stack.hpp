@@ -8,6 +8,7 @@
 #include "common/yaml_params.hpp"
 #include "msgs/geometry.hpp"
 #include "msgs/laser_scan.hpp"
+#include "msgs/lazy.hpp"
 #include "msgs/point_cloud.hpp"
 #include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
@@ -86,11 +87,13 @@ class CostmapStack {
   // --- sensor input, routed by topic ---------------------------------------------------------
   //! A scan on `topic`; `laser_in_global` is the laser frame's pose in the global frame at the
   //! scan's stamp. Each layer with a LaserScan source on that topic projects it itself
-  //! (laser_geometry semantics, that source's inf_is_valid).
-  void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  //! (laser_geometry semantics, that source's inf_is_valid). A lazy scan is made, and projected,
+  //! only when an update reads it (ObservationBuffer).
+  void addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                     const msgs::TransformStamped& laser_in_global);
-  //! A cloud on `topic`, already in the global frame, seen from `sensor_origin_in_global` [m].
-  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+  //! A cloud on `topic`, already in the global frame, seen from `sensor_origin_in_global` [m];
+  //! a lazy one is made when an update reads it.
+  void addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                      const msgs::Point& sensor_origin_in_global);
   //! A map on `topic` (map_server's latched "map"), for StaticLayers listening there.
   void addMap(const std::string& topic, const OccupancyGrid& map);

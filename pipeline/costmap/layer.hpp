@@ -5,6 +5,7 @@
 
 #include "msgs/geometry.hpp"
 #include "msgs/laser_scan.hpp"
+#include "msgs/lazy.hpp"
 #include "msgs/point_cloud.hpp"
 #include "msgs/time.hpp"
 #include "pipeline/costmap/costmap_2d.hpp"
@@ -72,11 +73,12 @@ class Layer {
   //! layer reads them from, for wiring checks; a layer without sources (static, inflation) has none.
   virtual std::vector<ObservationSourceConfig> observationSources() const { return {}; }
   //! A scan published on `topic`; `laser_in_global` is the pose of the scan's frame in the global
-  //! frame at the scan's stamp.
-  virtual void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  //! frame at the scan's stamp. A layer reads a lazy scan's body only when it uses it (its
+  //! header is what arrived); the ObservationBuffer defers that to the update that reads it.
+  virtual void onLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                            const msgs::TransformStamped& laser_in_global) {}
   //! A cloud published on `topic`, already in the global frame, seen from `sensor_origin` [m].
-  virtual void onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+  virtual void onPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                             const msgs::Point& sensor_origin) {}
   //! A map published on `topic` (map_server's OccupancyGrid).
   virtual void onMap(const std::string& topic, const OccupancyGrid& map) {}

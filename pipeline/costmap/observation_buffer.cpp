@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "pipeline/costmap/laser_projection.hpp"
 #include "pipeline/costmap/layer.hpp"
 #include "pipeline/costmap/params_util.hpp"
 
@@ -94,28 +95,52 @@ std::vector<ObservationSourceConfig> readObservationSources(const ob::YamlParams
 
 ObservationBuffer::ObservationBuffer(ObservationSourceConfig config) : config_(std::move(config)) {}
 
-void ObservationBuffer::bufferCloud(const msgs::PointCloud& cloud_in_global, const msgs::Point& origin) {
-  bufferPoints(cloud_in_global.points, origin, cloud_in_global.header.stamp);
-}
+namespace {
 
-void ObservationBuffer::bufferPoints(const std::vector<msgs::Point32>& points_in_global,
-                                     const msgs::Point& origin, msgs::Time stamp) {
+//! The points within [min_z, max_z] (which also drops NaN z, depth_image_proc's invalid pixels)
+//! whose x and y are finite.
+std::shared_ptr<const std::vector<msgs::Point32>> inHeightBand(const std::vector<msgs::Point32>& points,
+                                                               double min_z, double max_z) {
   auto cloud = std::make_shared<std::vector<msgs::Point32>>();
-  cloud->reserve(points_in_global.size());
-  const double min_z = config_.min_obstacle_height, max_z = config_.max_obstacle_height;
-  for (const auto& p : points_in_global) {
-    // The height band also drops NaN z (depth_image_proc's invalid pixels); x and y must be finite too.
+  cloud->reserve(points.size());
+  for (const auto& p : points) {
     if (p.z <= max_z && p.z >= min_z && std::isfinite(p.x) && std::isfinite(p.y)) cloud->push_back(p);
   }
-  Observation obs;
-  obs.origin = origin;
-  obs.cloud = std::move(cloud);
-  obs.stamp = stamp;
-  obs.obstacle_max_range = config_.obstacle_max_range;
-  obs.obstacle_min_range = config_.obstacle_min_range;
-  obs.raytrace_max_range = config_.raytrace_max_range;
-  obs.raytrace_min_range = config_.raytrace_min_range;
-  observation_list_.push_front(std::move(obs));
+  return cloud;
+}
+
+}  // namespace
+
+void ObservationBuffer::bufferCloud(const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
+                                    const msgs::Point& origin) {
+  buffer(
+      [cloud_in_global, min_z = config_.min_obstacle_height, max_z = config_.max_obstacle_height] {
+        return inHeightBand(cloud_in_global.get().points, min_z, max_z);
+      },
+      origin, cloud_in_global.header.stamp);
+}
+
+void ObservationBuffer::bufferScan(const msgs::Lazy<msgs::LaserScan>& scan,
+                                   const msgs::TransformStamped& laser_in_global) {
+  buffer(
+      [scan, laser_in_global, inf_is_valid = config_.inf_is_valid, min_z = config_.min_obstacle_height,
+       max_z = config_.max_obstacle_height] {
+        return inHeightBand(projectLaserScan(scan.get(), laser_in_global, inf_is_valid), min_z, max_z);
+      },
+      laser_in_global.translation, scan.header.stamp);
+}
+
+void ObservationBuffer::buffer(std::function<std::shared_ptr<const std::vector<msgs::Point32>>()> make_cloud,
+                               const msgs::Point& origin, msgs::Time stamp) {
+  Entry e;
+  e.observation.origin = origin;
+  e.observation.stamp = stamp;
+  e.observation.obstacle_max_range = config_.obstacle_max_range;
+  e.observation.obstacle_min_range = config_.obstacle_min_range;
+  e.observation.raytrace_max_range = config_.raytrace_max_range;
+  e.observation.raytrace_min_range = config_.raytrace_min_range;
+  e.make_cloud = std::move(make_cloud);
+  observation_list_.push_front(std::move(e));
   last_updated_ = stamp;
   warned_stale_ = false;
   purgeStaleObservations(stamp);
@@ -123,7 +148,13 @@ void ObservationBuffer::bufferPoints(const std::vector<msgs::Point32>& points_in
 
 void ObservationBuffer::getObservations(msgs::Time now, std::vector<Observation>& observations) {
   purgeStaleObservations(now);
-  observations.insert(observations.end(), observation_list_.begin(), observation_list_.end());
+  for (Entry& e : observation_list_) {
+    if (!e.observation.cloud) {
+      e.observation.cloud = e.make_cloud();
+      e.make_cloud = nullptr;  // frees the message it held
+    }
+    observations.push_back(e.observation);
+  }
 }
 
 void ObservationBuffer::purgeStaleObservations(msgs::Time now) {
@@ -135,7 +166,7 @@ void ObservationBuffer::purgeStaleObservations(msgs::Time now) {
   }
   const msgs::Duration keep = msgs::Duration::fromSeconds(config_.observation_persistence);
   for (auto it = observation_list_.begin(); it != observation_list_.end(); ++it) {
-    if (now - it->stamp > keep) {
+    if (now - it->observation.stamp > keep) {
       // Newest first: this one and every older one are stale.
       observation_list_.erase(it, observation_list_.end());
       return;

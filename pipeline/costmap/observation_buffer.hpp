@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <list>
 #include <memory>
 #include <optional>
@@ -8,6 +9,8 @@
 
 #include "common/yaml_params.hpp"
 #include "msgs/geometry.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/lazy.hpp"
 #include "msgs/point_cloud.hpp"
 #include "msgs/time.hpp"
 
@@ -71,17 +74,25 @@ struct Observation {
 //! nav2_costmap_2d::ObservationBuffer. Clouds arrive in the global frame (the caller transformed
 //! them); points outside [min_obstacle_height, max_obstacle_height] and non-finite points are
 //! dropped on arrival. Time is the simulation time: a message counts as received at its stamp.
+//!
+//! A lazy message (msgs::Lazy, the simulator's LiDARs) arrives by its header: it is buffered,
+//! counts as received and is purged like any other, and is made, projected and filtered only
+//! when getObservations() first hands it out. One purged unread (with observation_persistence 0,
+//! every message but the newest at an update) is never made. The observations handed out are
+//! the same as if every message had been made on arrival.
 class ObservationBuffer {
  public:
   explicit ObservationBuffer(ObservationSourceConfig config);
 
   //! Buffers a cloud (global frame) seen from `origin`; stamp = cloud.header.stamp.
-  void bufferCloud(const msgs::PointCloud& cloud_in_global, const msgs::Point& origin);
-  //! Same for points already in a vector (e.g. a projected laser scan).
-  void bufferPoints(const std::vector<msgs::Point32>& points_in_global, const msgs::Point& origin,
-                    msgs::Time stamp);
+  void bufferCloud(const msgs::Lazy<msgs::PointCloud>& cloud_in_global, const msgs::Point& origin);
+  //! Buffers a scan, projected into the global frame with `laser_in_global` (the laser frame's
+  //! pose at the scan's stamp; laser_geometry semantics, this source's inf_is_valid), seen from
+  //! the laser's origin; stamp = scan.header.stamp.
+  void bufferScan(const msgs::Lazy<msgs::LaserScan>& scan, const msgs::TransformStamped& laser_in_global);
 
-  //! Appends the observations still within the persistence window at `now`.
+  //! Appends the observations still within the persistence window at `now` (making the lazy
+  //! ones among them).
   void getObservations(msgs::Time now, std::vector<Observation>& observations);
   //! False when expected_update_rate > 0 and no message arrived within it before `now`.
   bool isCurrent(msgs::Time now);
@@ -91,11 +102,19 @@ class ObservationBuffer {
   const ObservationSourceConfig& config() const { return config_; }
 
  private:
+  //! An observation, and until its cloud is made (Observation::cloud null) what makes it: the
+  //! message's points in the global frame, within the height band.
+  struct Entry {
+    Observation observation;
+    std::function<std::shared_ptr<const std::vector<msgs::Point32>>()> make_cloud;
+  };
+  void buffer(std::function<std::shared_ptr<const std::vector<msgs::Point32>>()> make_cloud,
+              const msgs::Point& origin, msgs::Time stamp);
   void purgeStaleObservations(msgs::Time now);
 
   ObservationSourceConfig config_;
-  std::list<Observation> observation_list_;  // newest first
-  std::optional<msgs::Time> last_updated_;   // unset until the first message or query
+  std::list<Entry> observation_list_;       // newest first
+  std::optional<msgs::Time> last_updated_;  // unset until the first message or query
   bool warned_stale_ = false;
 };
 

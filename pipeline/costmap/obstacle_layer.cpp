@@ -75,16 +75,14 @@ std::vector<std::string> ObstacleLayer::subscribedTopics() const {
   return topics;
 }
 
-void ObstacleLayer::onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+void ObstacleLayer::onLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                                 const msgs::TransformStamped& laser_in_global) {
-  for (ObservationBuffer* b :
-       buffersFor(observation_buffers_, topic, SourceDataType::LaserScan, logPrefix())) {
-    b->bufferPoints(projectLaserScan(scan, laser_in_global, b->config().inf_is_valid),
-                    laser_in_global.translation, scan.header.stamp);
-  }
+  for (ObservationBuffer* b : buffersFor(observation_buffers_, topic, SourceDataType::LaserScan, logPrefix()))
+    b->bufferScan(scan, laser_in_global);
 }
 
-void ObstacleLayer::onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+void ObstacleLayer::onPointCloud(const std::string& topic,
+                                 const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                                  const msgs::Point& sensor_origin) {
   for (ObservationBuffer* b :
        buffersFor(observation_buffers_, topic, SourceDataType::PointCloud2, logPrefix())) {

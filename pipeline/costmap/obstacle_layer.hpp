@@ -56,10 +56,10 @@ class ObstacleLayer : public CostmapLayer {
   std::vector<ObservationSourceConfig> observationSources() const override;
   //! Projects the scan for every LaserScan source on `topic` (with that source's inf_is_valid)
   //! and buffers it, seen from the laser frame's origin.
-  void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  void onLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                    const msgs::TransformStamped& laser_in_global) override;
   //! Buffers the cloud for every PointCloud2 source on `topic`.
-  void onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+  void onPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                     const msgs::Point& sensor_origin) override;
 
   //! Observations used on every update until cleared (Nav2's addStaticObservation).

@@ -154,17 +154,16 @@ std::vector<std::string> TraversabilityLayer::subscribedTopics() const {
   return topics;
 }
 
-void TraversabilityLayer::onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+void TraversabilityLayer::onLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                                       const msgs::TransformStamped& laser_in_global) {
   for (auto* buffers : {&traversable_buffers_, &obstacle_buffers_}) {
-    for (ObservationBuffer* b : buffersFor(*buffers, topic, SourceDataType::LaserScan, logPrefix())) {
-      b->bufferPoints(projectLaserScan(scan, laser_in_global, b->config().inf_is_valid),
-                      laser_in_global.translation, scan.header.stamp);
-    }
+    for (ObservationBuffer* b : buffersFor(*buffers, topic, SourceDataType::LaserScan, logPrefix()))
+      b->bufferScan(scan, laser_in_global);
   }
 }
 
-void TraversabilityLayer::onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+void TraversabilityLayer::onPointCloud(const std::string& topic,
+                                       const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                                        const msgs::Point& sensor_origin) {
   for (auto* buffers : {&traversable_buffers_, &obstacle_buffers_}) {
     for (ObservationBuffer* b : buffersFor(*buffers, topic, SourceDataType::PointCloud2, logPrefix())) {

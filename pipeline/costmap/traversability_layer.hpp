@@ -93,9 +93,9 @@ class TraversabilityLayer : public CostmapLayer {
 
   std::vector<std::string> subscribedTopics() const override;
   std::vector<ObservationSourceConfig> observationSources() const override;
-  void onLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  void onLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                    const msgs::TransformStamped& laser_in_global) override;
-  void onPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+  void onPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                     const msgs::Point& sensor_origin) override;
 
   //! Master-grid indices whose cost this layer lowered in the last updateCosts (to FREE_SPACE or

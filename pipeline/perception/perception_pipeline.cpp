@@ -120,6 +120,7 @@ void PerceptionPipeline::addLabels(ImageConstPtr labels) { sync_->addLabels(std:
 
 PerceptionStats PerceptionPipeline::stats() const {
   PerceptionStats s = stats_;
+  s.lidar3d_points = *lidar3d_points_;
   s.synced_sets = sync_->syncedSets();
   s.skipped_by_rate = sync_->skippedByRate();
   return s;
@@ -167,13 +168,14 @@ std::optional<msgs::Pose> PerceptionPipeline::poseToForward(msgs::Time t, bool& 
   return std::nullopt;
 }
 
-void PerceptionPipeline::addLaserScan(const msgs::LaserScan& scan) {
+void PerceptionPipeline::addLaserScan(msgs::Lazy<msgs::LaserScan> scan) {
   if (config_.scan_topic.empty() || sink_ == nullptr) return;
   if (!forwardScan(scan))
-    keepWaiting(scans_waiting_, scan, 4 * config_.transform_queue_size, stats_.dropped_transform_queue);
+    keepWaiting(scans_waiting_, std::move(scan), 4 * config_.transform_queue_size,
+                stats_.dropped_transform_queue);
 }
 
-bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
+bool PerceptionPipeline::forwardScan(const msgs::Lazy<msgs::LaserScan>& scan) {
   const msgs::Time t = scan.header.stamp;
   bool dropped = false;
   const std::optional<msgs::Pose> base = poseToForward(t, dropped);
@@ -190,27 +192,43 @@ bool PerceptionPipeline::forwardScan(const msgs::LaserScan& scan) {
   return true;
 }
 
-void PerceptionPipeline::addPointCloud(const msgs::PointCloud& cloud) {
+void PerceptionPipeline::addPointCloud(msgs::Lazy<msgs::PointCloud> cloud) {
   if (config_.lidar3d_topic.empty() || sink_ == nullptr) return;
   if (!forwardLidar3d(cloud))
-    keepWaiting(lidar3d_waiting_, cloud, config_.transform_queue_size, stats_.dropped_transform_queue);
+    keepWaiting(lidar3d_waiting_, std::move(cloud), config_.transform_queue_size,
+                stats_.dropped_transform_queue);
 }
 
-bool PerceptionPipeline::forwardLidar3d(const msgs::PointCloud& cloud) {
-  bool dropped = false;
-  const std::optional<msgs::Pose> base = poseToForward(cloud.header.stamp, dropped);
-  if (!base) return dropped;
-  const msgs::Pose sensor_in_global = compose(*base, config_.lidar3d_mount.pose());
+namespace {
+
+//! The finite points of a sensor-frame cloud, placed in `frame` with the sensor's pose there.
+msgs::PointCloud finiteInGlobal(const msgs::PointCloud& cloud, const msgs::Pose& sensor_in_global,
+                                const std::string& frame) {
   msgs::PointCloud finite = cloud;
   finite.keepPoints([&](std::size_t i) {
     const auto& p = cloud.points[i];
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   });
   finite.is_dense = true;
-  msgs::PointCloud global = transformCloud(std::move(finite), sensor_in_global, config_.global_frame);
+  return transformCloud(std::move(finite), sensor_in_global, frame);
+}
+
+}  // namespace
+
+bool PerceptionPipeline::forwardLidar3d(const msgs::Lazy<msgs::PointCloud>& cloud) {
+  bool dropped = false;
+  const std::optional<msgs::Pose> base = poseToForward(cloud.header.stamp, dropped);
+  if (!base) return dropped;
+  const msgs::Pose sensor_in_global = compose(*base, config_.lidar3d_mount.pose());
+  const msgs::Lazy<msgs::PointCloud> global(
+      msgs::Header{cloud.header.stamp, config_.global_frame},
+      [cloud, sensor_in_global, frame = config_.global_frame, points = lidar3d_points_] {
+        msgs::PointCloud placed = finiteInGlobal(cloud.get(), sensor_in_global, frame);
+        *points += placed.size();
+        return placed;
+      });
   sink_->addPointCloud(config_.lidar3d_topic, global, sensor_in_global.position);
   ++stats_.lidar3d_clouds;
-  stats_.lidar3d_points += global.size();
   return true;
 }
 
@@ -305,8 +323,9 @@ void PerceptionPipeline::retryWaiting() {
     }
   }
   waiting_for_pose_ = std::move(still_waiting);
-  retry(scans_waiting_, [this](const msgs::LaserScan& scan) { return forwardScan(scan); });
-  retry(lidar3d_waiting_, [this](const msgs::PointCloud& cloud) { return forwardLidar3d(cloud); });
+  retry(scans_waiting_, [this](const msgs::Lazy<msgs::LaserScan>& scan) { return forwardScan(scan); });
+  retry(lidar3d_waiting_,
+        [this](const msgs::Lazy<msgs::PointCloud>& cloud) { return forwardLidar3d(cloud); });
   deliverReady();
 }
 

@@ -33,6 +33,7 @@
 #include "msgs/geometry.hpp"
 #include "msgs/image.hpp"
 #include "msgs/laser_scan.hpp"
+#include "msgs/lazy.hpp"
 #include "msgs/point_cloud.hpp"
 #include "msgs/sensor_mount.hpp"
 #include "pipeline/perception/frame_sync.hpp"
@@ -44,12 +45,13 @@ namespace ob::perception {
 
 //! Where the pipeline's output goes: the sensor input of the costmaps, routed by topic (the
 //! runner's CostmapFanOut feeds both costmap stacks; tests record). Clouds are in the global frame.
+//! The LiDARs' messages come lazy (msgs::Lazy): made when a costmap reads them.
 class CostmapSink {
  public:
   virtual ~CostmapSink() = default;
-  virtual void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud_in_global,
+  virtual void addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud_in_global,
                              const msgs::Point& sensor_origin_in_global) = 0;
-  virtual void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  virtual void addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                             const msgs::TransformStamped& laser_in_global) = 0;
 };
 
@@ -111,7 +113,7 @@ struct PerceptionStats {
   std::uint64_t obstacle_clouds = 0;
   std::uint64_t scans = 0;               // scans forwarded
   std::uint64_t lidar3d_clouds = 0;      // 3-D LiDAR clouds forwarded
-  std::uint64_t lidar3d_points = 0;      // their finite points, in total (NaN returns dropped)
+  std::uint64_t lidar3d_points = 0;      // the finite points of the clouds a costmap read (made)
   std::uint64_t empty_masks = 0;         // segmented frames without traversable pixels (nothing published)
   std::uint64_t traversable_points = 0;  // points handed on, in total
 };
@@ -147,7 +149,9 @@ class PerceptionPipeline {
   void addDepth(ImageConstPtr depth);
   //! Ground-truth labels (8UC1 msgs::Label), only used (and only synchronised) for the oracle.
   void addLabels(ImageConstPtr labels);
-  void addLaserScan(const msgs::LaserScan& scan);
+  //! A scan, handed to the sink with the laser's pose at its stamp. A lazy scan stays unmade
+  //! here: only its header is read.
+  void addLaserScan(msgs::Lazy<msgs::LaserScan> scan);
   //! A 3-D LiDAR cloud in its sensor frame (x, y, z and any intensity/ring/time channels):
   //! placed in the global frame with the pose at its stamp composed with lidar3d_mount, its
   //! non-finite points dropped (as Nav2's ObservationBuffer drops them; the cloud becomes
@@ -155,8 +159,9 @@ class PerceptionPipeline {
   //! odometry at the stamp like the scans (given up transform_tolerance after it); not forwarded
   //! when lidar3d_topic is empty. The whole
   //! sweep is placed with the pose at the stamp: the per-point `time` is carried, not deskewed
-  //! (the simulator casts a sweep from one pose).
-  void addPointCloud(const msgs::PointCloud& cloud_in_sensor);
+  //! (the simulator casts a sweep from one pose). A lazy cloud is placed when the sink's reader
+  //! makes it (lidar3d_points counts the points of the clouds made).
+  void addPointCloud(msgs::Lazy<msgs::PointCloud> cloud_in_sensor);
 
   //! Hands every result whose ready time (stamp + latency) is <= now to the sink.
   void spinUntil(msgs::Time now);
@@ -187,9 +192,9 @@ class PerceptionPipeline {
   //! The pose at `t` for a scan or cloud to forward; none when it must wait for odometry, or
   //! (`dropped` set, counted) when `t` is older than the buffer and never can be placed.
   std::optional<msgs::Pose> poseToForward(msgs::Time t, bool& dropped);
-  bool forwardScan(const msgs::LaserScan& scan);
+  bool forwardScan(const msgs::Lazy<msgs::LaserScan>& scan);
   //! False while waiting for a pose at the stamp; true when forwarded or dropped.
-  bool forwardLidar3d(const msgs::PointCloud& cloud);
+  bool forwardLidar3d(const msgs::Lazy<msgs::PointCloud>& cloud);
 
   PerceptionConfig config_;
   std::unique_ptr<Segmenter> segmenter_;
@@ -198,8 +203,11 @@ class PerceptionPipeline {
   PoseBuffer poses_;
   std::unique_ptr<FrameSync> sync_;
   std::deque<PerceptionFrame> waiting_for_pose_;
-  std::deque<msgs::LaserScan> scans_waiting_;
-  std::deque<msgs::PointCloud> lidar3d_waiting_;
+  std::deque<msgs::Lazy<msgs::LaserScan>> scans_waiting_;
+  std::deque<msgs::Lazy<msgs::PointCloud>> lidar3d_waiting_;
+  //! The finite points of the 3-D LiDAR clouds made so far: shared with the lazy clouds handed
+  //! on, which count themselves when a costmap makes them.
+  std::shared_ptr<std::uint64_t> lidar3d_points_ = std::make_shared<std::uint64_t>(0);
   std::deque<PerceptionFrame> ready_queue_;  // placed, waiting for their ready time
   msgs::Time now_;
   std::optional<PerceptionFrame> last_frame_;

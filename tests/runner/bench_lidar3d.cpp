@@ -50,17 +50,15 @@ World& world() {
 //! Hands the pipeline's clouds to one costmap stack (what the runner's CostmapFanOut does).
 struct StackSink : perception::CostmapSink {
   explicit StackSink(costmap::CostmapStack& s) : stack(s) {}
-  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+  void addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud,
                      const msgs::Point& origin) override {
-    points += cloud.size();
     stack.addPointCloud(topic, cloud, origin);
   }
-  void addLaserScan(const std::string& topic, const msgs::LaserScan& scan,
+  void addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>& scan,
                     const msgs::TransformStamped& tf) override {
     stack.addLaserScan(topic, scan, tf);
   }
   costmap::CostmapStack& stack;
-  std::size_t points = 0;
 };
 
 //! The robot `i` sweeps into the lane: 0.05 m per sweep from x = 8 m, wrapping at 26 m.
@@ -115,8 +113,8 @@ void BM_Lidar3dSweepAndVoxelUpdate(benchmark::State& state) {
     local.updateMap(robot, t);
     benchmark::DoNotOptimize(local.getCostmap().getCost(0, 0));
   }
-  state.counters["points_per_sweep"] =
-      benchmark::Counter(static_cast<double>(sink.points), benchmark::Counter::kAvgIterations);
+  state.counters["points_per_sweep"] = benchmark::Counter(
+      static_cast<double>(pipeline.stats().lidar3d_points), benchmark::Counter::kAvgIterations);
   const auto* voxel = local.findLayerOfType<costmap::VoxelLayer>();
   state.counters["voxel_layer"] = voxel != nullptr ? 1 : 0;
 }

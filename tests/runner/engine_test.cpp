@@ -41,7 +41,7 @@ records::GoalRecord runOne(const std::string& file, const std::string& variant, 
   req.variant = &s.variant(variant);
   req.out_dir =
       freshDir(s.name() + "_" + variant + "_" + std::to_string(seed) + (eager ? "_eager" : "")).string();
-  req.eager_camera = eager;
+  req.eager_sensors = eager;
   if (out_dir) *out_dir = req.out_dir;
   const auto records = executeRun(req);
   EXPECT_EQ(records.size(), 1U);
@@ -130,7 +130,7 @@ TEST(Engine, StaticModePlansOnceOnTheCostmapTheSensorsBuilt) {
       << *on.planned_length;
 }
 
-TEST(Engine, LazyRenderingGivesTheNumbersOfRenderingEveryFrame) {
+TEST(Engine, LazySensorsGiveTheNumbersOfRenderingAndCastingEverything) {
   const records::GoalRecord lazy = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, false);
   const records::GoalRecord eager = runOne(kDir + "tiny_grass.yaml", "layer_on", 1, true);
   EXPECT_EQ(deterministicPart(lazy), deterministicPart(eager));

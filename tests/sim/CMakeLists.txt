@@ -16,6 +16,7 @@ if(OB_BUILD_TESTS)
       determinism_test.cpp
       camera_model_test.cpp
       lazy_camera_test.cpp
+      lazy_lidar_test.cpp
       simulator_test.cpp
       lsan_suppressions.cpp
     LIBS ob_sim

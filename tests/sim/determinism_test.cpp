@@ -31,7 +31,7 @@ Bytes runFor(std::uint64_t seed) {
       b.depth.push_back(msgs::encodePng(f.depth));
       b.labels.push_back(msgs::encodePng(f.labels));
     }
-    for (const auto& s : out.scans) b.scans.push_back(toJson(s));
+    for (const auto& s : out.scans) b.scans.push_back(toJson(s.get()));
   }
   return b;
 }

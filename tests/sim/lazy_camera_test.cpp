@@ -50,7 +50,7 @@ Run drive(Simulator& sim, OnFrame on_frame) {
       on_frame(f, run.frames.size());
       run.frames.push_back(std::move(f));
     }
-    for (const auto& s : out.scans) run.scans.push_back(toJson(s));
+    for (const auto& s : out.scans) run.scans.push_back(toJson(s.get()));
     for (auto& o : out.odometry) run.odometry.push_back(std::move(o));
   }
   return run;

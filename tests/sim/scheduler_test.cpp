@@ -89,7 +89,7 @@ TEST(Simulator, DeliversEachSensorAtItsRateAfterItsLatency) {
       EXPECT_LT((sim.now() - f.rgb.header.stamp).seconds(), 0.05 + 0.01 + 1e-9);
       frames.push_back(std::move(f));
     }
-    for (auto& sc : out.scans) scans.push_back(std::move(sc));
+    for (auto& sc : out.scans) scans.push_back(sc.get());
     odom += out.odometry.size();
   }
   EXPECT_NEAR(static_cast<double>(frames.size()), 20.0, 1.0);

@@ -72,7 +72,7 @@ struct Delivered {
   std::vector<CollisionEvent> collisions;
 
   void add(SimOutput& out) {
-    for (const auto& s : out.scans) scans.push_back(toJson(s));
+    for (const auto& s : out.scans) scans.push_back(toJson(s.get()));
     for (const auto& o : out.odometry) {
       odom_stamps.push_back(o.header.stamp);
       odom_poses.push_back(toJson(o.pose));
@@ -81,7 +81,7 @@ struct Delivered {
       frame_stamps.push_back(f.rgb.header.stamp);
       rgb.push_back(f.rgb.data);
     }
-    for (const auto& c : out.clouds) clouds.push_back(c.points);
+    for (const auto& c : out.clouds) clouds.push_back(c.get().points);
     for (const auto& e : out.collisions) collisions.push_back(e);
   }
 };
@@ -234,7 +234,7 @@ TEST(Simulator, EveryMessageArrivesInTheStepItsLatencyEndsIn) {
     for (const auto& c : out.clouds) {
       check(c.header.stamp, 0.21, last_cloud, "cloud");
       EXPECT_EQ(c.header.frame_id, kLidar3dFrame);
-      EXPECT_FALSE(c.empty()) << "the ground is in the 3-D LiDAR's lower rings";
+      EXPECT_FALSE(c.get().empty()) << "the ground is in the 3-D LiDAR's lower rings";
     }
     for (const auto& o : out.odometry) check(o.header.stamp, 0.0, last_odom, "odometry");
     frames += out.camera.size();
@@ -387,7 +387,7 @@ TEST(Simulator, DrivingIntoACrateIsOneCollisionWithItsIdAndKind) {
   // The scans see it too: the LiDAR (0.42 m forward) is closer to the face than range_min.
   const SimOutput out = sim.step(msgs::Duration::fromSeconds(0.1));
   ASSERT_FALSE(out.scans.empty());
-  EXPECT_EQ(centreRange(out.scans.back()), -std::numeric_limits<float>::infinity())
+  EXPECT_EQ(centreRange(out.scans.back().get()), -std::numeric_limits<float>::infinity())
       << "REP 117: -inf for a return closer than range_min; the face is " << 3.2 - (p.x + 0.42) << " m away";
   EXPECT_TRUE(out.collisions.empty()) << "still pushing, no new event";
 }
@@ -428,7 +428,7 @@ TEST(Simulator, ScansAndFramesSeeTheWorldFromThePoseAtTheirStamp) {
       EXPECT_EQ(scan.header.frame_id, "laser");
       const double t = scan.header.stamp.seconds();
       const double expected = face - (1.0 + v * t + s.lidar.mount.x);
-      EXPECT_NEAR(centreRange(scan), expected, 0.005) << "scan at " << t << " s";
+      EXPECT_NEAR(centreRange(scan.get()), expected, 0.005) << "scan at " << t << " s";
       ++scans;
     }
     for (const auto& f : out.camera) {
@@ -506,8 +506,8 @@ TEST(Simulator, TheSeedDrawsTheRangeNoise) {
     First f;
     while (f.ranges.empty() || f.points.empty()) {
       const SimOutput out = sim.step(msgs::Duration::fromSeconds(0.05));
-      if (f.ranges.empty() && !out.scans.empty()) f.ranges = out.scans.front().ranges;
-      if (f.points.empty() && !out.clouds.empty()) f.points = out.clouds.front().points;
+      if (f.ranges.empty() && !out.scans.empty()) f.ranges = out.scans.front().get().ranges;
+      if (f.points.empty() && !out.clouds.empty()) f.points = out.clouds.front().get().points;
       if (sim.now() > msgs::Time::fromSeconds(1.0)) break;
     }
     return f;

@@ -319,5 +319,48 @@ TEST(ObservationBuffer, DropsPointsOutsideTheHeightBandAndNonFinitePoints) {
   EXPECT_EQ(obs[0].obstacle_max_range, source.obstacle_max_range);
 }
 
+TEST(ObservationBuffer, ALazyMessageIsMadeWhenAnUpdateReadsItAndNeverWhenPurgedUnread) {
+  // Two buffers on the same scans (two layers, or two costmaps): the newest is made once, the
+  // ones purged before any update never; the observation is the one a made scan gives.
+  int made = 0;
+  auto lazyScan = [&](double t, float range) {
+    msgs::Header header{msgs::Time::fromSeconds(t), "laser"};
+    return msgs::Lazy<msgs::LaserScan>(header, [&made, t, range] {
+      ++made;
+      return makeScan({range}, 0.0F, 0.01F, 10.0F, 0.0F, t);
+    });
+  };
+  msgs::TransformStamped laser;
+  laser.header.frame_id = "odom";
+  laser.translation = {0.5, 2.5, 0.3};
+  ObservationBuffer a(scanSource()), b(scanSource()), made_on_arrival(scanSource());
+  for (int i = 0; i < 5; ++i) {
+    const auto scan = lazyScan(0.04 * i, 1.0F + static_cast<float>(i));
+    a.bufferScan(scan, laser);
+    b.bufferScan(scan, laser);
+  }
+  EXPECT_EQ(made, 0) << "buffered by their headers";
+  EXPECT_TRUE(a.isCurrent(msgs::Time::fromSeconds(0.2)));
+  std::vector<Observation> obs, twice;
+  a.getObservations(msgs::Time::fromSeconds(0.2), obs);
+  b.getObservations(msgs::Time::fromSeconds(0.2), obs);
+  a.getObservations(msgs::Time::fromSeconds(0.25), twice);
+  EXPECT_EQ(made, 1) << "only the newest of five, once for both buffers and both reads";
+  made_on_arrival.bufferScan(makeScan({5.0F}, 0.0F, 0.01F, 10.0F, 0.0F, 0.16), laser);
+  std::vector<Observation> expected;
+  made_on_arrival.getObservations(msgs::Time::fromSeconds(0.2), expected);
+  ASSERT_EQ(obs.size(), 2U);
+  ASSERT_EQ(expected.size(), 1U);
+  for (const Observation& o : {obs[0], obs[1], twice[0]}) {
+    EXPECT_EQ(o.stamp, msgs::Time::fromSeconds(0.16));
+    ASSERT_EQ(o.cloud->size(), 1U);
+    EXPECT_EQ((*o.cloud)[0].x, (*expected[0].cloud)[0].x);
+    EXPECT_EQ((*o.cloud)[0].y, (*expected[0].cloud)[0].y);
+    EXPECT_EQ((*o.cloud)[0].z, (*expected[0].cloud)[0].z);
+    EXPECT_EQ(o.origin.x, 0.5);
+  }
+  EXPECT_FLOAT_EQ((*obs[0].cloud)[0].x, 5.5F);
+}
+
 }  // namespace
 }  // namespace ob::costmap

@@ -60,10 +60,12 @@ class FixedSegmenter : public Segmenter {
 
 struct CountingSink : CostmapSink {
   std::size_t points = 0;
-  void addPointCloud(const std::string&, const msgs::PointCloud& cloud, const msgs::Point&) override {
-    points += cloud.size();
+  void addPointCloud(const std::string&, const msgs::Lazy<msgs::PointCloud>& cloud,
+                     const msgs::Point&) override {
+    points += cloud.get().size();
   }
-  void addLaserScan(const std::string&, const msgs::LaserScan&, const msgs::TransformStamped&) override {}
+  void addLaserScan(const std::string&, const msgs::Lazy<msgs::LaserScan>&,
+                    const msgs::TransformStamped&) override {}
 };
 
 void BM_PipelineFrameWithoutSegmenter(benchmark::State& state) {

@@ -30,11 +30,11 @@ struct RecordingSink : CostmapSink {
   };
   std::vector<Cloud> clouds;
   std::vector<std::pair<std::string, msgs::TransformStamped>> scans;
-  void addPointCloud(const std::string& topic, const msgs::PointCloud& cloud,
+  void addPointCloud(const std::string& topic, const msgs::Lazy<msgs::PointCloud>& cloud,
                      const msgs::Point& origin) override {
-    clouds.push_back({topic, cloud, origin});
+    clouds.push_back({topic, cloud.get(), origin});  // makes a lazy cloud, as a costmap reading it
   }
-  void addLaserScan(const std::string& topic, const msgs::LaserScan&,
+  void addLaserScan(const std::string& topic, const msgs::Lazy<msgs::LaserScan>&,
                     const msgs::TransformStamped& tf) override {
     scans.push_back({topic, tf});
   }
