@@ -10,6 +10,7 @@
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
+#include "tests/sim/drive.hpp"
 
 namespace ob::sim {
 namespace {
@@ -39,12 +40,7 @@ struct Run {
 template <class OnFrame>
 Run drive(Simulator& sim, OnFrame on_frame) {
   Run run;
-  msgs::Twist cmd;
-  cmd.linear.x = 0.8;
-  for (int i = 0; i < 30; ++i) {
-    if (i == 15) cmd.angular.z = 0.4;
-    sim.setCommand(cmd);
-    SimOutput out = sim.step(msgs::Duration::fromSeconds(0.04));
+  test::driveTurningHalfWay(sim, 0.04, [&](SimOutput& out) {
     run.frames_per_step.push_back(out.camera.size());
     for (auto& f : out.camera) {
       on_frame(f, run.frames.size());
@@ -52,7 +48,7 @@ Run drive(Simulator& sim, OnFrame on_frame) {
     }
     for (const auto& s : out.scans) run.scans.push_back(toJson(s.get()));
     for (auto& o : out.odometry) run.odometry.push_back(std::move(o));
-  }
+  });
   return run;
 }
 

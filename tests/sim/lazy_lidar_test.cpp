@@ -12,6 +12,7 @@
 #include "sim/scenario_sections.hpp"
 #include "sim/sensor_io.hpp"
 #include "sim/simulator.hpp"
+#include "tests/sim/drive.hpp"
 
 namespace ob::sim {
 namespace {
@@ -38,16 +39,11 @@ struct Delivered {
 //! 1.5 s in 0.05 s steps through the grass, turning half way.
 Delivered drive(Simulator& sim) {
   Delivered run;
-  msgs::Twist cmd;
-  cmd.linear.x = 0.8;
-  for (int i = 0; i < 30; ++i) {
-    if (i == 15) cmd.angular.z = 0.4;
-    sim.setCommand(cmd);
-    SimOutput out = sim.step(msgs::Duration::fromSeconds(0.05));
+  test::driveTurningHalfWay(sim, 0.05, [&](SimOutput& out) {
     for (auto& s : out.scans) run.scans.push_back(std::move(s));
     for (auto& c : out.clouds) run.clouds.push_back(std::move(c));
     for (auto& o : out.odometry) run.odometry.push_back(std::move(o));
-  }
+  });
   return run;
 }
 
