@@ -24,29 +24,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
-//! SIGINT and SIGTERM set g_stop while it lives; the previous handlers come back after.
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    ::sigaction(SIGINT, &sa, &old_int_);
-    ::sigaction(SIGTERM, &sa, &old_term_);
-    g_stop = 0;
-  }
-  ~StopOnSignals() {
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-
 //! The environment of every run: the suite's own, plus what makes a run process cheaper where
 //! the suite's environment does not say otherwise (none of it can change a number):
 //! - glibc's malloc keeps what a run frees instead of giving it back and faulting it in again
@@ -106,16 +83,31 @@ pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& r
 
 }  // namespace
 
-bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
+StopOnSignals::StopOnSignals() {
+  g_stop = 0;
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, &old_int_);
+  ::sigaction(SIGTERM, &sa, &old_term_);
+}
+
+StopOnSignals::~StopOnSignals() {
+  ::sigaction(SIGINT, &old_int_, nullptr);
+  ::sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+bool StopOnSignals::requested() const { return g_stop != 0; }
+
+bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o, const StopOnSignals& stop,
              const std::function<void(const FinishedRun&)>& on_finished) {
-  const StopOnSignals signals;
   const fs::path runs = fs::path(o.out_dir) / records::result_file::kRunsDir;
   std::vector<Child> running;
   std::size_t next = 0;
   const int jobs = std::max(1, o.jobs);
   std::vector<std::string> env = runEnvironment();
-  while ((next < pending.size() && !g_stop) || !running.empty()) {
-    while (!g_stop && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+  while ((next < pending.size() && !stop.requested()) || !running.empty()) {
+    while (!stop.requested() && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const RunSpec& spec = pending[next++];
       Child c;
       c.spec = &spec;
@@ -123,7 +115,7 @@ bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
       c.pid = launchRun(o, spec, (runs / spec.id()).string(), env);
       running.push_back(c);
     }
-    if (g_stop) {
+    if (stop.requested()) {
       for (const auto& c : running) ::kill(c.pid, SIGTERM);
     }
     int status = 0;
@@ -137,10 +129,10 @@ bool runPool(const std::vector<RunSpec>& pending, const SuiteOptions& o,
     const Child c = *it;
     running.erase(it);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
-    if (g_stop) continue;  // stopped by us: not reported, --resume reruns it
+    if (stop.requested()) continue;  // stopped by us: not reported, --resume reruns it
     on_finished({c.spec, status, secs});
   }
-  return g_stop != 0;
+  return stop.requested();
 }
 
 }  // namespace ob::runner

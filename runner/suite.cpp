@@ -385,6 +385,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
   const ordered_json manifest = manifestOf(suite, runs, o);
   // Never mix results of two suites, and never silently redo or overwrite results.
   const std::set<std::string> finished = finishedRuns(o, manifest);
+  const StopOnSignals stop;  // from here on a signal stops the suite cleanly
   createOutputFolder((out / records::result_file::kRunsDir).string());
   writeFileAtomic((out / records::result_file::kManifest).string(), dumpJson(manifest, 2) + "\n");
 
@@ -399,7 +400,7 @@ SuiteOutcome runSuite(const std::vector<Scenario>& suite, const std::vector<RunS
 
   Progress progress(outcome, pending.size(), o.quiet);
   progress.update(nullptr, "", 0);
-  outcome.interrupted = runPool(pending, o, [&](const FinishedRun& f) {
+  outcome.interrupted = runPool(pending, o, stop, [&](const FinishedRun& f) {
     ChildRecords child = recordsOf(f, out / records::result_file::kRunsDir / f.spec->id());
     if (child.failed) ++outcome.failed;
     if (!child.lines.empty() && child.lines.back() == '\n') child.lines.pop_back();

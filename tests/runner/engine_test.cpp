@@ -302,15 +302,17 @@ TEST(EngineCli, ResumeAfterAKilledSuiteLosesNoFinishedRun) {
 }
 
 TEST(EngineCli, TerminatedBeforeTheFirstRunEndsMarksEveryRunNotRun) {
-  // SIGTERM while the first run is still running: no runs.jsonl yet, and none is needed to say
-  // what did not run.
+  // SIGTERM as soon as the output folder exists (the poll does not sleep, so this lands before
+  // the first run starts, as often as not): no runs.jsonl yet, and none is needed to say what
+  // did not run. The suite holds its signal handlers from before it makes the folder; when it
+  // installed them only once the pool started, this was the default action's exit 143 nearly
+  // every time.
   const fs::path dir = freshDir("sigterm_first");
   const std::string suite =
       std::string(OB_CLI) + " suite " + kDir + "suite --jobs 1 -q --out " + dir.string();
-  const auto r =
-      test::runCommand("(" + suite + " & pid=$!; for i in $(seq 600); do [ -d " + (dir / "runs").string() +
-                       " ] && break; sleep 0.05; done; kill -TERM $pid; "
-                       "wait $pid; echo rc=$?)");
+  const auto r = test::runCommand("(" + suite + " & pid=$!; i=0; until [ -d " + (dir / "runs").string() +
+                                  " ] || [ $i -ge 10000000 ]; do i=$((i+1)); done; kill -TERM $pid; "
+                                  "wait $pid; echo rc=$?)");
   ASSERT_FALSE(fs::exists(dir / "runs.jsonl")) << "the first run finished before the signal";
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_EQ(r.err.find("cannot open"), std::string::npos) << r.err;
