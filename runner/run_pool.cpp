@@ -61,10 +61,12 @@ pid_t launchRun(const SuiteOptions& o, const RunSpec& spec, const std::string& r
   std::vector<std::string> args = {o.self_exe, "run",       spec.scenario_path, "--seed",
                                    seed,       "--variant", spec.variant,       "--out",
                                    run_dir,    "--run-id",  spec.id()};
+  const pid_t suite = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the suite
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);      // never outlive the suite,
+    if (::getppid() != suite) ::_exit(127);  // which may have died before the line above
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd >= 0) {
       ::dup2(fd, STDOUT_FILENO);
