@@ -52,16 +52,15 @@ void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::Lazy<msg
     const auto t = transformFor(*s, cloud.header.frame_id, cloud.header.stamp);
     if (!t) continue;
     const std::string frame = s->getGlobalFrameID();
-    msgs::Point moved_origin = origin;
-    if (!msgs::isIdentity(*t)) {
-      const double c = std::cos(t->theta), sn = std::sin(t->theta);
-      moved_origin = {t->x + c * origin.x - sn * origin.y, t->y + sn * origin.x + c * origin.y, origin.z};
-    }
-    const msgs::Lazy<msgs::PointCloud> moved(msgs::Header{cloud.header.stamp, frame}, [cloud, t = *t, frame] {
+    const bool identity = msgs::isIdentity(*t);
+    const double c = std::cos(t->theta), sn = std::sin(t->theta);
+    const msgs::Point moved_origin = identity ? origin
+                                              : msgs::Point{t->x + c * origin.x - sn * origin.y,
+                                                            t->y + sn * origin.x + c * origin.y, origin.z};
+    const auto move = [cloud, t = *t, c, sn, identity, frame] {
       msgs::PointCloud m = cloud.get();
       m.header.frame_id = frame;
-      if (!msgs::isIdentity(t)) {
-        const double c = std::cos(t.theta), sn = std::sin(t.theta);
+      if (!identity) {
         for (msgs::Point32& p : m.points) {
           const double x = p.x, y = p.y;  // NaN points stay NaN
           p.x = static_cast<float>(t.x + c * x - sn * y);
@@ -69,7 +68,8 @@ void CostmapFanOut::addPointCloud(const std::string& topic, const msgs::Lazy<msg
         }
       }
       return m;
-    });
+    };
+    const msgs::Lazy<msgs::PointCloud> moved(msgs::Header{cloud.header.stamp, frame}, move);
     s->addPointCloud(topic, moved, moved_origin);
   }
 }
