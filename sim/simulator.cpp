@@ -146,13 +146,13 @@ void Simulator::render(CameraFrame& frame) {
   frame = captureCamera(frame.robot_pose, frame.rgb.header.stamp, frame.render_seed);
 }
 
-std::uint64_t Simulator::lidarScanSeed(std::uint64_t k) const {
-  return deriveSeed(seed_, "lidar.scan") ^ splitMix64(k);
+std::uint64_t Simulator::captureSeed(const char* stream, std::uint64_t k) const {
+  return deriveSeed(seed_, stream) ^ splitMix64(k);
 }
 
-std::uint64_t Simulator::lidar3dSweepSeed(std::uint64_t k) const {
-  return deriveSeed(seed_, "lidar3d.sweep") ^ splitMix64(k);
-}
+std::uint64_t Simulator::lidarScanSeed(std::uint64_t k) const { return captureSeed("lidar.scan", k); }
+
+std::uint64_t Simulator::lidar3dSweepSeed(std::uint64_t k) const { return captureSeed("lidar3d.sweep", k); }
 
 msgs::LaserScan Simulator::captureScan(const msgs::Pose2D& robot_pose, msgs::Time stamp,
                                        std::uint64_t scan_seed) {
@@ -193,7 +193,7 @@ void Simulator::captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Po
       Pending p{cap.delivery, order_++, {}};
       switch (clock_sensor_[c]) {
         case kCamera: {
-          const std::uint64_t frame_seed = deriveSeed(seed_, "camera.frame") ^ splitMix64(cap.sequence);
+          const std::uint64_t frame_seed = captureSeed("camera.frame", cap.sequence);
           p.message = options_.lazy_camera ? cameraStub(pose, cap.stamp, frame_seed)
                                            : captureCamera(pose, cap.stamp, frame_seed);
         } break;

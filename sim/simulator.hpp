@@ -106,6 +106,9 @@ class Simulator {
   void captureDue(msgs::Time t0, const msgs::Pose2D& p0, const msgs::Pose2D& o0, msgs::Time t1);
   //! The depth stamp of a frame captured at `stamp` with `frame_seed`.
   msgs::Time depthStamp(msgs::Time stamp, std::uint64_t frame_seed) const;
+  //! The seed of the k-th scheduled capture of a sensor: `stream` ("camera.frame", "lidar.scan",
+  //! "lidar3d.sweep") derived from the run's seed, mixed with k.
+  std::uint64_t captureSeed(const char* stream, std::uint64_t k) const;
   //! A frame without pixels: what captureCamera() would deliver, minus the rendering.
   CameraFrame cameraStub(const msgs::Pose2D& robot_pose, msgs::Time stamp, std::uint64_t frame_seed) const;
   //! `capture()` now, or a lazy message with its header that calls it when first read.
