@@ -73,7 +73,9 @@ struct Observation {
 //! The observations of one source over its persistence window —
 //! nav2_costmap_2d::ObservationBuffer. Clouds arrive in the global frame (the caller transformed
 //! them); points outside [min_obstacle_height, max_obstacle_height] and non-finite points are
-//! dropped on arrival. Time is the simulation time: a message counts as received at its stamp.
+//! dropped, as Nav2 drops them on arrival; here that happens when an update first reads the
+//! observation, with the same result. Time is the simulation time: a message counts as received
+//! at its stamp.
 //!
 //! A lazy message (msgs::Lazy, the simulator's LiDARs) arrives by its header: it is buffered,
 //! counts as received and is purged like any other, and is made, projected and filtered only
